@@ -1,0 +1,93 @@
+cmake_minimum_required(VERSION 3.18)
+project(ocpbench VERSION 0.1.0 DESCRIPTION "Optimal-control benchmark: PDDP vs NLP and least-squares baselines"
+        LANGUAGES CXX)
+
+# ---- build settings ---------------------------------------------------------------------------
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type (Release by default: benchmarks need it)" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+option(OCP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(OCP_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
+option(OCP_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(OCP_BUILD_BENCHMARKS "Build the ocpbench CLI and micro-benchmarks" ON)
+
+add_library(ocp_warnings INTERFACE)
+set_target_properties(ocp_warnings PROPERTIES EXPORT_NAME internal_warnings)
+target_compile_options(ocp_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${OCP_WERROR}>:-Werror>
+  # GCC 12 reports false -Wmaybe-uninitialized inside Eigen's SSE packet loads (fixed-size
+  # temporaries); it is noise there, so it is off for GCC only.
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+if(OCP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ---- dependencies (all Debian packages; scripts/setup.sh installs them) -------------------------
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Ceres REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+find_package(NLopt REQUIRED CONFIG)
+find_package(SuiteSparse REQUIRED COMPONENTS cholmod umfpack ldl klu amd)
+find_package(CLI11 REQUIRED CONFIG)
+
+# ---- the library: problem description and derivative engine ------------------------------------
+add_library(ocp
+  src/derivative_check.cpp
+  src/finite_difference.cpp
+  src/integrator.cpp
+  src/models.cpp
+  src/problem.cpp
+)
+add_library(ocpbench::ocp ALIAS ocp)
+target_include_directories(ocp PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                      $<INSTALL_INTERFACE:include>)
+target_link_libraries(ocp PUBLIC Eigen3::Eigen Ceres::ceres PRIVATE ocp_warnings)
+
+# ---- built-in tasks ----------------------------------------------------------------------------
+add_library(ocp_tasks
+  problems/acrobot.cpp
+  problems/cartpole.cpp
+  problems/lqr.cpp
+  problems/pendulum.cpp
+  problems/quadrotor.cpp
+  problems/registry.cpp
+  problems/task_options.cpp
+)
+add_library(ocpbench::tasks ALIAS ocp_tasks)
+set_target_properties(ocp_tasks PROPERTIES EXPORT_NAME tasks)
+target_include_directories(ocp_tasks PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                            $<INSTALL_INTERFACE:include/ocpbench>)
+target_link_libraries(ocp_tasks PUBLIC ocp PRIVATE ocp_warnings)
+
+# ---- CLI and benchmarks ------------------------------------------------------------------------
+if(OCP_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+# ---- tests -------------------------------------------------------------------------------------
+if(OCP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# ---- install and the exported package ocpbench::ocp, ocpbench::tasks ---------------------------
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS ocp ocp_tasks ocp_warnings EXPORT ocpbenchTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ocp DESTINATION include)
+install(DIRECTORY problems DESTINATION include/ocpbench FILES_MATCHING PATTERN "*.h")
+install(EXPORT ocpbenchTargets NAMESPACE ocpbench:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ocpbench)
+configure_package_config_file(cmake/ocpbenchConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/ocpbenchConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ocpbench)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ocpbenchConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ocpbenchConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/ocpbenchConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ocpbench)

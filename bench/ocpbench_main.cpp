@@ -1,0 +1,67 @@
+// ocpbench: the command-line front end.
+//   ocpbench list                       tasks with their dimensions and default horizon
+//   ocpbench check --task NAME          derivative check of the task against finite differences
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+#include <random>
+
+#include "ocp/derivative_check.h"
+#include "problems/registry.h"
+
+namespace {
+
+int ListTasks() {
+  std::printf("%-10s %4s %4s %4s %6s %8s  %s\n", "task", "nx", "nu", "np", "T", "dt[s]", "description");
+  for (const auto& task : ocp::tasks::AllTasks()) {
+    const ocp::Problem p = task.make({});
+    std::printf("%-10s %4d %4d %4d %6d %8.4f  %s\n", task.name.c_str(), p.nx(), p.nu(), p.np(), p.horizon(),
+                p.time_step(), task.description.c_str());
+  }
+  return 0;
+}
+
+int CheckTask(const std::string& name, const std::string& integrator) {
+  const ocp::Problem p = ocp::tasks::FindTask(name).make({0, ocp::ParseIntegrator(integrator)});
+  ocp::Vector x0(p.nx());
+  p.InitialState(p.nominal_theta(), x0);
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const ocp::Vector x = x0 + ocp::Vector::NullaryExpr(p.nx(), [&] { return unit(rng); });
+  const ocp::Vector u = p.initial_controls().col(0);
+  const ocp::Vector lambda = ocp::Vector::NullaryExpr(p.nx(), [&] { return unit(rng); });
+  const ocp::Vector& theta = p.nominal_theta();
+  const auto steps = ocp::ParameterScaledSteps(p.nx() + p.nu(), theta);
+  const auto dyn = ocp::CheckDynamicsDerivatives(p.dynamics(0), x, u, theta, lambda, steps);
+  const auto stage = ocp::CheckCostDerivatives(p.stage_cost(0), x, u, theta, steps);
+  const auto terminal =
+      ocp::CheckCostDerivatives(p.terminal_cost(), x, ocp::Vector(), theta, ocp::ParameterScaledSteps(p.nx(), theta));
+  std::printf("%s (%s): dynamics %s\n  stage cost %s\n  terminal cost %s\n", name.c_str(), integrator.c_str(),
+              dyn.Summary().c_str(), stage.Summary().c_str(), terminal.Summary().c_str());
+  const bool ok = dyn.first_order_error < 1e-6 && dyn.second_order_error < 1e-4 && stage.first_order_error < 1e-6 &&
+                  stage.second_order_error < 1e-4 && terminal.first_order_error < 1e-6 &&
+                  terminal.second_order_error < 1e-4;
+  return ok ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"ocpbench: PDDP against interior-point, SQP and least-squares baselines"};
+  app.require_subcommand(1);
+  auto* list = app.add_subcommand("list", "list the built-in tasks");
+  auto* check = app.add_subcommand("check", "check a task's derivatives against finite differences");
+  std::string task = "cartpole", integrator = "rk4";
+  check->add_option("--task", task, "task name (see `ocpbench list`)")->capture_default_str();
+  check->add_option("--integrator", integrator, "euler or rk4")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (*list) return ListTasks();
+    if (*check) return CheckTask(task, integrator);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ocpbench: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}

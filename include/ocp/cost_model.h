@@ -1,0 +1,35 @@
+// CostModel: a scalar cost ℓ(x, u; θ) of one stage, or, with nu = 0, a terminal cost Φ(x; θ).
+// Derivatives are with respect to z = (x, u, θ) (terminal: z = (x, θ)). Immutable, thread-safe.
+#pragma once
+
+#include "ocp/dynamics_model.h"
+
+namespace ocp {
+
+class CostModel {
+ public:
+  CostModel(int nx, int nu, int np);
+  virtual ~CostModel() = default;
+
+  int nx() const { return nx_; }
+  int nu() const { return nu_; }
+  int np() const { return np_; }
+  int nz() const { return nx_ + nu_ + np_; }
+
+  // ℓ(x, u; θ). A terminal cost receives an empty u.
+  virtual double Evaluate(const ConstVectorRef& x, const ConstVectorRef& u,
+                          const ConstVectorRef& p) const = 0;
+  // Returns ℓ and writes gradient = ∇_z ℓ (size nz).
+  virtual double Gradient(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
+                          VectorRef gradient) const = 0;
+  // Returns ℓ and writes gradient = ∇_z ℓ and hessian = ∇²_z ℓ (nz × nz, symmetric).
+  virtual double GradientAndHessian(const ConstVectorRef& x, const ConstVectorRef& u,
+                                    const ConstVectorRef& p, VectorRef gradient,
+                                    MatrixRef hessian) const = 0;
+  virtual DerivativeSource derivative_source() const = 0;
+
+ private:
+  int nx_, nu_, np_;
+};
+
+}  // namespace ocp

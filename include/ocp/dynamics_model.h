@@ -1,0 +1,54 @@
+// DynamicsModel: the discrete map x⁺ = F(x, u; θ) of one stage and its derivatives.
+//
+// This is the runtime interface every form and solver uses. Implementations:
+//  - AutoDiffDynamics<Map> (autodiff.h): a templated model, exact first and second derivatives;
+//  - FiniteDifferenceDynamics (finite_difference.h): any model that can only be evaluated
+//    (black-box, e.g. a physics engine), derivatives by central differences.
+// Models are immutable after construction and safe to call from several threads at once.
+// Derivatives are taken with respect to z = (x, u, θ), n = nx + nu + np, in that order.
+#pragma once
+
+#include "ocp/types.h"
+
+namespace ocp {
+
+// Where a model's derivatives come from (reported by solvers, since it changes what a
+// benchmark row means).
+enum class DerivativeSource {
+  kAutomatic,         // exact, forward-mode automatic differentiation of templated code
+  kFiniteDifference,  // central finite differences of function values
+  kAnalytic,          // hand-written by the model author
+};
+std::string DerivativeSourceName(DerivativeSource source);
+
+class DynamicsModel {
+ public:
+  DynamicsModel(int nx, int nu, int np);
+  virtual ~DynamicsModel() = default;
+
+  int nx() const { return nx_; }
+  int nu() const { return nu_; }
+  int np() const { return np_; }
+  // Size of z = (x, u, θ).
+  int nz() const { return nx_ + nu_ + np_; }
+
+  // x_next = F(x, u; θ).
+  virtual void Evaluate(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
+                        VectorRef x_next) const = 0;
+  // x_next = F(x, u; θ) and jacobian = ∂F/∂(x, u, θ) = [F_x F_u F_θ], nx × nz.
+  virtual void Jacobian(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
+                        VectorRef x_next, MatrixRef jacobian) const = 0;
+  // hessian = Σ_i λ_i ∇²_z F_i, nz × nz, symmetric: the contraction V'_x·F_zz that full DDP
+  // and the Lagrangian Hessian of the transcription need.
+  virtual void WeightedHessian(const ConstVectorRef& x, const ConstVectorRef& u,
+                               const ConstVectorRef& p, const ConstVectorRef& lambda,
+                               MatrixRef hessian) const = 0;
+  // False for models without second derivatives (solvers then use Gauss-Newton).
+  virtual bool HasSecondDerivatives() const { return true; }
+  virtual DerivativeSource derivative_source() const = 0;
+
+ private:
+  int nx_, nu_, np_;
+};
+
+}  // namespace ocp

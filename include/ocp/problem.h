@@ -1,0 +1,101 @@
+// The optimal-control problem, stated once for every form (DESIGN.md §2):
+//
+//   min_{U, θ}  Σ_{t=0}^{T-1} ℓ_t(x_t, u_t; θ) + Φ(x_T; θ)
+//   s.t.        x_{t+1} = F_t(x_t, u_t; θ),   x_0 = x̂_0 or x_0(θ),
+//               u_lo ≤ u_t ≤ u_hi,  θ_lo ≤ θ ≤ θ_hi,  x_lo ≤ x_t ≤ x_hi (t ≥ 1).
+//
+// Fill a ProblemDefinition (plain data, mutable), then construct a Problem from it: the
+// constructor checks every rule and throws InvalidProblemError naming the field. A Problem is
+// immutable and cheap to copy (models are shared), so it can be handed to several solvers and
+// threads; solvers keep their own workspaces.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ocp/cost_model.h"
+#include "ocp/dynamics_model.h"
+#include "ocp/initial_state_model.h"
+#include "ocp/types.h"
+
+namespace ocp {
+
+// Elementwise box lower ≤ v ≤ upper; ±infinity for an unbounded side.
+struct Bounds {
+  Vector lower;  // size n (or empty in a definition: unbounded)
+  Vector upper;  // size n (or empty in a definition: unbounded)
+
+  static Bounds Unbounded(int n);
+  static Bounds Box(const Vector& lower, const Vector& upper) { return Bounds{lower, upper}; }
+  // True if any side of any component is finite.
+  bool IsBounded() const;
+  // Largest amount by which v leaves the box (0 inside).
+  double Violation(const ConstVectorRef& v) const;
+  int size() const { return static_cast<int>(lower.size()); }
+};
+
+// One stage t: its dynamics F_t and stage cost ℓ_t (a mode per stage, so multi-mode tasks fit).
+struct Stage {
+  std::shared_ptr<const DynamicsModel> dynamics;  // x_{t+1} = F_t(x_t, u_t; θ)
+  std::shared_ptr<const CostModel> cost;          // ℓ_t(x_t, u_t; θ)
+};
+
+// Everything a problem consists of, as plain fields (see Problem for the rules).
+struct ProblemDefinition {
+  std::string name;                                   // task name, for reports
+  std::vector<Stage> stages;                          // the T stages; T ≥ 1
+  std::shared_ptr<const CostModel> terminal_cost;     // Φ(x_T; θ), a CostModel with nu = 0
+  Vector x0;                                          // fixed initial state (size nx) ...
+  std::shared_ptr<const InitialStateModel> initial_state;  // ... or x_0(θ); then x0 may be empty
+  Vector theta;                                       // nominal θ (size np): the guess when θ is optimised
+  Bounds theta_bounds;                                // θ_lo ≤ θ ≤ θ_hi; empty = unbounded
+  Bounds control_bounds;                              // u bounds for every stage; empty = unbounded
+  std::vector<Bounds> stage_control_bounds;           // optional per-stage override; empty or size T
+  Bounds state_bounds;                                // bounds on x_1..x_T; empty = unbounded
+  Matrix initial_controls;                            // nu × T initial guess; empty = zeros projected on the bounds
+  double time_step = 0.0;                             // seconds per stage, for plots and reports (0: not a timed task)
+};
+
+class Problem {
+ public:
+  // Checks the definition and throws InvalidProblemError naming the first field that breaks a
+  // rule: T = 0, missing models, dimensions that disagree between models and vectors,
+  // non-finite x0 / θ / initial controls, NaN bounds or lower > upper, θ outside its bounds.
+  explicit Problem(ProblemDefinition definition);
+
+  const std::string& name() const { return def_.name; }
+  int nx() const { return nx_; }
+  int nu() const { return nu_; }
+  int np() const { return np_; }
+  // Number of stages T (controls u_0..u_{T-1}, states x_0..x_T).
+  int horizon() const { return static_cast<int>(def_.stages.size()); }
+  double time_step() const { return def_.time_step; }
+
+  const DynamicsModel& dynamics(int t) const { return *def_.stages[t].dynamics; }
+  const CostModel& stage_cost(int t) const { return *def_.stages[t].cost; }
+  const CostModel& terminal_cost() const { return *def_.terminal_cost; }
+
+  // True if x_0 depends on θ.
+  bool has_parametric_initial_state() const { return def_.initial_state != nullptr; }
+  // The model x_0(θ); only if has_parametric_initial_state().
+  const InitialStateModel& initial_state_model() const { return *def_.initial_state; }
+  // x0 = x̂_0 or x_0(θ).
+  void InitialState(const ConstVectorRef& theta, VectorRef x0) const;
+
+  const Vector& nominal_theta() const { return def_.theta; }
+  const Bounds& theta_bounds() const { return def_.theta_bounds; }
+  const Bounds& control_bounds(int t) const { return def_.stage_control_bounds[t]; }
+  const Bounds& state_bounds() const { return def_.state_bounds; }
+  // The nu × T initial control guess.
+  const Matrix& initial_controls() const { return def_.initial_controls; }
+
+  // The stored definition (after defaults were filled in).
+  const ProblemDefinition& definition() const { return def_; }
+
+ private:
+  ProblemDefinition def_;
+  int nx_ = 0, nu_ = 0, np_ = 0;
+};
+
+}  // namespace ocp

@@ -1,0 +1,244 @@
+// SecondOrderJet<N>: a forward-mode scalar carrying a value, its gradient and its Hessian
+// with respect to N seeded inputs.
+//
+// Why not nested ceres::Jet: a ceres::Jet<ceres::Jet<double,N>,N> cannot be constructed from
+// a double, so model code written as `T(0.5) * x` (the Ceres idiom) does not compile for it.
+// This type converts implicitly from double and mixes with doubles in every operator, so one
+// templated model source compiles with double, ceres::Jet<double,N> and SecondOrderJet<N>.
+// It also propagates the Hessian directly (one N×N update per operation) instead of the
+// (N+1)² inner jets of the nested form.
+//
+// Rules used (a, g, H = value, gradient, Hessian of an argument):
+//   unary  φ(f):   (φ(a), φ'(a) g, φ'(a) H + φ''(a) g gᵀ)
+//   binary φ(f,k): gradient φ_f g_f + φ_k g_k,
+//                  Hessian  φ_f H_f + φ_k H_k + φ_ff g_f g_fᵀ + φ_kk g_k g_kᵀ
+//                           + φ_fk (g_f g_kᵀ + g_k g_fᵀ)
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+#include <limits>
+#include <ostream>
+
+namespace ocp {
+
+template <int N>
+struct SecondOrderJet {
+  static_assert(N > 0, "SecondOrderJet needs at least one seeded input");
+  using Gradient = Eigen::Matrix<double, N, 1>;
+  using Hessian = Eigen::Matrix<double, N, N>;
+
+  double a;   // value
+  Gradient v; // gradient with respect to the seeded inputs
+  Hessian h;  // Hessian with respect to the seeded inputs (symmetric)
+
+  SecondOrderJet() : a(0.0), v(Gradient::Zero()), h(Hessian::Zero()) {}
+  // A constant: implicit, so that `T(2.0)`, `2.0 * x` and `x + 1` all work in model code.
+  SecondOrderJet(double value) : a(value), v(Gradient::Zero()), h(Hessian::Zero()) {}  // NOLINT
+  // The k-th seeded input with the given value.
+  SecondOrderJet(double value, int k) : SecondOrderJet(value) { v[k] = 1.0; }
+
+  SecondOrderJet& operator+=(const SecondOrderJet& g) { a += g.a; v += g.v; h += g.h; return *this; }
+  SecondOrderJet& operator-=(const SecondOrderJet& g) { a -= g.a; v -= g.v; h -= g.h; return *this; }
+  SecondOrderJet& operator*=(const SecondOrderJet& g) { return *this = *this * g; }
+  SecondOrderJet& operator/=(const SecondOrderJet& g) { return *this = *this / g; }
+  SecondOrderJet& operator+=(double s) { a += s; return *this; }
+  SecondOrderJet& operator-=(double s) { a -= s; return *this; }
+  SecondOrderJet& operator*=(double s) { a *= s; v *= s; h *= s; return *this; }
+  SecondOrderJet& operator/=(double s) { return *this *= (1.0 / s); }
+};
+
+namespace jet_internal {
+// φ(f) given φ(a), φ'(a), φ''(a).
+template <int N>
+SecondOrderJet<N> Chain(const SecondOrderJet<N>& f, double value, double d1, double d2) {
+  SecondOrderJet<N> r;
+  r.a = value;
+  r.v = d1 * f.v;
+  r.h = d1 * f.h + d2 * (f.v * f.v.transpose());
+  return r;
+}
+// φ(f, g) given φ and its first and second partial derivatives at (f.a, g.a).
+template <int N>
+SecondOrderJet<N> Chain(const SecondOrderJet<N>& f, const SecondOrderJet<N>& g, double value,
+                        double df, double dg, double dff, double dfg, double dgg) {
+  SecondOrderJet<N> r;
+  r.a = value;
+  r.v = df * f.v + dg * g.v;
+  const typename SecondOrderJet<N>::Hessian cross = f.v * g.v.transpose();
+  r.h = df * f.h + dg * g.h + dff * (f.v * f.v.transpose()) + dgg * (g.v * g.v.transpose()) +
+        dfg * (cross + cross.transpose());
+  return r;
+}
+}  // namespace jet_internal
+
+// ---- arithmetic -------------------------------------------------------------------------
+template <int N> SecondOrderJet<N> operator+(const SecondOrderJet<N>& f) { return f; }
+template <int N> SecondOrderJet<N> operator-(const SecondOrderJet<N>& f) {
+  SecondOrderJet<N> r; r.a = -f.a; r.v = -f.v; r.h = -f.h; return r;
+}
+template <int N> SecondOrderJet<N> operator+(SecondOrderJet<N> f, const SecondOrderJet<N>& g) { return f += g; }
+template <int N> SecondOrderJet<N> operator-(SecondOrderJet<N> f, const SecondOrderJet<N>& g) { return f -= g; }
+template <int N> SecondOrderJet<N> operator+(SecondOrderJet<N> f, double s) { return f += s; }
+template <int N> SecondOrderJet<N> operator+(double s, SecondOrderJet<N> f) { return f += s; }
+template <int N> SecondOrderJet<N> operator-(SecondOrderJet<N> f, double s) { return f -= s; }
+template <int N> SecondOrderJet<N> operator-(double s, const SecondOrderJet<N>& f) { return -f + s; }
+template <int N> SecondOrderJet<N> operator*(SecondOrderJet<N> f, double s) { return f *= s; }
+template <int N> SecondOrderJet<N> operator*(double s, SecondOrderJet<N> f) { return f *= s; }
+template <int N> SecondOrderJet<N> operator/(SecondOrderJet<N> f, double s) { return f /= s; }
+
+template <int N>
+SecondOrderJet<N> operator*(const SecondOrderJet<N>& f, const SecondOrderJet<N>& g) {
+  SecondOrderJet<N> r;
+  r.a = f.a * g.a;
+  r.v = f.a * g.v + g.a * f.v;
+  const typename SecondOrderJet<N>::Hessian cross = f.v * g.v.transpose();
+  r.h = f.a * g.h + g.a * f.h + cross + cross.transpose();
+  return r;
+}
+
+// q = f/g, from f = q g: q_v = (f_v - q g_v)/g, q_h = (f_h - q g_h - q_v g_vᵀ - g_v q_vᵀ)/g.
+template <int N>
+SecondOrderJet<N> operator/(const SecondOrderJet<N>& f, const SecondOrderJet<N>& g) {
+  SecondOrderJet<N> r;
+  const double inv = 1.0 / g.a;
+  r.a = f.a * inv;
+  r.v = (f.v - r.a * g.v) * inv;
+  const typename SecondOrderJet<N>::Hessian cross = r.v * g.v.transpose();
+  r.h = (f.h - r.a * g.h - cross - cross.transpose()) * inv;
+  return r;
+}
+template <int N> SecondOrderJet<N> operator/(double s, const SecondOrderJet<N>& g) {
+  const double inv = 1.0 / g.a;
+  return jet_internal::Chain(g, s * inv, -s * inv * inv, 2.0 * s * inv * inv * inv);
+}
+
+// ---- comparisons (by value, as for ceres::Jet) --------------------------------------------
+#define OCP_JET_COMPARISON(op)                                                                 \
+  template <int N> bool operator op(const SecondOrderJet<N>& f, const SecondOrderJet<N>& g) { \
+    return f.a op g.a;                                                                         \
+  }                                                                                            \
+  template <int N> bool operator op(const SecondOrderJet<N>& f, double s) { return f.a op s; } \
+  template <int N> bool operator op(double s, const SecondOrderJet<N>& g) { return s op g.a; }
+OCP_JET_COMPARISON(<)
+OCP_JET_COMPARISON(<=)
+OCP_JET_COMPARISON(>)
+OCP_JET_COMPARISON(>=)
+OCP_JET_COMPARISON(==)
+OCP_JET_COMPARISON(!=)
+#undef OCP_JET_COMPARISON
+
+// ---- elementary functions (found by argument-dependent lookup from model code) ------------
+template <int N> SecondOrderJet<N> sin(const SecondOrderJet<N>& f) {
+  const double s = std::sin(f.a);
+  return jet_internal::Chain(f, s, std::cos(f.a), -s);
+}
+template <int N> SecondOrderJet<N> cos(const SecondOrderJet<N>& f) {
+  const double c = std::cos(f.a);
+  return jet_internal::Chain(f, c, -std::sin(f.a), -c);
+}
+template <int N> SecondOrderJet<N> tan(const SecondOrderJet<N>& f) {
+  const double t = std::tan(f.a), d = 1.0 + t * t;
+  return jet_internal::Chain(f, t, d, 2.0 * t * d);
+}
+template <int N> SecondOrderJet<N> asin(const SecondOrderJet<N>& f) {
+  const double w = 1.0 - f.a * f.a, d = 1.0 / std::sqrt(w);
+  return jet_internal::Chain(f, std::asin(f.a), d, f.a * d / w);
+}
+template <int N> SecondOrderJet<N> acos(const SecondOrderJet<N>& f) {
+  const double w = 1.0 - f.a * f.a, d = 1.0 / std::sqrt(w);
+  return jet_internal::Chain(f, std::acos(f.a), -d, -f.a * d / w);
+}
+template <int N> SecondOrderJet<N> atan(const SecondOrderJet<N>& f) {
+  const double d = 1.0 / (1.0 + f.a * f.a);
+  return jet_internal::Chain(f, std::atan(f.a), d, -2.0 * f.a * d * d);
+}
+template <int N> SecondOrderJet<N> sinh(const SecondOrderJet<N>& f) {
+  const double s = std::sinh(f.a);
+  return jet_internal::Chain(f, s, std::cosh(f.a), s);
+}
+template <int N> SecondOrderJet<N> cosh(const SecondOrderJet<N>& f) {
+  const double c = std::cosh(f.a);
+  return jet_internal::Chain(f, c, std::sinh(f.a), c);
+}
+template <int N> SecondOrderJet<N> tanh(const SecondOrderJet<N>& f) {
+  const double t = std::tanh(f.a), d = 1.0 - t * t;
+  return jet_internal::Chain(f, t, d, -2.0 * t * d);
+}
+template <int N> SecondOrderJet<N> exp(const SecondOrderJet<N>& f) {
+  const double e = std::exp(f.a);
+  return jet_internal::Chain(f, e, e, e);
+}
+template <int N> SecondOrderJet<N> log(const SecondOrderJet<N>& f) {
+  const double inv = 1.0 / f.a;
+  return jet_internal::Chain(f, std::log(f.a), inv, -inv * inv);
+}
+template <int N> SecondOrderJet<N> sqrt(const SecondOrderJet<N>& f) {
+  const double s = std::sqrt(f.a);
+  return jet_internal::Chain(f, s, 0.5 / s, -0.25 / (s * f.a));
+}
+template <int N> SecondOrderJet<N> abs(const SecondOrderJet<N>& f) { return f.a < 0.0 ? -f : f; }
+template <int N> SecondOrderJet<N> fabs(const SecondOrderJet<N>& f) { return abs(f); }
+template <int N> SecondOrderJet<N> pow(const SecondOrderJet<N>& f, double b) {
+  return jet_internal::Chain(f, std::pow(f.a, b), b * std::pow(f.a, b - 1.0),
+                             b * (b - 1.0) * std::pow(f.a, b - 2.0));
+}
+template <int N> SecondOrderJet<N> pow(double base, const SecondOrderJet<N>& g) {
+  const double value = std::pow(base, g.a), l = std::log(base);
+  return jet_internal::Chain(g, value, value * l, value * l * l);
+}
+template <int N> SecondOrderJet<N> pow(const SecondOrderJet<N>& f, const SecondOrderJet<N>& g) {
+  // f^g with f > 0: ∂f = g f^(g-1), ∂g = f^g ln f, ∂ff = g(g-1) f^(g-2),
+  // ∂fg = f^(g-1)(1 + g ln f), ∂gg = f^g ln² f.
+  const double value = std::pow(f.a, g.a), l = std::log(f.a), fg1 = std::pow(f.a, g.a - 1.0);
+  return jet_internal::Chain(f, g, value, g.a * fg1, value * l, g.a * (g.a - 1.0) * std::pow(f.a, g.a - 2.0),
+                             fg1 * (1.0 + g.a * l), value * l * l);
+}
+template <int N> SecondOrderJet<N> atan2(const SecondOrderJet<N>& y, const SecondOrderJet<N>& x) {
+  const double r2 = x.a * x.a + y.a * y.a, inv2 = 1.0 / (r2 * r2);
+  return jet_internal::Chain(y, x, std::atan2(y.a, x.a), x.a / r2, -y.a / r2, -2.0 * x.a * y.a * inv2,
+                             (y.a * y.a - x.a * x.a) * inv2, 2.0 * x.a * y.a * inv2);
+}
+template <int N> SecondOrderJet<N> hypot(const SecondOrderJet<N>& x, const SecondOrderJet<N>& y) {
+  const double r = std::hypot(x.a, y.a), r3 = r * r * r;
+  return jet_internal::Chain(x, y, r, x.a / r, y.a / r, y.a * y.a / r3, -x.a * y.a / r3, x.a * x.a / r3);
+}
+template <int N> SecondOrderJet<N> fmax(const SecondOrderJet<N>& f, const SecondOrderJet<N>& g) { return f.a < g.a ? g : f; }
+template <int N> SecondOrderJet<N> fmin(const SecondOrderJet<N>& f, const SecondOrderJet<N>& g) { return g.a < f.a ? g : f; }
+template <int N> bool isfinite(const SecondOrderJet<N>& f) {
+  return std::isfinite(f.a) && f.v.allFinite() && f.h.allFinite();
+}
+
+template <int N> std::ostream& operator<<(std::ostream& os, const SecondOrderJet<N>& f) {
+  return os << "[" << f.a << " ; " << f.v.transpose() << "]";
+}
+
+}  // namespace ocp
+
+namespace Eigen {
+// Lets model code hold SecondOrderJet in fixed-size Eigen vectors and matrices.
+template <int N>
+struct NumTraits<ocp::SecondOrderJet<N>> : GenericNumTraits<ocp::SecondOrderJet<N>> {
+  using Real = ocp::SecondOrderJet<N>;
+  using NonInteger = ocp::SecondOrderJet<N>;
+  using Nested = ocp::SecondOrderJet<N>;
+  using Literal = double;
+  enum {
+    IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 1,
+    ReadCost = 1 + N + N * N, AddCost = 1 + N + N * N, MulCost = 3 * (1 + N + N * N)
+  };
+  static Real epsilon() { return Real(std::numeric_limits<double>::epsilon()); }
+  static Real dummy_precision() { return Real(1e-12); }
+  static Real highest() { return Real(std::numeric_limits<double>::max()); }
+  static Real lowest() { return Real(std::numeric_limits<double>::lowest()); }
+  static int digits10() { return NumTraits<double>::digits10(); }
+};
+template <int N, typename BinaryOp>
+struct ScalarBinaryOpTraits<ocp::SecondOrderJet<N>, double, BinaryOp> {
+  using ReturnType = ocp::SecondOrderJet<N>;
+};
+template <int N, typename BinaryOp>
+struct ScalarBinaryOpTraits<double, ocp::SecondOrderJet<N>, BinaryOp> {
+  using ReturnType = ocp::SecondOrderJet<N>;
+};
+}  // namespace Eigen

@@ -1,0 +1,35 @@
+#include "problems/registry.h"
+
+#include <stdexcept>
+
+#include "problems/acrobot.h"
+#include "problems/cartpole.h"
+#include "problems/lqr.h"
+#include "problems/pendulum.h"
+#include "problems/quadrotor.h"
+
+namespace ocp::tasks {
+
+const std::vector<TaskInfo>& AllTasks() {
+  static const std::vector<TaskInfo> tasks = {
+      {"lqr", "planar double integrator to the origin; linear-quadratic (Riccati reference); theta = mass", MakeLqr},
+      {"pendulum", "torque-limited pendulum swing-up; theta = (mass, length, damping)", MakePendulum},
+      {"cartpole", "force-limited cart-pole swing-up (seed 001 dynamics); theta = (cart mass, pole mass, half-length)",
+       MakeCartpole},
+      {"acrobot", "elbow-actuated acrobot swing-up (Spong/Drake); theta = (m1, m2, l1, l2)", MakeAcrobot},
+      {"quadrotor", "12-state quadrotor point-to-point flight (Luukkonen 2011); theta = (mass, arm, Ixx, Iyy, Izz)",
+       MakeQuadrotor},
+  };
+  return tasks;
+}
+
+const TaskInfo& FindTask(const std::string& name) {
+  std::string known;
+  for (const TaskInfo& task : AllTasks()) {
+    if (task.name == name) return task;
+    known += (known.empty() ? "" : ", ") + task.name;
+  }
+  throw std::invalid_argument("unknown task '" + name + "' (known: " + known + ")");
+}
+
+}  // namespace ocp::tasks

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Configures and builds ocpbench. Release in build/ by default; OCP_SANITIZE=1 builds with
+# AddressSanitizer + UndefinedBehaviorSanitizer in build-sanitize/. Extra arguments go to cmake.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+if [ "${OCP_SANITIZE:-0}" = "1" ]; then
+  dir=build-sanitize; flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DOCP_SANITIZE=ON)
+else
+  dir=build; flags=(-DCMAKE_BUILD_TYPE=Release)
+fi
+cmake -S . -B "$dir" "${flags[@]}" -DOCP_WERROR=ON "$@" > "$dir.configure.log" 2>&1 || { cat "$dir.configure.log"; exit 1; }
+cmake --build "$dir" -j "$(nproc)"

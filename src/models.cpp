@@ -1,0 +1,45 @@
+// Constructors of the model interfaces: dimensions are checked once, here.
+#include <string>
+
+#include "ocp/cost_model.h"
+#include "ocp/dynamics_model.h"
+#include "ocp/initial_state_model.h"
+
+namespace ocp {
+namespace {
+void CheckDimension(const char* model, const char* name, int value, int minimum) {
+  if (value < minimum) {
+    throw InvalidProblemError(std::string(model) + "." + name,
+                              "dimension must be >= " + std::to_string(minimum) + ", got " +
+                                  std::to_string(value));
+  }
+}
+}  // namespace
+
+std::string DerivativeSourceName(DerivativeSource source) {
+  switch (source) {
+    case DerivativeSource::kAutomatic: return "automatic";
+    case DerivativeSource::kFiniteDifference: return "finite-difference";
+    case DerivativeSource::kAnalytic: return "analytic";
+  }
+  return "unknown";
+}
+
+DynamicsModel::DynamicsModel(int nx, int nu, int np) : nx_(nx), nu_(nu), np_(np) {
+  CheckDimension("dynamics", "nx", nx, 1);
+  CheckDimension("dynamics", "nu", nu, 0);
+  CheckDimension("dynamics", "np", np, 0);
+}
+
+CostModel::CostModel(int nx, int nu, int np) : nx_(nx), nu_(nu), np_(np) {
+  CheckDimension("cost", "nx", nx, 1);
+  CheckDimension("cost", "nu", nu, 0);
+  CheckDimension("cost", "np", np, 0);
+}
+
+InitialStateModel::InitialStateModel(int nx, int np) : nx_(nx), np_(np) {
+  CheckDimension("initial_state", "nx", nx, 1);
+  CheckDimension("initial_state", "np", np, 1);
+}
+
+}  // namespace ocp

@@ -1,0 +1,48 @@
+// A task defined outside ocpbench: a damped mass-spring with the stiffness as θ, discretised
+// by RK4 with the public headers. Exits non-zero if anything is off.
+#include <cmath>
+#include <cstdio>
+
+#include "ocp/autodiff.h"
+#include "ocp/derivative_check.h"
+#include "ocp/problem.h"
+#include "problems/registry.h"
+
+struct MassSpring {
+  static constexpr int kNx = 2, kNu = 1, kNp = 1;
+  template <class T>
+  void operator()(const T* x, const T* u, const T* p, T* xdot) const {
+    xdot[0] = x[1];
+    xdot[1] = -p[0] * x[0] - 0.1 * x[1] + u[0];
+  }
+};
+struct Effort {
+  static constexpr int kNx = 2, kNu = 1, kNp = 1;
+  template <class T>
+  T operator()(const T* x, const T* u, const T*) const { return 0.5 * (x[0] * x[0] + u[0] * u[0]); }
+};
+struct Final {
+  static constexpr int kNx = 2, kNp = 1;
+  template <class T>
+  T operator()(const T* x, const T*) const { return 10.0 * (x[0] * x[0] + x[1] * x[1]); }
+};
+
+int main() {
+  ocp::ProblemDefinition def;
+  def.name = "mass_spring";
+  auto dynamics = ocp::MakeDiscretizedDynamics(MassSpring{}, ocp::Integrator::kRK4, 0.05);
+  auto cost = ocp::MakeAutoDiffStageCost(Effort{});
+  def.stages.assign(20, ocp::Stage{dynamics, cost});
+  def.terminal_cost = ocp::MakeAutoDiffTerminalCost(Final{});
+  def.x0 = ocp::Vector::Ones(2);
+  def.theta = ocp::Vector::Constant(1, 4.0);
+  const ocp::Problem problem(def);
+
+  const ocp::Vector x = ocp::Vector::Ones(2), u = ocp::Vector::Constant(1, 0.3), lambda = ocp::Vector::Ones(2);
+  const auto check = ocp::CheckDynamicsDerivatives(problem.dynamics(0), x, u, problem.nominal_theta(), lambda);
+  std::printf("outside task %s: T=%d nx=%d nu=%d np=%d, %s; built-in tasks: %zu\n", problem.name().c_str(),
+              problem.horizon(), problem.nx(), problem.nu(), problem.np(), check.Summary().c_str(),
+              ocp::tasks::AllTasks().size());
+  const bool ok = check.first_order_error < 1e-6 && check.second_order_error < 1e-4 && ocp::tasks::AllTasks().size() >= 5;
+  return ok ? 0 : 1;
+}
