@@ -44,6 +44,8 @@ add_library(ocp
   src/integrator.cpp
   src/models.cpp
   src/problem.cpp
+  src/shooting_form.cpp
+  src/solve_report.cpp
 )
 add_library(ocpbench::ocp ALIAS ocp)
 target_include_directories(ocp PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -66,6 +68,17 @@ target_include_directories(ocp_tasks PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SO
                                             $<INSTALL_INTERFACE:include/ocpbench>)
 target_link_libraries(ocp_tasks PUBLIC ocp PRIVATE ocp_warnings)
 
+# ---- solvers ---------------------------------------------------------------------------------
+add_library(ocp_solvers
+  solvers/ddp/box_qp.cpp
+  solvers/ddp/pddp_solver.cpp
+)
+add_library(ocpbench::solvers ALIAS ocp_solvers)
+set_target_properties(ocp_solvers PROPERTIES EXPORT_NAME solvers)
+target_include_directories(ocp_solvers PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/solvers>
+                                              $<INSTALL_INTERFACE:include/ocpbench/solvers>)
+target_link_libraries(ocp_solvers PUBLIC ocp PRIVATE ocp_warnings)
+
 # ---- CLI and benchmarks ------------------------------------------------------------------------
 if(OCP_BUILD_BENCHMARKS)
   add_subdirectory(bench)
@@ -80,10 +93,11 @@ endif()
 # ---- install and the exported package ocpbench::ocp, ocpbench::tasks ---------------------------
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS ocp ocp_tasks ocp_warnings EXPORT ocpbenchTargets
+install(TARGETS ocp ocp_tasks ocp_solvers ocp_warnings EXPORT ocpbenchTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ocp DESTINATION include)
 install(DIRECTORY problems DESTINATION include/ocpbench FILES_MATCHING PATTERN "*.h")
+install(DIRECTORY solvers DESTINATION include/ocpbench FILES_MATCHING PATTERN "*.h")
 install(EXPORT ocpbenchTargets NAMESPACE ocpbench:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ocpbench)
 configure_package_config_file(cmake/ocpbenchConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/ocpbenchConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ocpbench)

@@ -1,12 +1,15 @@
 // ocpbench: the command-line front end.
 //   ocpbench list                       tasks with their dimensions and default horizon
 //   ocpbench check --task NAME          derivative check of the task against finite differences
+//   ocpbench solve --task NAME --solver ddp|ilqr|pddp|pddp-gn [--horizon T] [--full]
+//                                       solve once and print the solver's report
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <exception>
 #include <random>
 
+#include "ddp/pddp_solver.h"
 #include "ocp/derivative_check.h"
 #include "problems/registry.h"
 
@@ -45,6 +48,18 @@ int CheckTask(const std::string& name, const std::string& integrator) {
   return ok ? 0 : 1;
 }
 
+// Returns 0 if the solve's result is usable, 1 otherwise.
+int SolveTask(const std::string& name, const std::string& solver, int horizon, bool full_report) {
+  const ocp::Problem p = ocp::tasks::FindTask(name).make({horizon});
+  ocp::PddpOptions options;
+  if (solver == "ddp" || solver == "ilqr") options.optimize_parameters = false;
+  else if (solver != "pddp" && solver != "pddp-gn") throw std::invalid_argument("unknown solver '" + solver + "' (known: ddp, ilqr, pddp, pddp-gn)");
+  if (solver == "ilqr" || solver == "pddp-gn") options.second_order = ocp::PddpOptions::SecondOrder::kGaussNewton;
+  const ocp::SolveReport r = ocp::PddpSolver(p, options).Solve();
+  std::printf("%s T=%d: %s\n", name.c_str(), p.horizon(), full_report ? r.FullReport().c_str() : r.BriefReport().c_str());
+  return r.usable() ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -55,10 +70,19 @@ int main(int argc, char** argv) {
   std::string task = "cartpole", integrator = "rk4";
   check->add_option("--task", task, "task name (see `ocpbench list`)")->capture_default_str();
   check->add_option("--integrator", integrator, "euler or rk4")->capture_default_str();
+  auto* solve = app.add_subcommand("solve", "solve a task once and print the report");
+  std::string solver = "ddp";
+  int horizon = 0;
+  bool full_report = false;
+  solve->add_option("--task", task, "task name (see `ocpbench list`)")->capture_default_str();
+  solve->add_option("--solver", solver, "ddp, ilqr, pddp or pddp-gn")->capture_default_str();
+  solve->add_option("--horizon", horizon, "number of stages T (0: the task's default)")->capture_default_str();
+  solve->add_flag("--full", full_report, "print the full report with the iteration log");
   CLI11_PARSE(app, argc, argv);
   try {
     if (*list) return ListTasks();
     if (*check) return CheckTask(task, integrator);
+    if (*solve) return SolveTask(task, solver, horizon, full_report);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ocpbench: %s\n", e.what());
     return 2;

@@ -6,4 +6,6 @@ bash scripts/setup.sh
 bash scripts/build.sh
 mkdir -p results
 ./build/bench/ocpbench list
-for task in lqr pendulum cartpole acrobot quadrotor; do ./build/bench/ocpbench check --task "$task"; done
+# The default task, solved by full-second-order DDP and by iLQR (Gauss-Newton).
+./build/bench/ocpbench solve --task cartpole --solver ddp --full
+./build/bench/ocpbench solve --task cartpole --solver ilqr

@@ -4,7 +4,7 @@ include(GoogleTest)
 # ocp_test(<name> [libs...]): builds tests/<name>.cpp into a GoogleTest executable run by CTest.
 function(ocp_test name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE ocp_tasks GTest::gtest_main ocp_warnings ${ARGN})
+  target_link_libraries(${name} PRIVATE ocp_tasks ocp_solvers GTest::gtest_main ocp_warnings ${ARGN})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -13,6 +13,9 @@ ocp_test(integrator_test)
 ocp_test(problem_test)
 ocp_test(finite_difference_test)
 ocp_test(task_derivatives_test)
+ocp_test(box_qp_test)
+ocp_test(shooting_form_test)
+ocp_test(pddp_test)
 
 # An outside CMake project that finds the installed package and defines its own task.
 add_test(NAME outside_project_builds_against_installed_package

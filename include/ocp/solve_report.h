@@ -1,0 +1,68 @@
+// SolveReport: what every solver returns, with the same fields (DESIGN.md §6).
+#pragma once
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "ocp/types.h"
+
+namespace ocp {
+
+// How a solve ended. The first two mean the returned solution is usable.
+enum class SolveStatus {
+  kConverged,         // stopping criteria met
+  kMaxIterations,     // ran out of iterations; the last accepted iterate is returned
+  kDiverged,          // iterates or rollouts became non-finite or unbounded
+  kNumericalFailure,  // a factorisation or line search could not make progress
+  kInvalidOptions,    // could not start: an option broke a rule (reason names it)
+  kInvalidProblem,    // could not start: the problem does not suit this solver
+  kNotRun,            // the report's initial state
+};
+std::string SolveStatusName(SolveStatus status);
+
+// One row of the per-iteration log.
+struct IterationRecord {
+  int iteration = 0;
+  double time_s = 0.0;          // wall time since the start of the solve
+  double cost = 0.0;            // objective after the iteration
+  double infeasibility = 0.0;   // max defect / constraint violation (0 for shooting)
+  double stationarity = 0.0;    // projected reduced-gradient (or dual infeasibility) norm, ∞-norm
+  double step = 0.0;            // accepted step length ε (0 if rejected)
+  double regularization = 0.0;  // μ used in this iteration
+};
+
+// Wall-time split of a solve [s].
+struct TimingBreakdown {
+  double derivatives_s = 0.0;  // model derivatives (Jacobians, Hessians)
+  double backward_s = 0.0;     // backward pass / KKT factorisation
+  double forward_s = 0.0;      // forward pass / line search
+  double total_s = 0.0;        // whole solve
+};
+
+struct SolveReport {
+  std::string solver;                       // e.g. "pddp", "ilqr"
+  SolveStatus status = SolveStatus::kNotRun;
+  std::string reason;                       // why it ended, in words
+  int iterations = 0;
+  double cost = std::numeric_limits<double>::quiet_NaN();
+  double initial_cost = std::numeric_limits<double>::quiet_NaN();
+  double max_defect = 0.0;                  // max |x_{t+1} - F_t| (0 for shooting: the rollout is exact)
+  double max_bound_violation = 0.0;         // max violation of u, x and θ bounds
+  double stationarity = std::numeric_limits<double>::quiet_NaN();  // final projected gradient ∞-norm
+  std::string derivative_source;            // automatic / finite-difference / analytic
+  Vector theta;                             // final parameters
+  Matrix states;                            // nx × (T + 1)
+  Matrix controls;                          // nu × T
+  TimingBreakdown timing;
+  std::vector<IterationRecord> history;
+
+  // True for converged or max-iterations: the returned trajectory is a valid, finite iterate.
+  bool usable() const { return status == SolveStatus::kConverged || status == SolveStatus::kMaxIterations; }
+  // One line: solver, status, iterations, cost, stationarity, time.
+  std::string BriefReport() const;
+  // A table: the brief line, the reason, timings and the iteration log.
+  std::string FullReport() const;
+};
+
+}  // namespace ocp

@@ -1,0 +1,73 @@
+// Parameterized DDP (PDDP; seed 000_8bf13df05901b5cf.txt, DESIGN.md §3): co-optimises the
+// controls U and the static parameters θ in one second-order sweep. With θ held fixed (or
+// np = 0) the same code is DDP (full second order) or iLQR (Gauss-Newton).
+//
+// Backward pass (primes: t+1), over z = (x, u, θ) and the next variables (x', θ) = (F, θ):
+//   Q_z  = ℓ_z + F_zᵀ V'_x + [0; 0; V'_θ]
+//   Q_zz = ℓ_zz + F_zᵀ V'_xx F_z + F_zᵀ V'_xθ E + Eᵀ V'_θx F_z + Eᵀ V'_θθ E + V'_x·F_zz
+// (E selects θ; the last term only in full second order), which is, block by block, the
+// Q_x, Q_u, Q_θ, Q_xx, Q_uu, Q_ux, Q_uθ, Q_xθ, Q_θθ of DESIGN.md §3. Gains from the box QP
+//   min_δu ½ δuᵀ(Q_uu + μI)δu + Q_uᵀ δu  s.t. u_lo ≤ ū + δu ≤ u_hi  →  k;
+//   K = -Q_uu,ff⁻¹ Q_ux,f,  M = -Q_uu,ff⁻¹ Q_uθ,f on the free set f (zero rows where clamped),
+// and the value over y = (x, θ) with K_y = [K M]:
+//   V_y = Q_y + K_yᵀ Q_uu k + K_yᵀ Q_u + Q_yu k,   V_yy = Q_yy + K_yᵀ Q_uu K_y + K_yᵀ Q_uy + Q_yu K_y.
+// Parameter step at t = 0: m = argmin ½ δθᵀ(W_θθ + μ_θ I)δθ + W_θᵀ δθ within the θ bounds, with
+// W = V_0 (x_0 fixed) or W(θ) = V_0(x_0(θ), θ) chained through ∂x_0/∂θ.
+// Forward pass: θ⁺ = θ̄ + εm, u_t⁺ = clamp(ū_t + εk_t + K_t δx_t + M_t δθ), rolled out on the true
+// dynamics; ε halves until the actual decrease is ≥ armijo × the expected one,
+// ΔJ(ε) = ε(Σ kᵀQ_u + mᵀW_θ) + ½ε²(Σ kᵀQ_uu k + mᵀW_θθ m).
+// Regularisation μ (Levenberg-Marquardt): × factor after a failed factorisation or line search,
+// ÷ factor after an accepted step (to 0 below min_regularization).
+#pragma once
+
+#include <string>
+
+#include "ocp/problem.h"
+#include "ocp/solve_report.h"
+
+namespace ocp {
+
+struct PddpOptions {
+  // Full second order keeps the dynamics-Hessian terms V'_x·F_zz (DDP/PDDP); Gauss-Newton drops
+  // them (iLQR and PDDP-GN): cheaper iterations, slower final convergence.
+  enum class SecondOrder { kFull, kGaussNewton };
+  SecondOrder second_order = SecondOrder::kFull;
+  // Optimise θ with U (PDDP). False holds θ at its initial value: plain DDP / iLQR.
+  bool optimize_parameters = true;
+  int max_iterations = 500;           // outer iterations (one backward + one forward pass each)
+  // Converged when the projected reduced gradient ‖(U,θ) - P((U,θ) - ∇J)‖∞ ≤ this · max(1, |J|).
+  double gradient_tolerance = 1e-9;
+  // Also converged when an accepted full iteration changes J by less than this · max(1, |J|).
+  double cost_tolerance = 1e-15;
+  double initial_regularization = 0.0;   // μ at the start (0: exact Newton steps until a failure asks for more)
+  double min_regularization = 1e-12;     // μ below this becomes 0
+  double max_regularization = 1e10;      // μ above this: numerical failure
+  double regularization_factor = 10.0;   // LM multiplier (> 1)
+  double armijo = 1e-4;                  // accept ε if actual/expected decrease ≥ this (in (0, 1))
+  int max_line_search_steps = 30;        // ε = 1, ½, ¼, ... at most this many trials
+  bool verbose = false;                  // one line per iteration on stderr
+
+  // Names the first field that breaks a rule and the rule; true if none does.
+  bool IsValid(std::string* why) const;
+};
+
+class PddpSolver {
+ public:
+  explicit PddpSolver(Problem problem, PddpOptions options = {});
+
+  // Solves from the problem's initial controls and nominal θ.
+  SolveReport Solve();
+  // Solves from a given (U, θ) (warm start, e.g. the previous MPC solution shifted).
+  SolveReport Solve(const Matrix& initial_controls, const Vector& initial_theta);
+
+  // "pddp", "pddp-gn", "ddp" or "ilqr" from the options.
+  std::string name() const;
+  const Problem& problem() const { return problem_; }
+  const PddpOptions& options() const { return options_; }
+
+ private:
+  Problem problem_;
+  PddpOptions options_;
+};
+
+}  // namespace ocp

@@ -1,0 +1,47 @@
+#include "ocp/solve_report.h"
+
+#include <cstdio>
+#include <string>
+
+namespace ocp {
+
+std::string SolveStatusName(SolveStatus status) {
+  switch (status) {
+    case SolveStatus::kConverged: return "converged";
+    case SolveStatus::kMaxIterations: return "max_iterations";
+    case SolveStatus::kDiverged: return "diverged";
+    case SolveStatus::kNumericalFailure: return "numerical_failure";
+    case SolveStatus::kInvalidOptions: return "invalid_options";
+    case SolveStatus::kInvalidProblem: return "invalid_problem";
+    case SolveStatus::kNotRun: return "not_run";
+  }
+  return "unknown";
+}
+
+std::string SolveReport::BriefReport() const {
+  char line[256];
+  std::snprintf(line, sizeof line, "%s: %s after %d iterations, cost %.10g, stationarity %.3g, %.2f ms",
+                solver.c_str(), SolveStatusName(status).c_str(), iterations, cost, stationarity,
+                1e3 * timing.total_s);
+  return line;
+}
+
+std::string SolveReport::FullReport() const {
+  std::string out = BriefReport() + "\n  reason: " + reason + "\n";
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "  initial cost %.10g, max bound violation %.3g, derivatives: %s\n"
+                "  time [ms]: derivatives %.2f, backward %.2f, forward %.2f, total %.2f\n",
+                initial_cost, max_bound_violation, derivative_source.c_str(), 1e3 * timing.derivatives_s,
+                1e3 * timing.backward_s, 1e3 * timing.forward_s, 1e3 * timing.total_s);
+  out += line;
+  out += "  iter      time[ms]            cost  stationarity      step       reg\n";
+  for (const IterationRecord& r : history) {
+    std::snprintf(line, sizeof line, "  %4d  %12.3f  %14.8e  %12.3e  %8.4f  %8.1e\n", r.iteration, 1e3 * r.time_s,
+                  r.cost, r.stationarity, r.step, r.regularization);
+    out += line;
+  }
+  return out;
+}
+
+}  // namespace ocp

@@ -1,0 +1,261 @@
+// The DDP family against independent answers: the Riccati solution, its own np = 0 special
+// case, finite differences at the optimum, parameter recovery from noiseless data, swing-ups.
+#include "ddp/pddp_solver.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+
+#include <cmath>
+
+#include "ocp/autodiff.h"
+#include "ocp/shooting_form.h"
+#include "problems/cartpole.h"
+#include "problems/lqr.h"
+#include "problems/pendulum.h"
+#include "problems/quadratic_costs.h"
+#include "problems/registry.h"
+
+namespace ocp {
+namespace {
+
+PddpOptions Ddp(PddpOptions::SecondOrder order = PddpOptions::SecondOrder::kFull) {
+  PddpOptions o;
+  o.second_order = order;
+  o.optimize_parameters = false;
+  return o;
+}
+
+// Finite-horizon Riccati recursion for the lqr task: ℓ = ½Δt(xᵀQx + uᵀRu), Φ = ½xᵀQ_f x.
+struct RiccatiSolution {
+  double cost;
+  Matrix U;
+};
+RiccatiSolution SolveRiccati(const Problem& p) {
+  const double dt = p.time_step(), m = p.nominal_theta()[0];
+  Matrix A = Matrix::Identity(4, 4);
+  A.topRightCorner(2, 2) = dt * Matrix::Identity(2, 2);
+  Matrix B(4, 2);
+  B << 0.5 * dt * dt / m * Matrix::Identity(2, 2), dt / m * Matrix::Identity(2, 2);
+  const Matrix Q = dt * Vector((Vector(4) << 1.0, 1.0, 0.1, 0.1).finished()).asDiagonal();
+  const Matrix R = dt * 0.1 * Matrix::Identity(2, 2);
+  Matrix P = Vector((Vector(4) << 100.0, 100.0, 10.0, 10.0).finished()).asDiagonal();
+  std::vector<Matrix> K(p.horizon());
+  for (int t = p.horizon() - 1; t >= 0; --t) {
+    K[t] = (R + B.transpose() * P * B).ldlt().solve(B.transpose() * P * A);
+    P = Q + A.transpose() * P * (A - B * K[t]);
+    P = 0.5 * (P + P.transpose()).eval();
+  }
+  Vector x0(4);
+  p.InitialState(p.nominal_theta(), x0);
+  RiccatiSolution s{0.5 * x0.dot(P * x0), Matrix(2, p.horizon())};
+  Vector x = x0;
+  for (int t = 0; t < p.horizon(); ++t) {
+    s.U.col(t) = -K[t] * x;
+    x = A * x + B * s.U.col(t);
+  }
+  return s;
+}
+
+TEST(Pddp, LqrConvergesInOneIterationToRiccati) {
+  const Problem p = tasks::MakeLqr();
+  const RiccatiSolution riccati = SolveRiccati(p);
+  for (auto order : {PddpOptions::SecondOrder::kFull, PddpOptions::SecondOrder::kGaussNewton}) {
+    PddpSolver solver(p, Ddp(order));
+    const SolveReport r = solver.Solve();
+    SCOPED_TRACE(r.FullReport());
+    EXPECT_EQ(r.status, SolveStatus::kConverged);
+    EXPECT_EQ(r.iterations, 1);
+    EXPECT_NEAR(r.cost, riccati.cost, 1e-10 * riccati.cost);
+    EXPECT_LT((r.controls - riccati.U).cwiseAbs().maxCoeff(), 1e-10 * riccati.U.cwiseAbs().maxCoeff());
+  }
+}
+
+// The cartpole with θ baked in: np = 0.
+struct CartpoleWithoutParameters {
+  static constexpr int kNx = 4, kNu = 1, kNp = 0;
+  template <class T>
+  void operator()(const T* x, const T* u, const T*, T* xdot) const {
+    const T p[3] = {T(1.0), T(0.1), T(0.5)};
+    tasks::CartpoleDynamics{}(x, u, p, xdot);
+  }
+};
+
+TEST(Pddp, WithoutParametersGivesTheSameIteratesAsDdp) {
+  const Problem with = tasks::MakeCartpole();
+  ProblemDefinition def = with.definition();
+  const int T = with.horizon();
+  tasks::DiagonalQuadraticStageCost<4, 1, 0> stage;
+  stage.q = {1.0, 1.0, 0.1, 0.1};
+  stage.r = {0.01};
+  stage.dt = with.time_step();
+  tasks::DiagonalQuadraticTerminalCost<4, 0> terminal;
+  terminal.q = {100.0, 100.0, 10.0, 10.0};
+  def.stages.assign(T, Stage{MakeDiscretizedDynamics(CartpoleWithoutParameters{}, Integrator::kRK4, with.time_step()),
+                             MakeAutoDiffStageCost(stage)});
+  def.terminal_cost = MakeAutoDiffTerminalCost(terminal);
+  def.theta.resize(0);
+  def.theta_bounds = Bounds();
+  const Problem without(def);
+
+  PddpOptions pddp;  // optimise parameters: there are none
+  const SolveReport a = PddpSolver(without, pddp).Solve();
+  const SolveReport b = PddpSolver(with, Ddp()).Solve();
+  ASSERT_EQ(a.history.size(), b.history.size());
+  for (size_t i = 0; i < a.history.size(); ++i) {
+    EXPECT_NEAR(a.history[i].cost, b.history[i].cost, 1e-12 * std::abs(b.history[i].cost)) << "iteration " << i;
+    EXPECT_EQ(a.history[i].step, b.history[i].step);
+  }
+  EXPECT_EQ(a.status, b.status);
+}
+
+// Checks the swing-up reached the target: terminal state close to it, bounds respected.
+void ExpectSwingUp(const std::string& task, const Vector& target, double tolerance) {
+  const Problem p = tasks::FindTask(task).make({});
+  const SolveReport r = PddpSolver(p, Ddp()).Solve();
+  SCOPED_TRACE(task + "\n" + r.FullReport());
+  ASSERT_TRUE(r.usable());
+  EXPECT_EQ(r.status, SolveStatus::kConverged);
+  EXPECT_LT((r.states.col(p.horizon()) - target).cwiseAbs().maxCoeff(), tolerance);
+  EXPECT_LE(r.max_bound_violation, 0.0);
+  EXPECT_LT(r.cost, 0.5 * r.initial_cost);
+}
+
+TEST(Pddp, PendulumSwingsUpWithBoundedTorque) {
+  ExpectSwingUp("pendulum", (Vector(2) << M_PI, 0.0).finished(), 0.05);
+}
+TEST(Pddp, CartpoleSwingsUpWithBoundedForce) {
+  ExpectSwingUp("cartpole", Vector::Zero(4), 0.1);
+}
+TEST(Pddp, AcrobotSwingsUpWithBoundedTorque) {
+  ExpectSwingUp("acrobot", (Vector(4) << M_PI, 0.0, 0.0, 0.0).finished(), 0.1);
+}
+
+TEST(Pddp, FullSecondOrderAndGaussNewtonReachTheSameOptimum) {
+  const Problem p = tasks::MakePendulum();
+  const SolveReport full = PddpSolver(p, Ddp(PddpOptions::SecondOrder::kFull)).Solve();
+  const SolveReport gn = PddpSolver(p, Ddp(PddpOptions::SecondOrder::kGaussNewton)).Solve();
+  ASSERT_EQ(full.status, SolveStatus::kConverged) << full.FullReport();
+  ASSERT_EQ(gn.status, SolveStatus::kConverged) << gn.FullReport();
+  EXPECT_NEAR(full.cost, gn.cost, 1e-7 * full.cost);
+  RecordProperty("ddp_iterations", full.iterations);
+  RecordProperty("ilqr_iterations", gn.iterations);
+  std::printf("pendulum swing-up: DDP %d iterations, iLQR %d iterations\n", full.iterations, gn.iterations);
+}
+
+// Estimation as PDDP: noiseless pendulum states from θ_true under known torques; cost tracks
+// the measured states and the known torques, so (U, θ) = (u_meas, θ_true) is the exact optimum.
+Problem PendulumEstimation(const Vector& theta_true, const Vector& theta_guess, int T, double dt) {
+  const auto dynamics = MakeDiscretizedDynamics(tasks::PendulumDynamics{}, Integrator::kRK4, dt);
+  Matrix X(2, T + 1), U(1, T);
+  X.col(0) << 0.3, 0.0;
+  for (int t = 0; t < T; ++t) {
+    U(0, t) = 2.0 * std::sin(0.15 * t) + 0.5 * std::cos(0.41 * t);
+    dynamics->Evaluate(X.col(t), U.col(t), theta_true, X.col(t + 1));
+  }
+  ProblemDefinition def;
+  def.name = "pendulum_estimation";
+  for (int t = 0; t < T; ++t) {
+    tasks::DiagonalQuadraticStageCost<2, 1, 3> cost;
+    cost.q = {100.0, 10.0};
+    cost.r = {10.0};
+    cost.x_ref = {X(0, t), X(1, t)};
+    cost.u_ref = {U(0, t)};
+    def.stages.push_back({dynamics, MakeAutoDiffStageCost(cost)});
+  }
+  tasks::DiagonalQuadraticTerminalCost<2, 3> terminal;
+  terminal.q = {100.0, 10.0};
+  terminal.x_ref = {X(0, T), X(1, T)};
+  def.terminal_cost = MakeAutoDiffTerminalCost(terminal);
+  def.x0 = X.col(0);
+  def.theta = theta_guess;
+  def.theta_bounds = Bounds::Box((Vector(3) << 0.1, 0.2, 0.0).finished(), (Vector(3) << 10.0, 5.0, 2.0).finished());
+  def.initial_controls = U;
+  def.time_step = dt;
+  return Problem(def);
+}
+
+TEST(Pddp, RecoversPendulumParametersFromNoiselessStates) {
+  const Vector theta_true = (Vector(3) << 1.0, 1.0, 0.1).finished();
+  const Vector theta_guess = (Vector(3) << 1.4, 0.8, 0.3).finished();
+  const Problem p = PendulumEstimation(theta_true, theta_guess, 80, 0.05);
+  for (auto order : {PddpOptions::SecondOrder::kFull, PddpOptions::SecondOrder::kGaussNewton}) {
+    PddpOptions o;
+    o.second_order = order;
+    const SolveReport r = PddpSolver(p, o).Solve();
+    SCOPED_TRACE(r.FullReport());
+    EXPECT_EQ(r.status, SolveStatus::kConverged);
+    EXPECT_LT(((r.theta - theta_true).array() / theta_true.array()).abs().maxCoeff(), 1e-6);
+    std::printf("%s: theta = (%.9f, %.9f, %.9f) in %d iterations\n", r.solver.c_str(), r.theta[0], r.theta[1],
+                r.theta[2], r.iterations);
+  }
+}
+
+TEST(Pddp, OptimumIsStationaryByFiniteDifferencesAndThetaPerturbationsDoNotHelp) {
+  // A wrong-data estimation (guess and data disagree with the model) so that the optimum has a
+  // non-zero cost and an interior θ.
+  const Vector theta_true = (Vector(3) << 1.0, 1.0, 0.1).finished();
+  Problem p = PendulumEstimation(theta_true, theta_true, 60, 0.05);
+  ProblemDefinition def = p.definition();
+  for (auto& s : def.stages) (void)s;
+  def.x0[0] += 0.05;  // the window starts off the data: no exact fit exists
+  p = Problem(def);
+  PddpOptions o;
+  o.gradient_tolerance = 1e-10;
+  const SolveReport r = PddpSolver(p, o).Solve();
+  ASSERT_EQ(r.status, SolveStatus::kConverged) << r.FullReport();
+  ASSERT_GT(r.cost, 1e-6);
+  const ShootingForm form(p);
+  auto J = [&](const Matrix& U, const Vector& th) {
+    Matrix X;
+    form.Rollout(U, th, X);
+    return form.Cost(X, U, th);
+  };
+  for (int j = 0; j < 3; ++j) {
+    const double h = 1e-6;
+    Vector tp = r.theta, tm = r.theta;
+    tp[j] += h;
+    tm[j] -= h;
+    const double g = (J(r.controls, tp) - J(r.controls, tm)) / (2 * h);
+    EXPECT_LT(std::abs(g), 1e-6 * std::max(1.0, r.cost)) << "dJ/dtheta_" << j;
+    for (double delta : {-1e-3, 1e-3}) {
+      Vector th = r.theta;
+      th[j] += delta;
+      EXPECT_GE(J(r.controls, th), r.cost - 1e-12 * r.cost) << "theta_" << j << " + " << delta;
+    }
+  }
+  for (int t = 0; t < p.horizon(); t += 7) {
+    const double h = 1e-6;
+    Matrix Up = r.controls, Um = r.controls;
+    Up(0, t) += h;
+    Um(0, t) -= h;
+    EXPECT_LT(std::abs((J(Up, r.theta) - J(Um, r.theta)) / (2 * h)), 1e-6 * std::max(1.0, r.cost)) << "t = " << t;
+  }
+}
+
+TEST(Pddp, InvalidOptionsAndGuessesBecomeStatuses) {
+  const Problem p = tasks::MakePendulum({20});
+  PddpOptions bad;
+  bad.armijo = 2.0;
+  SolveReport r = PddpSolver(p, bad).Solve();
+  EXPECT_EQ(r.status, SolveStatus::kInvalidOptions);
+  EXPECT_NE(r.reason.find("armijo"), std::string::npos);
+  r = PddpSolver(p).Solve(Matrix::Constant(1, 20, NAN), p.nominal_theta());
+  EXPECT_EQ(r.status, SolveStatus::kInvalidProblem);
+  r = PddpSolver(p).Solve(Matrix::Zero(2, 20), p.nominal_theta());
+  EXPECT_EQ(r.status, SolveStatus::kInvalidProblem);
+}
+
+TEST(Pddp, DivergingInitialRolloutIsReportedNotPropagated) {
+  // A pendulum with an absurd initial torque sequence on an unbounded problem overflows.
+  ProblemDefinition def = tasks::MakePendulum({50}).definition();
+  def.control_bounds = Bounds();
+  def.stage_control_bounds.clear();
+  def.initial_controls = Matrix::Constant(1, 50, 1e300);
+  const SolveReport r = PddpSolver(Problem(def), Ddp()).Solve();
+  EXPECT_EQ(r.status, SolveStatus::kDiverged);
+  EXPECT_FALSE(r.usable());
+}
+
+}  // namespace
+}  // namespace ocp
