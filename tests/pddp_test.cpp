@@ -197,7 +197,6 @@ TEST(Pddp, OptimumIsStationaryByFiniteDifferencesAndThetaPerturbationsDoNotHelp)
   const Vector theta_true = (Vector(3) << 1.0, 1.0, 0.1).finished();
   Problem p = PendulumEstimation(theta_true, theta_true, 60, 0.05);
   ProblemDefinition def = p.definition();
-  for (auto& s : def.stages) (void)s;
   def.x0[0] += 0.05;  // the window starts off the data: no exact fit exists
   p = Problem(def);
   PddpOptions o;

@@ -7,6 +7,17 @@ namespace {
 double Objective(const Matrix& H, const Vector& g, const Vector& x) { return 0.5 * x.dot(H * x) + g.dot(x); }
 }  // namespace
 
+// grad = H x + g; a component is clamped if it sits on a bound and the gradient pushes outward.
+void BoxQp::UpdateFreeSet(const Matrix& H, const Vector& g, const Vector& lower, const Vector& upper, const Vector& x) {
+  grad_.noalias() = H * x;
+  grad_ += g;
+  free_.clear();
+  for (int i = 0; i < n_; ++i) {
+    const bool clamped = (x[i] <= lower[i] && grad_[i] > 0.0) || (x[i] >= upper[i] && grad_[i] < 0.0);
+    if (!clamped) free_.push_back(i);
+  }
+}
+
 bool BoxQp::FactorFree(const Matrix& H) {
   const int nf = static_cast<int>(free_.size());
   if (nf == n_) {
@@ -36,13 +47,7 @@ bool BoxQp::Solve(const Matrix& H, const Vector& g, const Vector& lower, const V
   grad_.resize(n_);
   step_.resize(n_);
   for (iterations_ = 1; iterations_ <= options_.max_iterations; ++iterations_) {
-    grad_.noalias() = H * x;
-    grad_ += g;
-    free_.clear();
-    for (int i = 0; i < n_; ++i) {
-      const bool clamped = (x[i] <= lower[i] && grad_[i] > 0.0) || (x[i] >= upper[i] && grad_[i] < 0.0);
-      if (!clamped) free_.push_back(i);
-    }
+    UpdateFreeSet(H, g, lower, upper, x);
     if (!FactorFree(H)) return false;
     if (free_.empty()) return true;
     const int nf = static_cast<int>(free_.size());
@@ -75,13 +80,7 @@ bool BoxQp::Solve(const Matrix& H, const Vector& g, const Vector& lower, const V
     if (moved < 1e-15 * (1.0 + x.cwiseAbs().maxCoeff())) break;
   }
   // Final active set and factor at the returned point.
-  grad_.noalias() = H * x;
-  grad_ += g;
-  free_.clear();
-  for (int i = 0; i < n_; ++i) {
-    const bool clamped = (x[i] <= lower[i] && grad_[i] > 0.0) || (x[i] >= upper[i] && grad_[i] < 0.0);
-    if (!clamped) free_.push_back(i);
-  }
+  UpdateFreeSet(H, g, lower, upper, x);
   return FactorFree(H);
 }
 

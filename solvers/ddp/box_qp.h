@@ -35,6 +35,7 @@ class BoxQp {
   int iterations() const { return iterations_; }
 
  private:
+  void UpdateFreeSet(const Matrix& H, const Vector& g, const Vector& lower, const Vector& upper, const Vector& x);
   bool FactorFree(const Matrix& H);
   Options options_;
   std::vector<int> free_;
