@@ -72,6 +72,7 @@ target_link_libraries(ocp_tasks PUBLIC ocp PRIVATE ocp_warnings)
 add_library(ocp_solvers
   solvers/ddp/box_qp.cpp
   solvers/ddp/pddp_solver.cpp
+  solvers/ddp/pddp_workspace.cpp
 )
 add_library(ocpbench::solvers ALIAS ocp_solvers)
 set_target_properties(ocp_solvers PROPERTIES EXPORT_NAME solvers)

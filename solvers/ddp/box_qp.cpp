@@ -3,12 +3,30 @@
 #include <cmath>
 
 namespace ocp {
-namespace {
-double Objective(const Matrix& H, const Vector& g, const Vector& x) { return 0.5 * x.dot(H * x) + g.dot(x); }
-}  // namespace
+void BoxQp::Reserve(Eigen::Index n) {
+  if (n == capacity_) return;
+  capacity_ = n;
+  llt_by_size_.assign(n + 1, Eigen::LLT<Matrix>());
+  H_by_size_.clear();
+  for (Eigen::Index k = 0; k <= n; ++k) {
+    llt_by_size_[k] = Eigen::LLT<Matrix>(k);
+    H_by_size_.emplace_back(k, k);
+  }
+  free_.reserve(n);
+  grad_.resize(n);
+  step_.resize(n);
+  trial_.resize(n);
+  rhs_.resize(n);
+  Hx_.resize(n);
+}
+
+double BoxQp::Objective(const Eigen::Ref<const Matrix>& H, const ConstVectorRef& g, const ConstVectorRef& x) {
+  Hx_.noalias() = H * x;
+  return 0.5 * x.dot(Hx_) + g.dot(x);
+}
 
 // grad = H x + g; a component is clamped if it sits on a bound and the gradient pushes outward.
-void BoxQp::UpdateFreeSet(const Matrix& H, const Vector& g, const Vector& lower, const Vector& upper, const Vector& x) {
+void BoxQp::UpdateFreeSet(const Eigen::Ref<const Matrix>& H, const ConstVectorRef& g, const ConstVectorRef& lower, const ConstVectorRef& upper, const ConstVectorRef& x) {
   grad_.noalias() = H * x;
   grad_ += g;
   free_.clear();
@@ -18,21 +36,19 @@ void BoxQp::UpdateFreeSet(const Matrix& H, const Vector& g, const Vector& lower,
   }
 }
 
-bool BoxQp::FactorFree(const Matrix& H) {
+bool BoxQp::FactorFree(const Eigen::Ref<const Matrix>& H) {
   const int nf = static_cast<int>(free_.size());
-  if (nf == n_) {
-    llt_.compute(H);
-  } else {
-    H_free_.resize(nf, nf);
-    for (int i = 0; i < nf; ++i)
-      for (int j = 0; j < nf; ++j) H_free_(i, j) = H(free_[i], free_[j]);
-    llt_.compute(H_free_);
-  }
-  return llt_.info() == Eigen::Success;
+  Matrix& H_free = H_by_size_[nf];
+  for (int i = 0; i < nf; ++i)
+    for (int j = 0; j < nf; ++j) H_free(i, j) = H(free_[i], free_[j]);
+  Eigen::LLT<Matrix>& llt = llt_by_size_[nf];
+  llt.compute(H_free);
+  return llt.info() == Eigen::Success;
 }
 
-bool BoxQp::Solve(const Matrix& H, const Vector& g, const Vector& lower, const Vector& upper, Vector& x) {
+bool BoxQp::Solve(const Eigen::Ref<const Matrix>& H, const ConstVectorRef& g, const ConstVectorRef& lower, const ConstVectorRef& upper, Vector& x) {
   n_ = g.size();
+  Reserve(n_);
   x = x.cwiseMax(lower).cwiseMin(upper);
   free_.clear();
   iterations_ = 0;
@@ -40,27 +56,26 @@ bool BoxQp::Solve(const Matrix& H, const Vector& g, const Vector& lower, const V
   if (unbounded) {  // one Newton step, no active set
     for (int i = 0; i < n_; ++i) free_.push_back(i);
     if (!FactorFree(H)) return false;
-    x = -llt_.solve(g);
+    x = -g;
+    free_factor().solveInPlace(x);
     iterations_ = 1;
     return true;
   }
-  grad_.resize(n_);
-  step_.resize(n_);
   for (iterations_ = 1; iterations_ <= options_.max_iterations; ++iterations_) {
     UpdateFreeSet(H, g, lower, upper, x);
     if (!FactorFree(H)) return false;
     if (free_.empty()) return true;
     const int nf = static_cast<int>(free_.size());
-    rhs_.resize(nf);
+    auto rhs = rhs_.head(nf);
     double free_gradient = 0.0;
     for (int i = 0; i < nf; ++i) {
-      rhs_[i] = grad_[free_[i]];
-      free_gradient = std::max(free_gradient, std::abs(rhs_[i]));
+      rhs[i] = grad_[free_[i]];
+      free_gradient = std::max(free_gradient, std::abs(rhs[i]));
     }
     if (free_gradient < options_.gradient_tolerance) return true;
-    llt_.solveInPlace(rhs_);
+    free_factor().solveInPlace(rhs);
     step_.setZero();
-    for (int i = 0; i < nf; ++i) step_[free_[i]] = -rhs_[i];
+    for (int i = 0; i < nf; ++i) step_[free_[i]] = -rhs[i];
     // Projected backtracking line search on the quadratic.
     const double value = Objective(H, g, x);
     double alpha = 1.0;

@@ -4,9 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <vector>
 
-#include "box_qp.h"
+#include "pddp_workspace.h"
 #include "ocp/shooting_form.h"
 
 namespace ocp {
@@ -20,69 +19,6 @@ std::string Num(double v) {
   std::snprintf(buf, sizeof buf, "%.3g", v);
   return buf;
 }
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// Everything a solve needs, sized once before the first iteration.
-struct Workspace {
-  Workspace(const Problem& p, int npo) : nx(p.nx()), nu(p.nu()), np(p.np()), npo(npo), T(p.horizon()) {
-    const int nz = nx + nu + np, nzo = nx + nu + npo, ny = nx + npo;
-    X.resize(nx, T + 1);
-    X_trial.resize(nx, T + 1);
-    U.resize(nu, T);
-    U_trial.resize(nu, T);
-    jac.assign(T, Matrix(nx, nz));
-    cost_grad.assign(T, Vector(nz));
-    cost_hess.assign(T, Matrix(nz, nz));
-    k.assign(T, Vector::Zero(nu));
-    K.assign(T, Matrix::Zero(nu, nx));
-    M.assign(T, Matrix::Zero(nu, npo));
-    terminal_grad.resize(nx + np);
-    terminal_hess.resize(nx + np, nx + np);
-    grad_U.resize(nu, T);
-    grad_theta.resize(np);
-    f.resize(nx);
-    Vy.resize(ny);
-    Vyy.resize(ny, ny);
-    Qz.resize(nzo);
-    Qzz.resize(nzo, nzo);
-    P.resize(nx, nzo);
-    dyn_hess.resize(nz, nz);
-    Quu_reg.resize(nu, nu);
-    Qyy.resize(ny, ny);
-    Quy.resize(nu, ny);
-    Qy.resize(ny);
-    Ky.resize(nu, ny);
-    QuuKy.resize(nu, ny);
-    lower.resize(nu);
-    upper.resize(nu);
-    dx.resize(nx);
-    dtheta.resize(npo);
-    m = Vector::Zero(npo);
-    W_theta.resize(npo);
-    W_thetatheta.resize(npo, npo);
-    theta_reg.resize(npo, npo);
-    x0_jac.resize(nx, np);
-    x0_hess.resize(np, np);
-    rhs.resize(nu, ny);
-  }
-  int nx, nu, np, npo, T;
-  Matrix X, X_trial, U, U_trial;
-  Vector theta, theta_trial;
-  std::vector<Matrix> jac;        // [F_x F_u F_θ] per stage
-  std::vector<Vector> cost_grad;  // ∇_z ℓ_t
-  std::vector<Matrix> cost_hess;  // ∇²_z ℓ_t
-  std::vector<Vector> k;          // feedforward gains
-  std::vector<Matrix> K, M;       // state and parameter feedback gains
-  Vector terminal_grad;
-  Matrix terminal_hess;
-  Matrix grad_U;
-  Vector grad_theta;
-  // Backward-pass scratch.
-  Vector f, Vy, Qz, Qy, lower, upper, dx, dtheta, m, W_theta;
-  Matrix Vyy, Qzz, P, dyn_hess, Quu_reg, Qyy, Quy, Ky, QuuKy, W_thetatheta, theta_reg, x0_jac, x0_hess, rhs;
-  BoxQp control_qp, theta_qp;
-  double expected_linear = 0.0, expected_quadratic = 0.0;  // ΔJ(ε) = ε·linear + ε²·quadratic
-};
 
 }  // namespace
 
@@ -140,9 +76,10 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
   bool use_dynamics_hessian = full;  // black-box models without second derivatives fall back to Gauss-Newton
   for (int t = 0; t < p.horizon(); ++t) use_dynamics_hessian = use_dynamics_hessian && p.dynamics(t).HasSecondDerivatives();
   const int npo = options_.optimize_parameters ? p.np() : 0;
-  const int nx = p.nx(), nu = p.nu(), T = p.horizon(), nzo = nx + nu + npo, ny = nx + npo;
+  const int T = p.horizon();
   const ShootingForm shooting(p);
-  Workspace w(p, npo);
+  pddp::Workspace w(p, npo);
+  report.history.reserve(options_.max_iterations + 2);
 
   // Start: project the guess on the bounds and roll it out.
   w.theta = initial_theta.cwiseMax(p.theta_bounds().lower).cwiseMin(p.theta_bounds().upper);
@@ -150,9 +87,11 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
     const Bounds& b = p.control_bounds(t);
     w.U.col(t) = initial_controls.col(t).cwiseMax(b.lower).cwiseMin(b.upper);
   }
+  double cost = std::numeric_limits<double>::quiet_NaN();
   auto finish = [&](SolveStatus status, const std::string& reason) {
     report.status = status;
     report.reason = reason;
+    report.cost = cost;
     report.theta = w.theta;
     report.states = w.X;
     report.controls = w.U;
@@ -161,37 +100,16 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
     return report;
   };
   if (!shooting.Rollout(w.U, w.theta, w.X)) return finish(SolveStatus::kDiverged, "initial rollout is not finite");
-  double cost = shooting.Cost(w.X, w.U, w.theta);
-  report.initial_cost = report.cost = cost;
+  cost = shooting.Cost(w.X, w.U, w.theta);
+  report.initial_cost = cost;
   if (!std::isfinite(cost)) return finish(SolveStatus::kDiverged, "initial cost is not finite");
 
   double mu = options_.initial_regularization;
-
-  for (int iteration = 1; iteration <= options_.max_iterations + 1; ++iteration) {
-    // ---- derivatives along the current trajectory, and the reduced gradient by the adjoint ----
+  for (int iteration = 1;; ++iteration) {
+    // Derivatives along the current trajectory and the reduced gradient: the stopping test.
     Clock::time_point phase = Clock::now();
-    for (int t = 0; t < T; ++t) {
-      p.dynamics(t).Jacobian(w.X.col(t), w.U.col(t), w.theta, w.f, w.jac[t]);
-      p.stage_cost(t).GradientAndHessian(w.X.col(t), w.U.col(t), w.theta, w.cost_grad[t], w.cost_hess[t]);
-    }
-    p.terminal_cost().GradientAndHessian(w.X.col(T), Vector(), w.theta, w.terminal_grad, w.terminal_hess);
-    {
-      // λ_T = Φ_x; λ_t = ℓ_x + F_xᵀ λ_{t+1}; ∇_u J and ∇_θ J accumulate along the way.
-      w.Vy.head(nx) = w.terminal_grad.head(nx);
-      w.grad_theta = w.terminal_grad.tail(p.np());
-      for (int t = T - 1; t >= 0; --t) {
-        w.dx.noalias() = w.jac[t].leftCols(nx).transpose() * w.Vy.head(nx);
-        w.grad_U.col(t) = w.cost_grad[t].segment(nx, nu);
-        w.grad_U.col(t).noalias() += w.jac[t].middleCols(nx, nu).transpose() * w.Vy.head(nx);
-        w.grad_theta += w.cost_grad[t].tail(p.np());
-        w.grad_theta.noalias() += w.jac[t].rightCols(p.np()).transpose() * w.Vy.head(nx);
-        w.Vy.head(nx) = w.cost_grad[t].head(nx) + w.dx;
-      }
-      if (p.has_parametric_initial_state() && p.np() > 0) {
-        p.initial_state_model().Jacobian(w.theta, w.f, w.x0_jac);
-        w.grad_theta.noalias() += w.x0_jac.transpose() * w.Vy.head(nx);
-      }
-    }
+    pddp::EvaluateDerivatives(p, w);
+    pddp::ReducedGradient(p, w);
     report.timing.derivatives_s += Seconds(phase);
     const double stationarity = shooting.ProjectedGradientNorm(w.U, w.theta, w.grad_U, w.grad_theta, npo > 0);
     report.stationarity = stationarity;
@@ -202,183 +120,50 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
       report.history.back().stationarity = stationarity;
     }
     if (stationarity <= options_.gradient_tolerance * scale) {
-      report.cost = cost;
-      return finish(SolveStatus::kConverged, "projected gradient " + Num(stationarity) +
-                                                 " <= gradient_tolerance * max(1, |J|)");
+      return finish(SolveStatus::kConverged,
+                    "projected gradient " + Num(stationarity) + " <= gradient_tolerance * max(1, |J|)");
     }
     if (iteration > options_.max_iterations) break;
     report.iterations = iteration;
 
-    // ---- backward pass, with μ raised until every Q_uu (and W_θθ) is positive definite ----
-    bool backward_ok = false;
-    while (!backward_ok) {
-      phase = Clock::now();
-      backward_ok = true;
-      w.expected_linear = w.expected_quadratic = 0.0;
-      // V_T over y = (x, θ): Φ's gradient and Hessian restricted to the optimised parameters.
-      w.Vy.head(nx) = w.terminal_grad.head(nx);
-      w.Vy.tail(npo) = w.terminal_grad.segment(nx, npo);
-      w.Vyy.topLeftCorner(nx, nx) = w.terminal_hess.topLeftCorner(nx, nx);
-      w.Vyy.topRightCorner(nx, npo) = w.terminal_hess.block(0, nx, nx, npo);
-      w.Vyy.bottomLeftCorner(npo, nx) = w.terminal_hess.block(nx, 0, npo, nx);
-      w.Vyy.bottomRightCorner(npo, npo) = w.terminal_hess.block(nx, nx, npo, npo);
-      for (int t = T - 1; t >= 0 && backward_ok; --t) {
-        const auto Fz = w.jac[t].leftCols(nzo);
-        // Q expansion (see the header).
-        w.Qz = w.cost_grad[t].head(nzo);
-        w.Qz.noalias() += Fz.transpose() * w.Vy.head(nx);
-        w.Qz.tail(npo) += w.Vy.tail(npo);
-        w.P.noalias() = w.Vyy.topLeftCorner(nx, nx) * Fz;
-        w.Qzz = w.cost_hess[t].topLeftCorner(nzo, nzo);
-        w.Qzz.noalias() += Fz.transpose() * w.P;
-        if (npo > 0) {
-          w.Qzz.rightCols(npo).noalias() += Fz.transpose() * w.Vyy.topRightCorner(nx, npo);
-          w.Qzz.bottomRows(npo).noalias() += w.Vyy.bottomLeftCorner(npo, nx) * Fz;
-          w.Qzz.bottomRightCorner(npo, npo) += w.Vyy.bottomRightCorner(npo, npo);
-        }
-        if (use_dynamics_hessian) {
-          const Clock::time_point hess_start = Clock::now();
-          p.dynamics(t).WeightedHessian(w.X.col(t), w.U.col(t), w.theta, w.Vy.head(nx), w.dyn_hess);
-          w.Qzz += w.dyn_hess.topLeftCorner(nzo, nzo);
-          report.timing.derivatives_s += Seconds(hess_start);
-        }
-        // Blocks over y = (x, θ) and u.
-        w.Qy.head(nx) = w.Qz.head(nx);
-        w.Qy.tail(npo) = w.Qz.tail(npo);
-        w.Qyy.topLeftCorner(nx, nx) = w.Qzz.topLeftCorner(nx, nx);
-        w.Qyy.topRightCorner(nx, npo) = w.Qzz.topRightCorner(nx, npo);
-        w.Qyy.bottomLeftCorner(npo, nx) = w.Qzz.bottomLeftCorner(npo, nx);
-        w.Qyy.bottomRightCorner(npo, npo) = w.Qzz.bottomRightCorner(npo, npo);
-        w.Quy.leftCols(nx) = w.Qzz.block(nx, 0, nu, nx);
-        w.Quy.rightCols(npo) = w.Qzz.block(nx, nx + nu, nu, npo);
-        const auto Quu = w.Qzz.block(nx, nx, nu, nu);
-        const auto Qu = w.Qz.segment(nx, nu);
-
-        // Gains: k from the box QP, K and M on its free set.
-        w.Quu_reg = Quu;
-        w.Quu_reg.diagonal().array() += mu;
-        const Bounds& b = p.control_bounds(t);
-        w.lower = b.lower - w.U.col(t);
-        w.upper = b.upper - w.U.col(t);
-        if (!w.control_qp.Solve(w.Quu_reg, Qu, w.lower, w.upper, w.k[t])) {
-          backward_ok = false;
-          break;
-        }
-        w.Ky.setZero();
-        const auto& free = w.control_qp.free_indices();
-        if (w.control_qp.all_free()) {
-          w.Ky.noalias() = -w.control_qp.free_factor().solve(w.Quy);
-        } else if (!free.empty()) {
-          const int nf = static_cast<int>(free.size());
-          w.rhs.resize(nf, ny);
-          for (int i = 0; i < nf; ++i) w.rhs.row(i) = w.Quy.row(free[i]);
-          w.control_qp.free_factor().solveInPlace(w.rhs);
-          for (int i = 0; i < nf; ++i) w.Ky.row(free[i]) = -w.rhs.row(i);
-        }
-        w.K[t] = w.Ky.leftCols(nx);
-        w.M[t] = w.Ky.rightCols(npo);
-        w.expected_linear += w.k[t].dot(Qu);
-        w.expected_quadratic += 0.5 * w.k[t].dot(Quu * w.k[t]);
-
-        // Value update over y.
-        w.QuuKy.noalias() = Quu * w.Ky;
-        w.Vy = w.Qy;
-        w.Vy.noalias() += w.QuuKy.transpose() * w.k[t];
-        w.Vy.noalias() += w.Ky.transpose() * Qu;
-        w.Vy.noalias() += w.Quy.transpose() * w.k[t];
-        w.Vyy = w.Qyy;
-        w.Vyy.noalias() += w.Ky.transpose() * w.QuuKy;
-        w.Vyy.noalias() += w.Ky.transpose() * w.Quy;
-        w.Vyy.noalias() += w.Quy.transpose() * w.Ky;
-        w.Vyy = 0.5 * (w.Vyy + w.Vyy.transpose()).eval();
-      }
-      // Parameter step at t = 0 on W(θ) = V_0(x_0(θ), θ).
-      if (backward_ok && npo > 0) {
-        w.W_theta = w.Vy.tail(npo);
-        w.W_thetatheta = w.Vyy.bottomRightCorner(npo, npo);
-        if (p.has_parametric_initial_state()) {
-          p.initial_state_model().Jacobian(w.theta, w.f, w.x0_jac);
-          const auto X0p = w.x0_jac.leftCols(npo);
-          w.W_theta.noalias() += X0p.transpose() * w.Vy.head(nx);
-          w.P.leftCols(npo).noalias() = w.Vyy.topLeftCorner(nx, nx) * X0p;
-          w.W_thetatheta.noalias() += X0p.transpose() * w.P.leftCols(npo);
-          w.W_thetatheta.noalias() += X0p.transpose() * w.Vyy.topRightCorner(nx, npo);
-          w.W_thetatheta.noalias() += w.Vyy.bottomLeftCorner(npo, nx) * X0p;
-          if (use_dynamics_hessian) {
-            p.initial_state_model().WeightedHessian(w.theta, w.Vy.head(nx), w.x0_hess);
-            w.W_thetatheta += w.x0_hess.topLeftCorner(npo, npo);
-          }
-        }
-        w.theta_reg = w.W_thetatheta;
-        w.theta_reg.diagonal().array() += mu;
-        w.lower = p.theta_bounds().lower.head(npo) - w.theta.head(npo);
-        w.upper = p.theta_bounds().upper.head(npo) - w.theta.head(npo);
-        if (!w.theta_qp.Solve(w.theta_reg, w.W_theta, w.lower, w.upper, w.m)) {
-          backward_ok = false;
-        } else {
-          w.expected_linear += w.m.dot(w.W_theta);
-          w.expected_quadratic += 0.5 * w.m.dot(w.W_thetatheta * w.m);
-        }
-      }
-      report.timing.backward_s += Seconds(phase);
-      if (!backward_ok) {
-        mu = std::max(mu * options_.regularization_factor, options_.min_regularization);
-        if (mu > options_.max_regularization) {
-          report.cost = cost;
-          return finish(SolveStatus::kNumericalFailure,
-                        "Q_uu or V_theta_theta not positive definite even with regularization " +
-                            Num(mu));
-        }
-        for (int t = 0; t < T; ++t) w.k[t].setZero();
+    // Backward pass, with μ raised until every Q_uu (and W_θθ) is positive definite.
+    phase = Clock::now();
+    while (!pddp::BackwardPass(p, use_dynamics_hessian, mu, w)) {
+      mu = std::max(mu * options_.regularization_factor, options_.min_regularization);
+      for (int t = 0; t < T; ++t) w.k[t].setZero();
+      if (mu > options_.max_regularization) {
+        report.timing.backward_s += Seconds(phase);
+        return finish(SolveStatus::kNumericalFailure,
+                      "Q_uu or W_theta_theta not positive definite even with regularization " + Num(mu));
       }
     }
+    report.timing.backward_s += Seconds(phase) - w.dynamics_hessian_seconds;
+    report.timing.derivatives_s += w.dynamics_hessian_seconds;
 
-    // ---- stop when the model predicts no decrease above round-off (the cost is flat to
-    // machine precision): acceptable if the gradient is within √tolerance, else a failure ----
+    // Stop when the model predicts no decrease above round-off (the cost is flat to machine
+    // precision): acceptable if the gradient is within √tolerance, else a failure.
     const double predicted = -(w.expected_linear + w.expected_quadratic);
     if (predicted <= 100.0 * std::numeric_limits<double>::epsilon() * scale) {
-      report.cost = cost;
-      const std::string detail = "predicted decrease " + Num(predicted) +
-                                 " is below round-off of J; projected gradient " + Num(stationarity);
+      const std::string detail = "predicted decrease " + Num(predicted) + " is below round-off of J; projected gradient " +
+                                 Num(stationarity);
       if (stationarity <= std::sqrt(options_.gradient_tolerance) * scale) {
         return finish(SolveStatus::kConverged, "acceptable: " + detail);
       }
       return finish(SolveStatus::kNumericalFailure, detail);
     }
 
-    // ---- forward pass with backtracking line search on ε ----
+    // Forward pass with backtracking on ε: accept when the actual decrease is at least
+    // armijo × the expected one.
     phase = Clock::now();
-    double step = 1.0, new_cost = kInf;
+    double step = 1.0, new_cost = std::numeric_limits<double>::infinity();
     bool accepted = false;
-    for (int trial = 0; trial < options_.max_line_search_steps; ++trial, step *= 0.5) {
-      w.theta_trial = w.theta;
-      w.theta_trial.head(npo) += step * w.m;
-      w.theta_trial = w.theta_trial.cwiseMax(p.theta_bounds().lower).cwiseMin(p.theta_bounds().upper);
-      w.dtheta = w.theta_trial.head(npo) - w.theta.head(npo);
-      p.InitialState(w.theta_trial, w.X_trial.col(0));
-      bool finite = w.X_trial.col(0).allFinite();
-      new_cost = 0.0;
-      for (int t = 0; t < T && finite; ++t) {
-        w.dx = w.X_trial.col(t) - w.X.col(t);
-        auto u = w.U_trial.col(t);
-        u = w.U.col(t) + step * w.k[t];
-        u.noalias() += w.K[t] * w.dx;
-        u.noalias() += w.M[t] * w.dtheta;
-        const Bounds& b = p.control_bounds(t);
-        u = u.cwiseMax(b.lower).cwiseMin(b.upper);
-        new_cost += p.stage_cost(t).Evaluate(w.X_trial.col(t), u, w.theta_trial);
-        p.dynamics(t).Evaluate(w.X_trial.col(t), u, w.theta_trial, w.X_trial.col(t + 1));
-        finite = w.X_trial.col(t + 1).allFinite();
-      }
-      if (!finite) continue;
-      new_cost += p.terminal_cost().Evaluate(w.X_trial.col(T), Vector(), w.theta_trial);
+    for (int trial = 0; trial < options_.max_line_search_steps && !accepted; ++trial) {
+      if (trial > 0) step *= 0.5;
+      new_cost = pddp::ForwardPass(p, step, w);
       if (!std::isfinite(new_cost)) continue;
       const double expected = step * w.expected_linear + step * step * w.expected_quadratic;
       const double actual = new_cost - cost;
-      if (expected < 0.0 ? actual <= options_.armijo * expected : actual < 0.0) {
-        accepted = true;
-        break;
-      }
+      accepted = expected < 0.0 ? actual <= options_.armijo * expected : actual < 0.0;
     }
     report.timing.forward_s += Seconds(phase);
 
@@ -388,8 +173,7 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
       w.U.swap(w.U_trial);
       w.theta.swap(w.theta_trial);
       cost = new_cost;
-      report.cost = cost;
-      mu = mu / options_.regularization_factor;
+      mu /= options_.regularization_factor;
       if (mu < options_.min_regularization) mu = 0.0;
       report.history.push_back({iteration, Seconds(start), cost, 0.0, 0.0, step, mu});
       if (options_.verbose) {
@@ -403,12 +187,10 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
       report.history.push_back({iteration, Seconds(start), cost, 0.0, 0.0, 0.0, mu});
       mu = std::max(mu * options_.regularization_factor, options_.min_regularization);
       if (mu > options_.max_regularization) {
-        return finish(SolveStatus::kNumericalFailure, "line search found no decrease even with regularization " +
-                                                          Num(mu));
+        return finish(SolveStatus::kNumericalFailure, "line search found no decrease even with regularization " + Num(mu));
       }
     }
   }
-  report.cost = cost;
   return finish(SolveStatus::kMaxIterations, "reached max_iterations = " + std::to_string(options_.max_iterations));
 }
 

@@ -1,0 +1,241 @@
+#include "pddp_workspace.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace ocp::pddp {
+
+Workspace::Workspace(const Problem& p, int parameters_optimised)
+    : nx(p.nx()), nu(p.nu()), np(p.np()), npo(parameters_optimised), T(p.horizon()) {
+  const int nz = nx + nu + np, nzo = nx + nu + npo, ny = nx + npo;
+  X.resize(nx, T + 1);
+  X_trial.resize(nx, T + 1);
+  U.resize(nu, T);
+  U_trial.resize(nu, T);
+  theta.resize(np);
+  theta_trial.resize(np);
+  jac.assign(T, Matrix(nx, nz));
+  cost_grad.assign(T, Vector(nz));
+  cost_hess.assign(T, Matrix(nz, nz));
+  terminal_grad.resize(nx + np);
+  terminal_hess.resize(nx + np, nx + np);
+  k.assign(T, Vector::Zero(nu));
+  K.assign(T, Matrix::Zero(nu, nx));
+  M.assign(T, Matrix::Zero(nu, npo));
+  m = Vector::Zero(npo);
+  grad_U.resize(nu, T);
+  grad_theta.resize(np);
+  f.resize(nx);
+  Vy.resize(ny);
+  Qz.resize(nzo);
+  Qy.resize(ny);
+  u_lower.resize(nu);
+  u_upper.resize(nu);
+  theta_lower.resize(npo);
+  theta_upper.resize(npo);
+  dx.resize(nx);
+  dtheta.resize(npo);
+  W_theta.resize(npo);
+  Vyy.resize(ny, ny);
+  Vyy_sym.resize(ny, ny);
+  Qzz.resize(nzo, nzo);
+  P.resize(nx, std::max(nzo, npo));
+  dyn_hess.resize(nz, nz);
+  Quu_reg.resize(nu, nu);
+  Qyy.resize(ny, ny);
+  Quy.resize(nu, ny);
+  Ky.resize(nu, ny);
+  QuuKy.resize(nu, ny);
+  W_thetatheta.resize(npo, npo);
+  theta_reg.resize(npo, npo);
+  x0_jac.resize(nx, np);
+  x0_hess.resize(np, np);
+  rhs.resize(nu, ny);
+}
+
+void EvaluateDerivatives(const Problem& p, Workspace& w) {
+  for (int t = 0; t < w.T; ++t) {
+    p.dynamics(t).Jacobian(w.X.col(t), w.U.col(t), w.theta, w.f, w.jac[t]);
+    p.stage_cost(t).GradientAndHessian(w.X.col(t), w.U.col(t), w.theta, w.cost_grad[t], w.cost_hess[t]);
+  }
+  p.terminal_cost().GradientAndHessian(w.X.col(w.T), Vector(), w.theta, w.terminal_grad, w.terminal_hess);
+}
+
+void ReducedGradient(const Problem& p, Workspace& w) {
+  const int nx = w.nx, nu = w.nu, np = w.np;
+  // λ_T = Φ_x; λ_t = ℓ_x + F_xᵀ λ_{t+1} (λ kept in Vy.head(nx), free before the backward pass).
+  auto lambda = w.Vy.head(nx);
+  lambda = w.terminal_grad.head(nx);
+  w.grad_theta = w.terminal_grad.tail(np);
+  for (int t = w.T - 1; t >= 0; --t) {
+    w.grad_U.col(t) = w.cost_grad[t].segment(nx, nu);
+    w.grad_U.col(t).noalias() += w.jac[t].middleCols(nx, nu).transpose() * lambda;
+    w.grad_theta += w.cost_grad[t].tail(np);
+    w.grad_theta.noalias() += w.jac[t].rightCols(np).transpose() * lambda;
+    w.dx.noalias() = w.jac[t].leftCols(nx).transpose() * lambda;
+    lambda = w.cost_grad[t].head(nx) + w.dx;
+  }
+  if (p.has_parametric_initial_state()) {
+    p.initial_state_model().Jacobian(w.theta, w.f, w.x0_jac);
+    w.grad_theta.noalias() += w.x0_jac.transpose() * lambda;
+  }
+}
+
+namespace {
+
+// Q expansion at stage t from V' = (Vy, Vyy) (see pddp_solver.h), then its blocks over
+// y = (x, θ) and u.
+void ExpandQ(const Problem& p, int t, bool use_dynamics_hessian, Workspace& w) {
+  const int nx = w.nx, nu = w.nu, npo = w.npo, nzo = nx + nu + npo;
+  const auto Fz = w.jac[t].leftCols(nzo);
+  w.Qz = w.cost_grad[t].head(nzo);
+  w.Qz.noalias() += Fz.transpose() * w.Vy.head(nx);
+  w.Qz.tail(npo) += w.Vy.tail(npo);
+  w.P.leftCols(nzo).noalias() = w.Vyy.topLeftCorner(nx, nx) * Fz;
+  w.Qzz = w.cost_hess[t].topLeftCorner(nzo, nzo);
+  w.Qzz.noalias() += Fz.transpose() * w.P.leftCols(nzo);
+  if (npo > 0) {
+    w.Qzz.rightCols(npo).noalias() += Fz.transpose() * w.Vyy.topRightCorner(nx, npo);
+    w.Qzz.bottomRows(npo).noalias() += w.Vyy.bottomLeftCorner(npo, nx) * Fz;
+    w.Qzz.bottomRightCorner(npo, npo) += w.Vyy.bottomRightCorner(npo, npo);
+  }
+  if (use_dynamics_hessian) {
+    const auto start = std::chrono::steady_clock::now();
+    p.dynamics(t).WeightedHessian(w.X.col(t), w.U.col(t), w.theta, w.Vy.head(nx), w.dyn_hess);
+    w.Qzz += w.dyn_hess.topLeftCorner(nzo, nzo);
+    w.dynamics_hessian_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  w.Qy.head(nx) = w.Qz.head(nx);
+  w.Qy.tail(npo) = w.Qz.tail(npo);
+  w.Qyy.topLeftCorner(nx, nx) = w.Qzz.topLeftCorner(nx, nx);
+  w.Qyy.topRightCorner(nx, npo) = w.Qzz.topRightCorner(nx, npo);
+  w.Qyy.bottomLeftCorner(npo, nx) = w.Qzz.bottomLeftCorner(npo, nx);
+  w.Qyy.bottomRightCorner(npo, npo) = w.Qzz.bottomRightCorner(npo, npo);
+  w.Quy.leftCols(nx) = w.Qzz.block(nx, 0, nu, nx);
+  w.Quy.rightCols(npo) = w.Qzz.block(nx, nx + nu, nu, npo);
+}
+
+// k from the box QP on Q_uu + μI; K_y = [K M] = -Q_uu,ff⁻¹ Q_uy,f on the free set.
+bool ComputeGains(const Problem& p, int t, double mu, Workspace& w) {
+  const int nx = w.nx, nu = w.nu;
+  const auto Quu = w.Qzz.block(nx, nx, nu, nu);
+  const auto Qu = w.Qz.segment(nx, nu);
+  w.Quu_reg = Quu;
+  w.Quu_reg.diagonal().array() += mu;
+  const Bounds& b = p.control_bounds(t);
+  w.u_lower = b.lower - w.U.col(t);
+  w.u_upper = b.upper - w.U.col(t);
+  if (!w.control_qp.Solve(w.Quu_reg, w.Qz.segment(nx, nu), w.u_lower, w.u_upper, w.k[t])) return false;
+  const auto& free = w.control_qp.free_indices();
+  if (w.control_qp.all_free()) {
+    w.Ky = w.Quy;
+    w.control_qp.free_factor().solveInPlace(w.Ky);
+    w.Ky *= -1.0;
+  } else {
+    w.Ky.setZero();
+    const int nf = static_cast<int>(free.size());
+    auto rhs = w.rhs.topRows(nf);
+    for (int i = 0; i < nf; ++i) rhs.row(i) = w.Quy.row(free[i]);
+    w.control_qp.free_factor().solveInPlace(rhs);
+    for (int i = 0; i < nf; ++i) w.Ky.row(free[i]) = -rhs.row(i);
+  }
+  w.K[t] = w.Ky.leftCols(nx);
+  w.M[t] = w.Ky.rightCols(w.npo);
+  w.expected_linear += w.k[t].dot(Qu);
+  w.expected_quadratic += 0.5 * w.k[t].dot(Quu * w.k[t]);
+  return true;
+}
+
+// V_y = Q_y + K_yᵀ Q_uu k + K_yᵀ Q_u + Q_yu k,  V_yy = Q_yy + K_yᵀ Q_uu K_y + K_yᵀ Q_uy + Q_yu K_y.
+void UpdateValue(int t, Workspace& w) {
+  const int nx = w.nx, nu = w.nu;
+  const auto Quu = w.Qzz.block(nx, nx, nu, nu);
+  const auto Qu = w.Qz.segment(nx, nu);
+  w.QuuKy.noalias() = Quu * w.Ky;
+  w.Vy = w.Qy;
+  w.Vy.noalias() += w.QuuKy.transpose() * w.k[t];
+  w.Vy.noalias() += w.Ky.transpose() * Qu;
+  w.Vy.noalias() += w.Quy.transpose() * w.k[t];
+  w.Vyy_sym = w.Qyy;
+  w.Vyy_sym.noalias() += w.Ky.transpose() * w.QuuKy;
+  w.Vyy_sym.noalias() += w.Ky.transpose() * w.Quy;
+  w.Vyy_sym.noalias() += w.Quy.transpose() * w.Ky;
+  w.Vyy = 0.5 * (w.Vyy_sym + w.Vyy_sym.transpose());
+}
+
+// m = argmin ½ δθᵀ(W_θθ + μI)δθ + W_θᵀ δθ within the θ bounds, W(θ) = V_0(x_0(θ), θ).
+bool ParameterStep(const Problem& p, bool use_dynamics_hessian, double mu, Workspace& w) {
+  const int nx = w.nx, npo = w.npo;
+  w.W_theta = w.Vy.tail(npo);
+  w.W_thetatheta = w.Vyy.bottomRightCorner(npo, npo);
+  if (p.has_parametric_initial_state()) {
+    p.initial_state_model().Jacobian(w.theta, w.f, w.x0_jac);
+    const auto X0p = w.x0_jac.leftCols(npo);
+    w.W_theta.noalias() += X0p.transpose() * w.Vy.head(nx);
+    w.P.leftCols(npo).noalias() = w.Vyy.topLeftCorner(nx, nx) * X0p;
+    w.W_thetatheta.noalias() += X0p.transpose() * w.P.leftCols(npo);
+    w.W_thetatheta.noalias() += X0p.transpose() * w.Vyy.topRightCorner(nx, npo);
+    w.W_thetatheta.noalias() += w.Vyy.bottomLeftCorner(npo, nx) * X0p;
+    if (use_dynamics_hessian) {
+      p.initial_state_model().WeightedHessian(w.theta, w.Vy.head(nx), w.x0_hess);
+      w.W_thetatheta += w.x0_hess.topLeftCorner(npo, npo);
+    }
+  }
+  w.theta_reg = w.W_thetatheta;
+  w.theta_reg.diagonal().array() += mu;
+  w.theta_lower = p.theta_bounds().lower.head(npo) - w.theta.head(npo);
+  w.theta_upper = p.theta_bounds().upper.head(npo) - w.theta.head(npo);
+  if (!w.theta_qp.Solve(w.theta_reg, w.W_theta, w.theta_lower, w.theta_upper, w.m)) return false;
+  w.expected_linear += w.m.dot(w.W_theta);
+  w.expected_quadratic += 0.5 * w.m.dot(w.W_thetatheta * w.m);
+  return true;
+}
+
+}  // namespace
+
+bool BackwardPass(const Problem& p, bool use_dynamics_hessian, double mu, Workspace& w) {
+  const int nx = w.nx, npo = w.npo;
+  w.expected_linear = w.expected_quadratic = 0.0;
+  w.dynamics_hessian_seconds = 0.0;
+  // V_T over y = (x, θ_optimised): Φ's gradient and Hessian.
+  w.Vy.head(nx) = w.terminal_grad.head(nx);
+  w.Vy.tail(npo) = w.terminal_grad.segment(nx, npo);
+  w.Vyy.topLeftCorner(nx, nx) = w.terminal_hess.topLeftCorner(nx, nx);
+  w.Vyy.topRightCorner(nx, npo) = w.terminal_hess.block(0, nx, nx, npo);
+  w.Vyy.bottomLeftCorner(npo, nx) = w.terminal_hess.block(nx, 0, npo, nx);
+  w.Vyy.bottomRightCorner(npo, npo) = w.terminal_hess.block(nx, nx, npo, npo);
+  for (int t = w.T - 1; t >= 0; --t) {
+    ExpandQ(p, t, use_dynamics_hessian, w);
+    if (!ComputeGains(p, t, mu, w)) return false;
+    UpdateValue(t, w);
+  }
+  return npo == 0 || ParameterStep(p, use_dynamics_hessian, mu, w);
+}
+
+double ForwardPass(const Problem& p, double step, Workspace& w) {
+  const int npo = w.npo, T = w.T;
+  w.theta_trial = w.theta;
+  w.theta_trial.head(npo) += step * w.m;
+  w.theta_trial = w.theta_trial.cwiseMax(p.theta_bounds().lower).cwiseMin(p.theta_bounds().upper);
+  w.dtheta = w.theta_trial.head(npo) - w.theta.head(npo);
+  p.InitialState(w.theta_trial, w.X_trial.col(0));
+  if (!w.X_trial.col(0).allFinite()) return std::numeric_limits<double>::infinity();
+  double cost = 0.0;
+  for (int t = 0; t < T; ++t) {
+    w.dx = w.X_trial.col(t) - w.X.col(t);
+    auto u = w.U_trial.col(t);
+    u = w.U.col(t) + step * w.k[t];
+    u.noalias() += w.K[t] * w.dx;
+    u.noalias() += w.M[t] * w.dtheta;
+    const Bounds& b = p.control_bounds(t);
+    u = u.cwiseMax(b.lower).cwiseMin(b.upper);
+    cost += p.stage_cost(t).Evaluate(w.X_trial.col(t), u, w.theta_trial);
+    p.dynamics(t).Evaluate(w.X_trial.col(t), u, w.theta_trial, w.X_trial.col(t + 1));
+    if (!w.X_trial.col(t + 1).allFinite()) return std::numeric_limits<double>::infinity();
+  }
+  cost += p.terminal_cost().Evaluate(w.X_trial.col(T), Vector(), w.theta_trial);
+  return std::isfinite(cost) ? cost : std::numeric_limits<double>::infinity();
+}
+
+}  // namespace ocp::pddp

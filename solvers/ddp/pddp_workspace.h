@@ -1,0 +1,55 @@
+// The named steps of one PDDP iteration and the workspace they share (sized once per solve).
+// PddpSolver drives them; they are public so that benchmarks and tests can time or check one
+// step alone (e.g. a backward pass against a bare Riccati recursion).
+#pragma once
+
+#include <vector>
+
+#include "box_qp.h"
+#include "ocp/problem.h"
+
+namespace ocp::pddp {
+
+// Everything an iteration reads and writes. nz = nx + nu + np (all parameters, as the models
+// differentiate them); npo = the number of parameters optimised (np, or 0 for DDP / iLQR).
+struct Workspace {
+  Workspace(const Problem& problem, int parameters_optimised);
+
+  int nx, nu, np, npo, T;
+  Matrix X, X_trial;          // states nx × (T+1): current and line-search trial
+  Matrix U, U_trial;          // controls nu × T
+  Vector theta, theta_trial;  // parameters np
+  std::vector<Matrix> jac;        // [F_x F_u F_θ] per stage, nx × nz
+  std::vector<Vector> cost_grad;  // ∇_z ℓ_t
+  std::vector<Matrix> cost_hess;  // ∇²_z ℓ_t
+  Vector terminal_grad;           // ∇_(x,θ) Φ
+  Matrix terminal_hess;           // ∇²_(x,θ) Φ
+  std::vector<Vector> k;          // feedforward gains, nu
+  std::vector<Matrix> K, M;       // state (nu × nx) and parameter (nu × npo) feedback gains
+  Vector m;                       // parameter step, npo
+  Matrix grad_U;                  // ∇_U J, nu × T (adjoint)
+  Vector grad_theta;              // ∇_θ J, np (adjoint)
+  double expected_linear = 0.0;     // ΔJ(ε) = ε · expected_linear + ε² · expected_quadratic
+  double expected_quadratic = 0.0;
+  double dynamics_hessian_seconds = 0.0;  // time spent in V'_x·F_zz during the last backward pass
+
+  // Scratch of the backward pass.
+  Vector f, Vy, Qz, Qy, u_lower, u_upper, theta_lower, theta_upper, dx, dtheta, W_theta;
+  Matrix Vyy, Vyy_sym, Qzz, P, dyn_hess, Quu_reg, Qyy, Quy, Ky, QuuKy, W_thetatheta, theta_reg, x0_jac, x0_hess,
+      rhs;
+  BoxQp control_qp, theta_qp;
+};
+
+// Jacobians of F and gradients/Hessians of ℓ and Φ along (X, U, θ).
+void EvaluateDerivatives(const Problem& problem, Workspace& w);
+// ∇_U J and ∇_θ J by the adjoint recursion on the stored derivatives.
+void ReducedGradient(const Problem& problem, Workspace& w);
+// One backward pass with regularisation mu: gains k, K, M, the parameter step m and the
+// expected-reduction terms. use_dynamics_hessian adds V'_x·F_zz (full second order).
+// Returns false if some Q_uu + μI (or W_θθ + μI) is not positive definite on its free set.
+bool BackwardPass(const Problem& problem, bool use_dynamics_hessian, double mu, Workspace& w);
+// Rolls out θ⁺ = θ + εm, u⁺ = clamp(ū + εk + Kδx + Mδθ) into the trial buffers and returns the
+// trial cost (+∞ if the rollout is not finite).
+double ForwardPass(const Problem& problem, double step, Workspace& w);
+
+}  // namespace ocp::pddp
