@@ -52,6 +52,7 @@ Workspace::Workspace(const Problem& p, int parameters_optimised)
   x0_jac.resize(nx, np);
   x0_hess.resize(np, np);
   rhs.resize(nu, ny);
+  Quu_k.resize(nu);
 }
 
 void EvaluateDerivatives(const Problem& p, Workspace& w) {
@@ -128,22 +129,30 @@ bool ComputeGains(const Problem& p, int t, double mu, Workspace& w) {
   w.u_upper = b.upper - w.U.col(t);
   if (!w.control_qp.Solve(w.Quu_reg, w.Qz.segment(nx, nu), w.u_lower, w.u_upper, w.k[t])) return false;
   const auto& free = w.control_qp.free_indices();
+  // Column by column: Eigen's triangular solve with a matrix right-hand side allocates its
+  // blocking workspace, the vector one does not.
+  const auto& llt = w.control_qp.free_factor();
   if (w.control_qp.all_free()) {
-    w.Ky = w.Quy;
-    w.control_qp.free_factor().solveInPlace(w.Ky);
-    w.Ky *= -1.0;
+    w.Ky = -w.Quy;
+    for (int j = 0; j < w.Ky.cols(); ++j) {
+      auto column = w.Ky.col(j);
+      llt.solveInPlace(column);
+    }
   } else {
     w.Ky.setZero();
     const int nf = static_cast<int>(free.size());
-    auto rhs = w.rhs.topRows(nf);
-    for (int i = 0; i < nf; ++i) rhs.row(i) = w.Quy.row(free[i]);
-    w.control_qp.free_factor().solveInPlace(rhs);
-    for (int i = 0; i < nf; ++i) w.Ky.row(free[i]) = -rhs.row(i);
+    for (int j = 0; j < w.Ky.cols() && nf > 0; ++j) {
+      auto column = w.rhs.col(j).head(nf);
+      for (int i = 0; i < nf; ++i) column[i] = -w.Quy(free[i], j);
+      llt.solveInPlace(column);
+      for (int i = 0; i < nf; ++i) w.Ky(free[i], j) = column[i];
+    }
   }
   w.K[t] = w.Ky.leftCols(nx);
   w.M[t] = w.Ky.rightCols(w.npo);
   w.expected_linear += w.k[t].dot(Qu);
-  w.expected_quadratic += 0.5 * w.k[t].dot(Quu * w.k[t]);
+  w.Quu_k.noalias() = Quu * w.k[t];
+  w.expected_quadratic += 0.5 * w.k[t].dot(w.Quu_k);
   return true;
 }
 
@@ -188,7 +197,8 @@ bool ParameterStep(const Problem& p, bool use_dynamics_hessian, double mu, Works
   w.theta_upper = p.theta_bounds().upper.head(npo) - w.theta.head(npo);
   if (!w.theta_qp.Solve(w.theta_reg, w.W_theta, w.theta_lower, w.theta_upper, w.m)) return false;
   w.expected_linear += w.m.dot(w.W_theta);
-  w.expected_quadratic += 0.5 * w.m.dot(w.W_thetatheta * w.m);
+  w.dtheta.noalias() = w.W_thetatheta * w.m;
+  w.expected_quadratic += 0.5 * w.m.dot(w.dtheta);
   return true;
 }
 

@@ -34,7 +34,7 @@ struct Workspace {
   double dynamics_hessian_seconds = 0.0;  // time spent in V'_x·F_zz during the last backward pass
 
   // Scratch of the backward pass.
-  Vector f, Vy, Qz, Qy, u_lower, u_upper, theta_lower, theta_upper, dx, dtheta, W_theta;
+  Vector f, Vy, Qz, Qy, Quu_k, u_lower, u_upper, theta_lower, theta_upper, dx, dtheta, W_theta;
   Matrix Vyy, Vyy_sym, Qzz, P, dyn_hess, Quu_reg, Qyy, Quy, Ky, QuuKy, W_thetatheta, theta_reg, x0_jac, x0_hess,
       rhs;
   BoxQp control_qp, theta_qp;
