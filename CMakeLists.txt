@@ -55,6 +55,7 @@ target_link_libraries(ocp PUBLIC Eigen3::Eigen Ceres::ceres PRIVATE ocp_warnings
 # ---- built-in tasks ----------------------------------------------------------------------------
 add_library(ocp_tasks
   problems/acrobot.cpp
+  problems/brachistochrone.cpp
   problems/cartpole.cpp
   problems/lqr.cpp
   problems/pendulum.cpp

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "problems/acrobot.h"
+#include "problems/brachistochrone.h"
 #include "problems/cartpole.h"
 #include "problems/lqr.h"
 #include "problems/pendulum.h"
@@ -19,6 +20,7 @@ const std::vector<TaskInfo>& AllTasks() {
       {"acrobot", "elbow-actuated acrobot swing-up (Spong/Drake); theta = (m1, m2, l1, l2)", MakeAcrobot},
       {"quadrotor", "12-state quadrotor point-to-point flight (Luukkonen 2011); theta = (mass, arm, Ixx, Iyy, Izz)",
        MakeQuadrotor},
+      {"brachistochrone", "minimum-time bead descent to x = 1, free final time; theta = (t_f)", MakeBrachistochrone},
   };
   return tasks;
 }

@@ -10,6 +10,7 @@
 
 #include "ocp/autodiff.h"
 #include "ocp/shooting_form.h"
+#include "problems/brachistochrone.h"
 #include "problems/cartpole.h"
 #include "problems/lqr.h"
 #include "problems/pendulum.h"
@@ -132,15 +133,17 @@ TEST(Pddp, AcrobotSwingsUpWithBoundedTorque) {
 }
 
 TEST(Pddp, FullSecondOrderAndGaussNewtonReachTheSameOptimum) {
-  const Problem p = tasks::MakePendulum();
-  const SolveReport full = PddpSolver(p, Ddp(PddpOptions::SecondOrder::kFull)).Solve();
-  const SolveReport gn = PddpSolver(p, Ddp(PddpOptions::SecondOrder::kGaussNewton)).Solve();
-  ASSERT_EQ(full.status, SolveStatus::kConverged) << full.FullReport();
-  ASSERT_EQ(gn.status, SolveStatus::kConverged) << gn.FullReport();
-  EXPECT_NEAR(full.cost, gn.cost, 1e-7 * full.cost);
-  RecordProperty("ddp_iterations", full.iterations);
-  RecordProperty("ilqr_iterations", gn.iterations);
-  std::printf("pendulum swing-up: DDP %d iterations, iLQR %d iterations\n", full.iterations, gn.iterations);
+  for (const std::string task : {"pendulum", "cartpole", "quadrotor"}) {
+    const Problem p = tasks::FindTask(task).make({});
+    const SolveReport full = PddpSolver(p, Ddp(PddpOptions::SecondOrder::kFull)).Solve();
+    const SolveReport gn = PddpSolver(p, Ddp(PddpOptions::SecondOrder::kGaussNewton)).Solve();
+    ASSERT_EQ(full.status, SolveStatus::kConverged) << full.FullReport();
+    ASSERT_EQ(gn.status, SolveStatus::kConverged) << gn.FullReport();
+    EXPECT_NEAR(full.cost, gn.cost, 1e-7 * full.cost) << task;
+    RecordProperty(task + "_ddp_iterations", full.iterations);
+    RecordProperty(task + "_ilqr_iterations", gn.iterations);
+    std::printf("%s: DDP %d iterations, iLQR %d iterations\n", task.c_str(), full.iterations, gn.iterations);
+  }
 }
 
 // Estimation as PDDP: noiseless pendulum states from θ_true under known torques; cost tracks
@@ -230,6 +233,118 @@ TEST(Pddp, OptimumIsStationaryByFiniteDifferencesAndThetaPerturbationsDoNotHelp)
     Um(0, t) -= h;
     EXPECT_LT(std::abs((J(Up, r.theta) - J(Um, r.theta)) / (2 * h)), 1e-6 * std::max(1.0, r.cost)) << "t = " << t;
   }
+}
+
+TEST(Pddp, BrachistochroneFinalTimeConvergesWithTheDiscretisation) {
+  const double reference = tasks::BrachistochroneConstants::OptimalFinalTime();
+  EXPECT_NEAR(reference, 0.3124801307, 1e-10);
+  double previous_error = INFINITY;
+  for (int T : {20, 40, 80, 160}) {
+    const SolveReport r = PddpSolver(tasks::MakeBrachistochrone({T})).Solve();
+    ASSERT_EQ(r.status, SolveStatus::kConverged) << r.FullReport();
+    const double error = std::abs(r.theta[0] - reference);
+    std::printf("brachistochrone T=%d: t_f = %.10f, error %.2e, %d iterations\n", T, r.theta[0], error, r.iterations);
+    EXPECT_LT(error, previous_error / 3.0) << "T = " << T;  // O(1/T²) with piecewise-constant controls
+    EXPECT_NEAR(r.states(0, T), 1.0, 1e-6);                 // the penalty holds x(t_f) = 1
+    previous_error = error;
+  }
+  EXPECT_LT(previous_error, 2e-6);
+}
+
+// Cartpole estimation as PDDP: θ = (m_c, m_p, l) from noiseless states under known forces.
+TEST(Pddp, RecoversCartpoleParametersFromNoiselessStates) {
+  const int T = 100;
+  const double dt = 0.02;
+  const Vector theta_true = (Vector(3) << 1.0, 0.1, 0.5).finished();
+  const auto dynamics = MakeDiscretizedDynamics(tasks::CartpoleDynamics{}, Integrator::kRK4, dt);
+  Matrix X(4, T + 1), U(1, T);
+  X.col(0) << 0.0, 0.4, 0.0, 0.0;
+  for (int t = 0; t < T; ++t) {
+    U(0, t) = 4.0 * std::sin(0.2 * t) + 2.0 * std::cos(0.53 * t);
+    dynamics->Evaluate(X.col(t), U.col(t), theta_true, X.col(t + 1));
+  }
+  ProblemDefinition def;
+  def.name = "cartpole_estimation";
+  for (int t = 0; t < T; ++t) {
+    tasks::DiagonalQuadraticStageCost<4, 1, 3> cost;
+    cost.q = {100.0, 100.0, 10.0, 10.0};
+    cost.r = {10.0};
+    for (int i = 0; i < 4; ++i) cost.x_ref[i] = X(i, t);
+    cost.u_ref = {U(0, t)};
+    def.stages.push_back({dynamics, MakeAutoDiffStageCost(cost)});
+  }
+  tasks::DiagonalQuadraticTerminalCost<4, 3> terminal;
+  terminal.q = {100.0, 100.0, 10.0, 10.0};
+  for (int i = 0; i < 4; ++i) terminal.x_ref[i] = X(i, T);
+  def.terminal_cost = MakeAutoDiffTerminalCost(terminal);
+  def.x0 = X.col(0);
+  def.theta = (Vector(3) << 1.3, 0.15, 0.4).finished();
+  def.theta_bounds = Bounds::Box((Vector(3) << 0.1, 0.01, 0.05).finished(), (Vector(3) << 10.0, 5.0, 2.0).finished());
+  def.initial_controls = U;
+  const SolveReport r = PddpSolver(Problem(def)).Solve();
+  ASSERT_EQ(r.status, SolveStatus::kConverged) << r.FullReport();
+  EXPECT_LT(((r.theta - theta_true).array() / theta_true.array()).abs().maxCoeff(), 1e-6)
+      << r.theta.transpose();
+}
+
+// x_0 = x_0(θ): θ = (b, φ_0) estimates the pendulum's damping and its unknown first angle.
+struct PendulumFirstAngle {
+  static constexpr int kNx = 2, kNp = 2;
+  template <class T>
+  void operator()(const T* p, T* x0) const {
+    x0[0] = p[1];
+    x0[1] = T(0.0);
+  }
+};
+struct PendulumWithDamping {
+  static constexpr int kNx = 2, kNu = 1, kNp = 2;
+  template <class T>
+  void operator()(const T* x, const T* u, const T* p, T* xdot) const {
+    const T full[3] = {T(1.0), T(1.0), p[0]};
+    tasks::PendulumDynamics{}(x, u, full, xdot);
+  }
+};
+
+TEST(Pddp, EstimatesAParametricInitialState) {
+  const int T = 60;
+  const double dt = 0.05;
+  const Vector theta_true = (Vector(2) << 0.2, 0.7).finished();
+  const auto dynamics = MakeDiscretizedDynamics(PendulumWithDamping{}, Integrator::kRK4, dt);
+  Matrix X(2, T + 1), U = Matrix::Zero(1, T);
+  X.col(0) << theta_true[1], 0.0;
+  for (int t = 0; t < T; ++t) dynamics->Evaluate(X.col(t), U.col(t), theta_true, X.col(t + 1));
+  ProblemDefinition def;
+  for (int t = 0; t < T; ++t) {
+    tasks::DiagonalQuadraticStageCost<2, 1, 2> cost;
+    cost.q = {100.0, 10.0};
+    cost.r = {10.0};
+    cost.x_ref = {X(0, t), X(1, t)};
+    def.stages.push_back({dynamics, MakeAutoDiffStageCost(cost)});
+  }
+  tasks::DiagonalQuadraticTerminalCost<2, 2> terminal;
+  terminal.x_ref = {X(0, T), X(1, T)};
+  def.terminal_cost = MakeAutoDiffTerminalCost(terminal);
+  def.initial_state = MakeAutoDiffInitialState(PendulumFirstAngle{});
+  def.theta = (Vector(2) << 0.5, 0.3).finished();
+  for (auto order : {PddpOptions::SecondOrder::kFull, PddpOptions::SecondOrder::kGaussNewton}) {
+    PddpOptions o;
+    o.second_order = order;
+    const SolveReport r = PddpSolver(Problem(def), o).Solve();
+    ASSERT_EQ(r.status, SolveStatus::kConverged) << r.FullReport();
+    EXPECT_LT((r.theta - theta_true).cwiseAbs().maxCoeff(), 1e-7) << r.theta.transpose();
+    EXPECT_NEAR(r.states(0, 0), theta_true[1], 1e-7);
+  }
+}
+
+TEST(Pddp, WarmStartFromTheOptimumStopsAtOnce) {
+  const Problem p = tasks::MakePendulum();
+  PddpSolver solver(p, Ddp());
+  const SolveReport cold = solver.Solve();
+  ASSERT_EQ(cold.status, SolveStatus::kConverged);
+  const SolveReport warm = solver.Solve(cold.controls, cold.theta);
+  EXPECT_EQ(warm.status, SolveStatus::kConverged);
+  EXPECT_LE(warm.iterations, 1);
+  EXPECT_NEAR(warm.cost, cold.cost, 1e-12 * cold.cost);
 }
 
 TEST(Pddp, InvalidOptionsAndGuessesBecomeStatuses) {

@@ -105,6 +105,7 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
   if (!std::isfinite(cost)) return finish(SolveStatus::kDiverged, "initial cost is not finite");
 
   double mu = options_.initial_regularization;
+  int roundoff_steps = 0;  // consecutive full steps accepted at the round-off level
   for (int iteration = 1;; ++iteration) {
     // Derivatives along the current trajectory and the reduced gradient: the stopping test.
     Clock::time_point phase = Clock::now();
@@ -140,17 +141,12 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
     report.timing.backward_s += Seconds(phase) - w.dynamics_hessian_seconds;
     report.timing.derivatives_s += w.dynamics_hessian_seconds;
 
-    // Stop when the model predicts no decrease above round-off (the cost is flat to machine
-    // precision): acceptable if the gradient is within √tolerance, else a failure.
+    // Near the optimum the predicted decrease can fall below the round-off of J while the
+    // Newton step still reduces the gradient: such steps are taken if they do not raise J by
+    // more than round-off, a few times in a row at most; the gradient test decides.
+    const double roundoff = 100.0 * std::numeric_limits<double>::epsilon() * scale;
     const double predicted = -(w.expected_linear + w.expected_quadratic);
-    if (predicted <= 100.0 * std::numeric_limits<double>::epsilon() * scale) {
-      const std::string detail = "predicted decrease " + Num(predicted) + " is below round-off of J; projected gradient " +
-                                 Num(stationarity);
-      if (stationarity <= std::sqrt(options_.gradient_tolerance) * scale) {
-        return finish(SolveStatus::kConverged, "acceptable: " + detail);
-      }
-      return finish(SolveStatus::kNumericalFailure, detail);
-    }
+    const bool below_roundoff = predicted <= roundoff;
 
     // Forward pass with backtracking on ε: accept when the actual decrease is at least
     // armijo × the expected one.
@@ -164,7 +160,11 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
       const double expected = step * w.expected_linear + step * step * w.expected_quadratic;
       const double actual = new_cost - cost;
       accepted = expected < 0.0 ? actual <= options_.armijo * expected : actual < 0.0;
+      if (!accepted && below_roundoff && step == 1.0 && actual <= roundoff && roundoff_steps < 3) {
+        accepted = true;  // a full step at the round-off level (see above)
+      }
     }
+    roundoff_steps = below_roundoff && accepted ? roundoff_steps + 1 : 0;
     report.timing.forward_s += Seconds(phase);
 
     if (accepted) {
@@ -180,11 +180,20 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
         std::fprintf(stderr, "%s it %4d cost %.10e step %.3g reg %.1e\n", report.solver.c_str(), iteration, cost, step,
                      mu);
       }
-      if (step == 1.0 && change < options_.cost_tolerance * std::max(1.0, std::abs(cost))) {
+      // (Round-off-level steps say nothing about convergence; the gradient test judges them.)
+      if (step == 1.0 && !below_roundoff && change < options_.cost_tolerance * std::max(1.0, std::abs(cost))) {
         return finish(SolveStatus::kConverged, "relative cost change below cost_tolerance after a full step");
       }
     } else {
       report.history.push_back({iteration, Seconds(start), cost, 0.0, 0.0, 0.0, mu});
+      if (below_roundoff) {
+        const std::string detail = "no decrease above round-off of J is possible (predicted " + Num(predicted) +
+                                   "); projected gradient " + Num(stationarity);
+        if (stationarity <= std::sqrt(options_.gradient_tolerance) * scale) {
+          return finish(SolveStatus::kConverged, "acceptable: " + detail);
+        }
+        return finish(SolveStatus::kNumericalFailure, detail);
+      }
       mu = std::max(mu * options_.regularization_factor, options_.min_regularization);
       if (mu > options_.max_regularization) {
         return finish(SolveStatus::kNumericalFailure, "line search found no decrease even with regularization " + Num(mu));

@@ -1,0 +1,53 @@
+#include "problems/brachistochrone.h"
+
+#include <cmath>
+
+#include "ocp/autodiff.h"
+
+namespace ocp::tasks {
+namespace {
+
+struct NoStageCost {
+  static constexpr int kNx = 3, kNu = 1, kNp = 1;
+  template <class T>
+  T operator()(const T*, const T*, const T*) const {
+    return T(0.0);
+  }
+};
+
+// Φ = t_f + ½ w (x - x_f)².
+struct FinalTimeWithTargetPenalty {
+  static constexpr int kNx = 3, kNp = 1;
+  double target_x, penalty;
+  template <class T>
+  T operator()(const T* x, const T* p) const {
+    const T miss = x[0] - target_x;
+    return p[0] + 0.5 * penalty * miss * miss;
+  }
+};
+
+}  // namespace
+
+double BrachistochroneConstants::OptimalFinalTime(double gravity, double target_x) {
+  return std::sqrt(M_PI * target_x / gravity);
+}
+
+Problem MakeBrachistochrone(const TaskOptions& options) {
+  const BrachistochroneConstants c;
+  const TimeGrid grid = ResolveTimeGrid(options, c.default_horizon, 1.0);  // normalised time
+
+  ProblemDefinition def;
+  def.name = "brachistochrone";
+  def.stages = RepeatStage({MakeDiscretizedDynamics(BrachistochroneDynamics{}, options.integrator, grid.time_step),
+                            MakeAutoDiffStageCost(NoStageCost{})},
+                           grid.horizon);
+  def.terminal_cost = MakeAutoDiffTerminalCost(FinalTimeWithTargetPenalty{c.target_x, c.penalty});
+  def.x0 = Vector::Zero(3);
+  def.theta = Vector::Constant(1, c.initial_final_time);
+  def.theta_bounds = Bounds::Box(Vector::Constant(1, 0.05), Vector::Constant(1, 5.0));
+  def.initial_controls = Matrix::Constant(1, grid.horizon, c.initial_angle);
+  def.time_step = grid.time_step;  // in normalised time τ; seconds are θ · time_step
+  return Problem(std::move(def));
+}
+
+}  // namespace ocp::tasks
