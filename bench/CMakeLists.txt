@@ -4,3 +4,9 @@ target_link_libraries(ocpbench PRIVATE ocp_tasks ocp_solvers CLI11::CLI11 ocp_wa
 find_package(benchmark REQUIRED)
 add_executable(derivatives_benchmark derivatives_benchmark.cpp)
 target_link_libraries(derivatives_benchmark PRIVATE ocp_tasks benchmark::benchmark ocp_warnings)
+
+add_executable(pddp_backward_benchmark pddp_backward_benchmark.cpp)
+target_link_libraries(pddp_backward_benchmark PRIVATE ocp_tasks ocp_solvers benchmark::benchmark ocp_warnings)
+
+add_executable(pddp_scaling pddp_scaling.cpp)
+target_link_libraries(pddp_scaling PRIVATE ocp_tasks ocp_solvers ocp_warnings)

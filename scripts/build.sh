@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Configures and builds ocpbench. Release in build/ by default; OCP_SANITIZE=1 builds with
-# AddressSanitizer + UndefinedBehaviorSanitizer in build-sanitize/. Extra arguments go to cmake.
+# AddressSanitizer + UndefinedBehaviorSanitizer in build-sanitize/, at -O1 with Eigen's and the
+# project's assertions on (Debug), which also catches size mismatches. Extra arguments go to cmake.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ "${OCP_SANITIZE:-0}" = "1" ]; then
-  dir=build-sanitize; flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DOCP_SANITIZE=ON)
+  dir=build-sanitize; flags=(-DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g1" -DOCP_SANITIZE=ON)
 else
   dir=build; flags=(-DCMAKE_BUILD_TYPE=Release)
 fi

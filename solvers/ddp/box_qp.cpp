@@ -6,10 +6,14 @@ namespace ocp {
 void BoxQp::Reserve(Eigen::Index n) {
   if (n == capacity_) return;
   capacity_ = n;
-  llt_by_size_.assign(n + 1, Eigen::LLT<Matrix>());
+  // Built in place (reserve first): copying a never-computed Eigen::LLT reads its
+  // uninitialised status field, which UBSan rightly rejects.
+  llt_by_size_.clear();
+  llt_by_size_.reserve(n + 1);
   H_by_size_.clear();
+  H_by_size_.reserve(n + 1);
   for (Eigen::Index k = 0; k <= n; ++k) {
-    llt_by_size_[k] = Eigen::LLT<Matrix>(k);
+    llt_by_size_.emplace_back(k);
     H_by_size_.emplace_back(k, k);
   }
   free_.reserve(n);

@@ -75,6 +75,7 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
   const bool full = options_.second_order == PddpOptions::SecondOrder::kFull;
   bool use_dynamics_hessian = full;  // black-box models without second derivatives fall back to Gauss-Newton
   for (int t = 0; t < p.horizon(); ++t) use_dynamics_hessian = use_dynamics_hessian && p.dynamics(t).HasSecondDerivatives();
+  if (full && !use_dynamics_hessian) report.derivative_source += " (no second derivatives: ran Gauss-Newton)";
   const int npo = options_.optimize_parameters ? p.np() : 0;
   const int T = p.horizon();
   const ShootingForm shooting(p);

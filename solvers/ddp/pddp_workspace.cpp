@@ -191,11 +191,20 @@ bool ParameterStep(const Problem& p, bool use_dynamics_hessian, double mu, Works
       w.W_thetatheta += w.x0_hess.topLeftCorner(npo, npo);
     }
   }
-  w.theta_reg = w.W_thetatheta;
-  w.theta_reg.diagonal().array() += mu;
   w.theta_lower = p.theta_bounds().lower.head(npo) - w.theta.head(npo);
   w.theta_upper = p.theta_bounds().upper.head(npo) - w.theta.head(npo);
-  if (!w.theta_qp.Solve(w.theta_reg, w.W_theta, w.theta_lower, w.theta_upper, w.m)) return false;
+  // W_θθ depends on no control gain, so an indefinite W_θθ is regularised here, by its own μ_θ
+  // (from μ, ×10 per failure, starting at 1e-8 of W_θθ's largest entry), without repeating
+  // the backward pass.
+  const double floor = 1e-8 * (1.0 + w.W_thetatheta.cwiseAbs().maxCoeff());
+  w.theta_regularization = mu;
+  for (int attempt = 0;; ++attempt) {
+    w.theta_reg = w.W_thetatheta;
+    w.theta_reg.diagonal().array() += w.theta_regularization;
+    if (w.theta_qp.Solve(w.theta_reg, w.W_theta, w.theta_lower, w.theta_upper, w.m)) break;
+    if (attempt == 40) return false;
+    w.theta_regularization = std::max(10.0 * w.theta_regularization, floor);
+  }
   w.expected_linear += w.m.dot(w.W_theta);
   w.dtheta.noalias() = w.W_thetatheta * w.m;
   w.expected_quadratic += 0.5 * w.m.dot(w.dtheta);

@@ -31,6 +31,7 @@ struct Workspace {
   Vector grad_theta;              // ∇_θ J, np (adjoint)
   double expected_linear = 0.0;     // ΔJ(ε) = ε · expected_linear + ε² · expected_quadratic
   double expected_quadratic = 0.0;
+  double theta_regularization = 0.0;      // μ_θ used for the last parameter step
   double dynamics_hessian_seconds = 0.0;  // time spent in V'_x·F_zz during the last backward pass
 
   // Scratch of the backward pass.
@@ -46,7 +47,8 @@ void EvaluateDerivatives(const Problem& problem, Workspace& w);
 void ReducedGradient(const Problem& problem, Workspace& w);
 // One backward pass with regularisation mu: gains k, K, M, the parameter step m and the
 // expected-reduction terms. use_dynamics_hessian adds V'_x·F_zz (full second order).
-// Returns false if some Q_uu + μI (or W_θθ + μI) is not positive definite on its free set.
+// Returns false if some Q_uu + μI is not positive definite on its free set (W_θθ is
+// regularised separately, see theta_regularization; false too if even that fails).
 bool BackwardPass(const Problem& problem, bool use_dynamics_hessian, double mu, Workspace& w);
 // Rolls out θ⁺ = θ + εm, u⁺ = clamp(ū + εk + Kδx + Mδθ) into the trial buffers and returns the
 // trial cost (+∞ if the rollout is not finite).
