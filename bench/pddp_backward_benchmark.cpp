@@ -15,7 +15,7 @@ namespace {
 constexpr int kNx = 4, kNu = 1, kNp = 3, kNy = kNx + kNp, kT = 100;
 
 struct Fixture {
-  Fixture() : problem(ocp::tasks::MakeCartpole({kT})), w(problem, kNp) {
+  explicit Fixture(bool second_order = false) : problem(ocp::tasks::MakeCartpole({kT})), w(problem, kNp, second_order) {
     ocp::ShootingForm(problem).Rollout(problem.initial_controls(), problem.nominal_theta(), w.X);
     w.U = problem.initial_controls();
     w.theta = problem.nominal_theta();
@@ -25,24 +25,24 @@ struct Fixture {
   ocp::pddp::Workspace w;
 };
 
-void Derivatives(benchmark::State& state) {
-  Fixture f;
+void Derivatives(benchmark::State& state, bool second_order) {
+  Fixture f(second_order);
   for (auto _ : state) {
     ocp::pddp::EvaluateDerivatives(f.problem, f.w);
     benchmark::DoNotOptimize(f.w.jac[0].data());
   }
 }
 
-void BackwardPass(benchmark::State& state, bool full) {
-  Fixture f;
+void BackwardPass(benchmark::State& state, bool second_order) {
+  Fixture f(second_order);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(ocp::pddp::BackwardPass(f.problem, full, 1e-6, f.w));
+    benchmark::DoNotOptimize(ocp::pddp::BackwardPass(f.problem, 1e-6, f.w));
   }
 }
 
 void ForwardPass(benchmark::State& state) {
   Fixture f;
-  ocp::pddp::BackwardPass(f.problem, false, 1e-6, f.w);
+  ocp::pddp::BackwardPass(f.problem, 1e-6, f.w);
   for (auto _ : state) benchmark::DoNotOptimize(ocp::pddp::ForwardPass(f.problem, 1.0, f.w));
 }
 
@@ -79,7 +79,8 @@ void RiccatiFloor(benchmark::State& state) {
   }
 }
 
-BENCHMARK(Derivatives)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(Derivatives, first_order, false)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(Derivatives, with_dynamics_hessians, true)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BackwardPass, gauss_newton, false)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BackwardPass, full_second_order, true)->Unit(benchmark::kMicrosecond);
 BENCHMARK(ForwardPass)->Unit(benchmark::kMicrosecond);

@@ -31,6 +31,18 @@ DynamicsModel::DynamicsModel(int nx, int nu, int np) : nx_(nx), nu_(nu), np_(np)
   CheckDimension("dynamics", "np", np, 0);
 }
 
+void DynamicsModel::SecondOrderDerivatives(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
+                                           VectorRef x_next, MatrixRef jacobian, MatrixRef hessians) const {
+  Jacobian(x, u, p, x_next, jacobian);
+  thread_local Vector unit;  // reused: no allocation after the first call on a thread
+  unit.setZero(nx_);
+  for (int i = 0; i < nx_; ++i) {
+    unit[i] = 1.0;
+    WeightedHessian(x, u, p, unit, hessians.middleRows(static_cast<Eigen::Index>(i) * nz(), nz()));
+    unit[i] = 0.0;
+  }
+}
+
 CostModel::CostModel(int nx, int nu, int np) : nx_(nx), nu_(nu), np_(np) {
   CheckDimension("cost", "nx", nx, 1);
   CheckDimension("cost", "nu", nu, 0);

@@ -68,6 +68,13 @@ TEST_F(FiniteDifferenceTest, CentralJacobianAndHessian) {
   EXPECT_LT((H - ExactWeightedHessian()).cwiseAbs().maxCoeff(), 1e-6);
   EXPECT_EQ(fd.derivative_source(), DerivativeSource::kFiniteDifference);
   EXPECT_TRUE(fd.HasSecondDerivatives());
+
+  // The default SecondOrderDerivatives (unit-vector contractions) on a black-box model.
+  Matrix J2(2, 4), tensor(8, 4);
+  fd.SecondOrderDerivatives(x, u, p, f, J2, tensor);
+  const Matrix contracted = lambda[0] * tensor.topRows(4) + lambda[1] * tensor.bottomRows(4);
+  EXPECT_LT((contracted - ExactWeightedHessian()).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_LT((J2 - ExactJacobian()).cwiseAbs().maxCoeff(), 1e-9);
 }
 
 TEST_F(FiniteDifferenceTest, ForwardSchemeIsFirstOrderAccurate) {

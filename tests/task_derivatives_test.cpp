@@ -100,6 +100,16 @@ TEST_P(TaskDerivatives, FirstOrderPathsMatchSecondOrderPaths) {
   problem.dynamics(0).Jacobian(x, u, theta, f2, J);
   EXPECT_LT((f1 - f2).cwiseAbs().maxCoeff(), 1e-12 * (1 + f1.cwiseAbs().maxCoeff()));
   EXPECT_TRUE(J.allFinite());
+
+  // The one-pass Hessian tensor agrees with the λ-contraction and with the model's Jacobian.
+  Matrix J2(problem.nx(), nz), tensor(problem.nx() * nz, nz), H_lambda(nz, nz);
+  problem.dynamics(0).SecondOrderDerivatives(x, u, theta, f2, J2, tensor);
+  problem.dynamics(0).WeightedHessian(x, u, theta, lambda, H_lambda);
+  Matrix contracted = Matrix::Zero(nz, nz);
+  for (int i = 0; i < problem.nx(); ++i) contracted += lambda[i] * tensor.middleRows(i * nz, nz);
+  EXPECT_LT((contracted - H_lambda).cwiseAbs().maxCoeff(), 1e-10 * (1 + H_lambda.cwiseAbs().maxCoeff()));
+  EXPECT_LT((J2 - J).cwiseAbs().maxCoeff(), 1e-12 * (1 + J.cwiseAbs().maxCoeff()));
+  EXPECT_LT((f2 - f1).cwiseAbs().maxCoeff(), 1e-12 * (1 + f1.cwiseAbs().maxCoeff()));
 }
 
 INSTANTIATE_TEST_SUITE_P(AllTasks, TaskDerivatives, ::testing::ValuesIn(AllCases()),

@@ -110,6 +110,23 @@ class AutoDiffDynamics final : public DynamicsModel {
     for (int i = 0; i < kNx; ++i) hessian += lambda[i] * out[i].h;
   }
 
+  void SecondOrderDerivatives(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
+                              VectorRef x_next, MatrixRef jacobian, MatrixRef hessians) const override {
+    using Jet = SecondOrderJet<kNz>;
+    std::array<Jet, kNx> xj, out;
+    std::array<Jet, kNu> uj;
+    std::array<Jet, kNp> pj;
+    autodiff_internal::Seed<Jet, kNx>(x.data(), 0, xj);
+    autodiff_internal::Seed<Jet, kNu>(u.data(), kNx, uj);
+    autodiff_internal::Seed<Jet, kNp>(p.data(), kNx + kNu, pj);
+    map_(xj.data(), uj.data(), pj.data(), out.data());
+    for (int i = 0; i < kNx; ++i) {
+      x_next[i] = out[i].a;
+      jacobian.row(i) = out[i].v.transpose();
+      hessians.middleRows(i * kNz, kNz) = out[i].h;
+    }
+  }
+
   DerivativeSource derivative_source() const override { return DerivativeSource::kAutomatic; }
 
  private:

@@ -43,6 +43,12 @@ class DynamicsModel {
   virtual void WeightedHessian(const ConstVectorRef& x, const ConstVectorRef& u,
                                const ConstVectorRef& p, const ConstVectorRef& lambda,
                                MatrixRef hessian) const = 0;
+  // x_next, jacobian (as Jacobian) and every output's Hessian at once: hessians is (nx·nz) × nz,
+  // rows [i·nz, (i+1)·nz) hold ∇²_z F_i. Solvers that contract with several λ at one point (DDP
+  // retrying with more regularisation) evaluate this once. The default calls Jacobian and
+  // WeightedHessian with unit vectors; AutoDiffDynamics does it in one pass.
+  virtual void SecondOrderDerivatives(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
+                                      VectorRef x_next, MatrixRef jacobian, MatrixRef hessians) const;
   // False for models without second derivatives (solvers then use Gauss-Newton).
   virtual bool HasSecondDerivatives() const { return true; }
   virtual DerivativeSource derivative_source() const = 0;

@@ -79,7 +79,7 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
   const int npo = options_.optimize_parameters ? p.np() : 0;
   const int T = p.horizon();
   const ShootingForm shooting(p);
-  pddp::Workspace w(p, npo);
+  pddp::Workspace w(p, npo, use_dynamics_hessian);
   report.history.reserve(options_.max_iterations + 2);
 
   // Start: project the guess on the bounds and roll it out.
@@ -130,7 +130,7 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
 
     // Backward pass, with μ raised until every Q_uu (and W_θθ) is positive definite.
     phase = Clock::now();
-    while (!pddp::BackwardPass(p, use_dynamics_hessian, mu, w)) {
+    while (!pddp::BackwardPass(p, mu, w)) {
       mu = std::max(mu * options_.regularization_factor, options_.min_regularization);
       for (int t = 0; t < T; ++t) w.k[t].setZero();
       if (mu > options_.max_regularization) {
@@ -139,8 +139,7 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
                       "Q_uu or W_theta_theta not positive definite even with regularization " + Num(mu));
       }
     }
-    report.timing.backward_s += Seconds(phase) - w.dynamics_hessian_seconds;
-    report.timing.derivatives_s += w.dynamics_hessian_seconds;
+    report.timing.backward_s += Seconds(phase);
 
     // Near the optimum the predicted decrease can fall below the round-off of J while the
     // Newton step still reduces the gradient: such steps are taken if they do not raise J by

@@ -1,13 +1,12 @@
 #include "pddp_workspace.h"
 
-#include <chrono>
 #include <cmath>
 #include <limits>
 
 namespace ocp::pddp {
 
-Workspace::Workspace(const Problem& p, int parameters_optimised)
-    : nx(p.nx()), nu(p.nu()), np(p.np()), npo(parameters_optimised), T(p.horizon()) {
+Workspace::Workspace(const Problem& p, int parameters_optimised, bool second_order_in)
+    : second_order(second_order_in), nx(p.nx()), nu(p.nu()), np(p.np()), npo(parameters_optimised), T(p.horizon()) {
   const int nz = nx + nu + np, nzo = nx + nu + npo, ny = nx + npo;
   X.resize(nx, T + 1);
   X_trial.resize(nx, T + 1);
@@ -16,6 +15,7 @@ Workspace::Workspace(const Problem& p, int parameters_optimised)
   theta.resize(np);
   theta_trial.resize(np);
   jac.assign(T, Matrix(nx, nz));
+  if (second_order) dyn_hess.assign(T, Matrix(nx * nz, nz));
   cost_grad.assign(T, Vector(nz));
   cost_hess.assign(T, Matrix(nz, nz));
   terminal_grad.resize(nx + np);
@@ -41,7 +41,6 @@ Workspace::Workspace(const Problem& p, int parameters_optimised)
   Vyy_sym.resize(ny, ny);
   Qzz.resize(nzo, nzo);
   P.resize(nx, std::max(nzo, npo));
-  dyn_hess.resize(nz, nz);
   Quu_reg.resize(nu, nu);
   Qyy.resize(ny, ny);
   Quy.resize(nu, ny);
@@ -57,7 +56,11 @@ Workspace::Workspace(const Problem& p, int parameters_optimised)
 
 void EvaluateDerivatives(const Problem& p, Workspace& w) {
   for (int t = 0; t < w.T; ++t) {
-    p.dynamics(t).Jacobian(w.X.col(t), w.U.col(t), w.theta, w.f, w.jac[t]);
+    if (w.second_order) {
+      p.dynamics(t).SecondOrderDerivatives(w.X.col(t), w.U.col(t), w.theta, w.f, w.jac[t], w.dyn_hess[t]);
+    } else {
+      p.dynamics(t).Jacobian(w.X.col(t), w.U.col(t), w.theta, w.f, w.jac[t]);
+    }
     p.stage_cost(t).GradientAndHessian(w.X.col(t), w.U.col(t), w.theta, w.cost_grad[t], w.cost_hess[t]);
   }
   p.terminal_cost().GradientAndHessian(w.X.col(w.T), Vector(), w.theta, w.terminal_grad, w.terminal_hess);
@@ -87,7 +90,7 @@ namespace {
 
 // Q expansion at stage t from V' = (Vy, Vyy) (see pddp_solver.h), then its blocks over
 // y = (x, θ) and u.
-void ExpandQ(const Problem& p, int t, bool use_dynamics_hessian, Workspace& w) {
+void ExpandQ(int t, Workspace& w) {
   const int nx = w.nx, nu = w.nu, npo = w.npo, nzo = nx + nu + npo;
   const auto Fz = w.jac[t].leftCols(nzo);
   w.Qz = w.cost_grad[t].head(nzo);
@@ -101,11 +104,9 @@ void ExpandQ(const Problem& p, int t, bool use_dynamics_hessian, Workspace& w) {
     w.Qzz.bottomRows(npo).noalias() += w.Vyy.bottomLeftCorner(npo, nx) * Fz;
     w.Qzz.bottomRightCorner(npo, npo) += w.Vyy.bottomRightCorner(npo, npo);
   }
-  if (use_dynamics_hessian) {
-    const auto start = std::chrono::steady_clock::now();
-    p.dynamics(t).WeightedHessian(w.X.col(t), w.U.col(t), w.theta, w.Vy.head(nx), w.dyn_hess);
-    w.Qzz += w.dyn_hess.topLeftCorner(nzo, nzo);
-    w.dynamics_hessian_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (w.second_order) {  // V'_x·F_zz = Σ_i V'_x,i ∇²F_i, on the rows and columns kept
+    const int nz = nx + nu + w.np;
+    for (int i = 0; i < nx; ++i) w.Qzz += w.Vy[i] * w.dyn_hess[t].block(i * nz, 0, nzo, nzo);
   }
   w.Qy.head(nx) = w.Qz.head(nx);
   w.Qy.tail(npo) = w.Qz.tail(npo);
@@ -174,7 +175,7 @@ void UpdateValue(int t, Workspace& w) {
 }
 
 // m = argmin ½ δθᵀ(W_θθ + μI)δθ + W_θᵀ δθ within the θ bounds, W(θ) = V_0(x_0(θ), θ).
-bool ParameterStep(const Problem& p, bool use_dynamics_hessian, double mu, Workspace& w) {
+bool ParameterStep(const Problem& p, double mu, Workspace& w) {
   const int nx = w.nx, npo = w.npo;
   w.W_theta = w.Vy.tail(npo);
   w.W_thetatheta = w.Vyy.bottomRightCorner(npo, npo);
@@ -186,7 +187,7 @@ bool ParameterStep(const Problem& p, bool use_dynamics_hessian, double mu, Works
     w.W_thetatheta.noalias() += X0p.transpose() * w.P.leftCols(npo);
     w.W_thetatheta.noalias() += X0p.transpose() * w.Vyy.topRightCorner(nx, npo);
     w.W_thetatheta.noalias() += w.Vyy.bottomLeftCorner(npo, nx) * X0p;
-    if (use_dynamics_hessian) {
+    if (w.second_order) {
       p.initial_state_model().WeightedHessian(w.theta, w.Vy.head(nx), w.x0_hess);
       w.W_thetatheta += w.x0_hess.topLeftCorner(npo, npo);
     }
@@ -213,10 +214,9 @@ bool ParameterStep(const Problem& p, bool use_dynamics_hessian, double mu, Works
 
 }  // namespace
 
-bool BackwardPass(const Problem& p, bool use_dynamics_hessian, double mu, Workspace& w) {
+bool BackwardPass(const Problem& p, double mu, Workspace& w) {
   const int nx = w.nx, npo = w.npo;
   w.expected_linear = w.expected_quadratic = 0.0;
-  w.dynamics_hessian_seconds = 0.0;
   // V_T over y = (x, θ_optimised): Φ's gradient and Hessian.
   w.Vy.head(nx) = w.terminal_grad.head(nx);
   w.Vy.tail(npo) = w.terminal_grad.segment(nx, npo);
@@ -225,11 +225,11 @@ bool BackwardPass(const Problem& p, bool use_dynamics_hessian, double mu, Worksp
   w.Vyy.bottomLeftCorner(npo, nx) = w.terminal_hess.block(nx, 0, npo, nx);
   w.Vyy.bottomRightCorner(npo, npo) = w.terminal_hess.block(nx, nx, npo, npo);
   for (int t = w.T - 1; t >= 0; --t) {
-    ExpandQ(p, t, use_dynamics_hessian, w);
+    ExpandQ(t, w);
     if (!ComputeGains(p, t, mu, w)) return false;
     UpdateValue(t, w);
   }
-  return npo == 0 || ParameterStep(p, use_dynamics_hessian, mu, w);
+  return npo == 0 || ParameterStep(p, mu, w);
 }
 
 double ForwardPass(const Problem& p, double step, Workspace& w) {

@@ -13,13 +13,16 @@ namespace ocp::pddp {
 // Everything an iteration reads and writes. nz = nx + nu + np (all parameters, as the models
 // differentiate them); npo = the number of parameters optimised (np, or 0 for DDP / iLQR).
 struct Workspace {
-  Workspace(const Problem& problem, int parameters_optimised);
+  // second_order: keep the dynamics Hessians (nx·nz² doubles per stage) for full DDP/PDDP.
+  Workspace(const Problem& problem, int parameters_optimised, bool second_order);
+  bool second_order;
 
   int nx, nu, np, npo, T;
   Matrix X, X_trial;          // states nx × (T+1): current and line-search trial
   Matrix U, U_trial;          // controls nu × T
   Vector theta, theta_trial;  // parameters np
   std::vector<Matrix> jac;        // [F_x F_u F_θ] per stage, nx × nz
+  std::vector<Matrix> dyn_hess;   // ∇²_z F_i stacked per stage, (nx·nz) × nz (full second order only)
   std::vector<Vector> cost_grad;  // ∇_z ℓ_t
   std::vector<Matrix> cost_hess;  // ∇²_z ℓ_t
   Vector terminal_grad;           // ∇_(x,θ) Φ
@@ -32,24 +35,25 @@ struct Workspace {
   double expected_linear = 0.0;     // ΔJ(ε) = ε · expected_linear + ε² · expected_quadratic
   double expected_quadratic = 0.0;
   double theta_regularization = 0.0;      // μ_θ used for the last parameter step
-  double dynamics_hessian_seconds = 0.0;  // time spent in V'_x·F_zz during the last backward pass
 
   // Scratch of the backward pass.
   Vector f, Vy, Qz, Qy, Quu_k, u_lower, u_upper, theta_lower, theta_upper, dx, dtheta, W_theta;
-  Matrix Vyy, Vyy_sym, Qzz, P, dyn_hess, Quu_reg, Qyy, Quy, Ky, QuuKy, W_thetatheta, theta_reg, x0_jac, x0_hess,
+  Matrix Vyy, Vyy_sym, Qzz, P, Quu_reg, Qyy, Quy, Ky, QuuKy, W_thetatheta, theta_reg, x0_jac, x0_hess,
       rhs;
   BoxQp control_qp, theta_qp;
 };
 
-// Jacobians of F and gradients/Hessians of ℓ and Φ along (X, U, θ).
+// Jacobians of F (and, if w.second_order, its Hessians) and gradients/Hessians of ℓ and Φ
+// along (X, U, θ).
 void EvaluateDerivatives(const Problem& problem, Workspace& w);
 // ∇_U J and ∇_θ J by the adjoint recursion on the stored derivatives.
 void ReducedGradient(const Problem& problem, Workspace& w);
 // One backward pass with regularisation mu: gains k, K, M, the parameter step m and the
-// expected-reduction terms. use_dynamics_hessian adds V'_x·F_zz (full second order).
+// expected-reduction terms. With w.second_order it adds V'_x·F_zz (full second order),
+// contracted from the stored Hessians.
 // Returns false if some Q_uu + μI is not positive definite on its free set (W_θθ is
 // regularised separately, see theta_regularization; false too if even that fails).
-bool BackwardPass(const Problem& problem, bool use_dynamics_hessian, double mu, Workspace& w);
+bool BackwardPass(const Problem& problem, double mu, Workspace& w);
 // Rolls out θ⁺ = θ + εm, u⁺ = clamp(ū + εk + Kδx + Mδθ) into the trial buffers and returns the
 // trial cost (+∞ if the rollout is not finite).
 double ForwardPass(const Problem& problem, double step, Workspace& w);
