@@ -16,8 +16,15 @@
 // Forward pass: θ⁺ = θ̄ + εm, u_t⁺ = clamp(ū_t + εk_t + K_t δx_t + M_t δθ), rolled out on the true
 // dynamics; ε halves until the actual decrease is ≥ armijo × the expected one,
 // ΔJ(ε) = ε(Σ kᵀQ_u + mᵀW_θ) + ½ε²(Σ kᵀQ_uu k + mᵀW_θθ m).
-// Regularisation μ (Levenberg-Marquardt): × factor after a failed factorisation or line search,
-// ÷ factor after an accepted step (to 0 below min_regularization).
+// Regularisation μ (Levenberg-Marquardt) on Q_uu: × factor after a failed factorisation
+// (the backward pass restarts) or a failed line search, ÷ factor after an accepted step (to 0
+// below min_regularization); numerical failure above max_regularization. W_θθ is regularised
+// by its own μ_θ ≥ μ, raised ×10 (from 1e-8 of its largest entry) until the parameter QP is
+// convex, without repeating the backward pass. Full second order stores each stage's dynamics
+// Hessians (nx·nz² doubles) once per iteration, so retries only re-contract them.
+// Stopping: projected gradient (converged); predicted decrease below round-off of J with the
+// line search failing (converged "acceptable" if the gradient is within √gradient_tolerance,
+// else numerical failure); cost change below cost_tolerance after a full step; max_iterations.
 #pragma once
 
 #include <string>
