@@ -46,6 +46,7 @@ add_library(ocp
   src/problem.cpp
   src/shooting_form.cpp
   src/solve_report.cpp
+  src/transcription_form.cpp
 )
 add_library(ocpbench::ocp ALIAS ocp)
 target_include_directories(ocp PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -1,0 +1,71 @@
+// TranscriptionForm: the problem as a sparse NLP for direct (multiple-shooting-style)
+// transcription solvers (Ipopt, the sparse SQP):
+//
+//   z = (x_0, u_0, x_1, u_1, ..., x_{T-1}, u_{T-1}, x_T, θ)     (interleaved by stage: banded)
+//   min f(z) = Σ ℓ_t(x_t, u_t; θ) + Φ(x_T; θ)
+//   s.t. c_0 = x_0 - x_0(θ) = 0,  c_{t+1} = x_{t+1} - F_t(x_t, u_t; θ) = 0,  z_lo ≤ z ≤ z_hi.
+//
+// The sparsity patterns of the constraint Jacobian and of the lower triangle of the exact
+// Lagrangian Hessian σ∇²f + Σ λ_i ∇²c_i are fixed at construction; values are written in the
+// same order as the pattern (Ipopt's two-phase convention). Holds scratch memory, so one
+// TranscriptionForm per solver and thread; the Problem inside is shared and immutable.
+#pragma once
+
+#include <vector>
+
+#include "ocp/problem.h"
+
+namespace ocp {
+
+class TranscriptionForm {
+ public:
+  explicit TranscriptionForm(Problem problem);
+  const Problem& problem() const { return problem_; }
+
+  int num_variables() const { return n_; }
+  int num_constraints() const { return m_; }
+  int jacobian_nonzeros() const { return static_cast<int>(jac_rows_.size()); }
+  int hessian_nonzeros() const { return static_cast<int>(hess_rows_.size()); }
+  int state_offset(int t) const { return t * (nx_ + nu_); }
+  int control_offset(int t) const { return t * (nx_ + nu_) + nx_; }
+  int theta_offset() const { return horizon_ * (nx_ + nu_) + nx_; }
+
+  // Bounds on z: x_0 free (the constraint fixes it), x_1..x_T state bounds, u_t, θ bounds.
+  void VariableBounds(Vector& lower, Vector& upper) const;
+  Vector Pack(const Matrix& X, const Matrix& U, const ConstVectorRef& theta) const;
+  void Unpack(const ConstVectorRef& z, Matrix& X, Matrix& U, Vector& theta) const;
+  // z from a rollout of U with θ (the same start a shooting solver gets); returns false if the
+  // rollout is not finite.
+  bool InitialGuess(const Matrix& U, const ConstVectorRef& theta, Vector& z) const;
+
+  double Objective(const double* z) const;
+  void ObjectiveGradient(const double* z, double* gradient) const;
+  void Constraints(const double* z, double* c) const;
+  // Pattern of ∂c/∂z, 0-based (row, column) pairs, jacobian_nonzeros() of each.
+  const std::vector<int>& jacobian_rows() const { return jac_rows_; }
+  const std::vector<int>& jacobian_cols() const { return jac_cols_; }
+  void JacobianValues(const double* z, double* values) const;
+  // Pattern of the Lagrangian Hessian's lower triangle (row ≥ column).
+  const std::vector<int>& hessian_rows() const { return hess_rows_; }
+  const std::vector<int>& hessian_cols() const { return hess_cols_; }
+  // Values of σ∇²f + Σ λ_i ∇²c_i at z in hessian pattern order.
+  void HessianValues(const double* z, double sigma, const double* lambda, double* values) const;
+  // max |c_i(z)|.
+  double MaxDefect(const double* z) const;
+
+ private:
+  void BuildPatterns();
+  Eigen::Map<const Vector> StateAt(const double* z, int t) const { return {z + state_offset(t), nx_}; }
+  Eigen::Map<const Vector> ControlAt(const double* z, int t) const { return {z + control_offset(t), nu_}; }
+  Eigen::Map<const Vector> Theta(const double* z) const { return {z + theta_offset(), np_}; }
+
+  Problem problem_;
+  int nx_, nu_, np_, horizon_, n_, m_;
+  std::vector<int> jac_rows_, jac_cols_, hess_rows_, hess_cols_;
+  // Scratch (sized once).
+  mutable Vector f_, g_, lambda_;
+  mutable Matrix J_, H_, H_cost_, X0_jac_, X0_hess_;
+  mutable Vector theta_hessian_;  // accumulated θθ lower triangle
+};
+
+}  // namespace ocp

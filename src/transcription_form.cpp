@@ -1,0 +1,229 @@
+#include "ocp/transcription_form.h"
+
+#include <cmath>
+
+#include "ocp/shooting_form.h"
+
+namespace ocp {
+
+TranscriptionForm::TranscriptionForm(Problem problem)
+    : problem_(std::move(problem)),
+      nx_(problem_.nx()),
+      nu_(problem_.nu()),
+      np_(problem_.np()),
+      horizon_(problem_.horizon()),
+      n_(horizon_ * (nx_ + nu_) + nx_ + np_),
+      m_((horizon_ + 1) * nx_) {
+  const int nz = nx_ + nu_ + np_;
+  f_.resize(nx_);
+  g_.resize(nz);
+  lambda_.resize(nx_);
+  J_.resize(nx_, nz);
+  H_.resize(nz, nz);
+  H_cost_.resize(nz, nz);
+  X0_jac_.resize(nx_, np_);
+  X0_hess_.resize(np_, np_);
+  theta_hessian_.resize(np_ * (np_ + 1) / 2);
+  BuildPatterns();
+}
+
+// Jacobian rows: block 0 (c_0): I on x_0, -∂x_0/∂θ on θ if x_0 depends on θ. Block t+1 (c_{t+1}),
+// row by row: -F_x on x_t, -F_u on u_t, 1 on x_{t+1,i}, -F_θ on θ.
+// Hessian lower triangle: per stage the (x_t, u_t) triangle, the terminal x_T triangle, then
+// θ rows against each stage's (x_t, u_t) and against x_T, then the θθ triangle once.
+void TranscriptionForm::BuildPatterns() {
+  const int th = theta_offset(), nxu = nx_ + nu_;
+  for (int i = 0; i < nx_; ++i) {
+    jac_rows_.push_back(i);
+    jac_cols_.push_back(state_offset(0) + i);
+    if (problem_.has_parametric_initial_state()) {
+      for (int j = 0; j < np_; ++j) {
+        jac_rows_.push_back(i);
+        jac_cols_.push_back(th + j);
+      }
+    }
+  }
+  for (int t = 0; t < horizon_; ++t) {
+    for (int i = 0; i < nx_; ++i) {
+      const int row = (t + 1) * nx_ + i;
+      for (int j = 0; j < nxu; ++j) {
+        jac_rows_.push_back(row);
+        jac_cols_.push_back(state_offset(t) + j);
+      }
+      jac_rows_.push_back(row);
+      jac_cols_.push_back(state_offset(t + 1) + i);
+      for (int j = 0; j < np_; ++j) {
+        jac_rows_.push_back(row);
+        jac_cols_.push_back(th + j);
+      }
+    }
+  }
+  auto add = [&](int r, int c) {
+    hess_rows_.push_back(r);
+    hess_cols_.push_back(c);
+  };
+  for (int t = 0; t < horizon_; ++t)
+    for (int a = 0; a < nxu; ++a)
+      for (int b = 0; b <= a; ++b) add(state_offset(t) + a, state_offset(t) + b);
+  for (int a = 0; a < nx_; ++a)
+    for (int b = 0; b <= a; ++b) add(state_offset(horizon_) + a, state_offset(horizon_) + b);
+  for (int t = 0; t < horizon_; ++t)
+    for (int i = 0; i < np_; ++i)
+      for (int a = 0; a < nxu; ++a) add(th + i, state_offset(t) + a);
+  for (int i = 0; i < np_; ++i)
+    for (int a = 0; a < nx_; ++a) add(th + i, state_offset(horizon_) + a);
+  for (int i = 0; i < np_; ++i)
+    for (int j = 0; j <= i; ++j) add(th + i, th + j);
+}
+
+void TranscriptionForm::VariableBounds(Vector& lower, Vector& upper) const {
+  lower.setConstant(n_, -INFINITY);
+  upper.setConstant(n_, INFINITY);
+  for (int t = 0; t < horizon_; ++t) {
+    lower.segment(control_offset(t), nu_) = problem_.control_bounds(t).lower;
+    upper.segment(control_offset(t), nu_) = problem_.control_bounds(t).upper;
+    lower.segment(state_offset(t + 1), nx_) = problem_.state_bounds().lower;
+    upper.segment(state_offset(t + 1), nx_) = problem_.state_bounds().upper;
+  }
+  lower.tail(np_) = problem_.theta_bounds().lower;
+  upper.tail(np_) = problem_.theta_bounds().upper;
+}
+
+Vector TranscriptionForm::Pack(const Matrix& X, const Matrix& U, const ConstVectorRef& theta) const {
+  Vector z(n_);
+  for (int t = 0; t < horizon_; ++t) {
+    z.segment(state_offset(t), nx_) = X.col(t);
+    z.segment(control_offset(t), nu_) = U.col(t);
+  }
+  z.segment(state_offset(horizon_), nx_) = X.col(horizon_);
+  z.tail(np_) = theta;
+  return z;
+}
+
+void TranscriptionForm::Unpack(const ConstVectorRef& z, Matrix& X, Matrix& U, Vector& theta) const {
+  X.resize(nx_, horizon_ + 1);
+  U.resize(nu_, horizon_);
+  for (int t = 0; t < horizon_; ++t) {
+    X.col(t) = z.segment(state_offset(t), nx_);
+    U.col(t) = z.segment(control_offset(t), nu_);
+  }
+  X.col(horizon_) = z.segment(state_offset(horizon_), nx_);
+  theta = z.tail(np_);
+}
+
+bool TranscriptionForm::InitialGuess(const Matrix& U, const ConstVectorRef& theta, Vector& z) const {
+  Matrix X;
+  if (!ShootingForm(problem_).Rollout(U, theta, X)) return false;
+  z = Pack(X, U, theta);
+  return true;
+}
+
+double TranscriptionForm::Objective(const double* z) const {
+  const auto theta = Theta(z);
+  double f = 0.0;
+  for (int t = 0; t < horizon_; ++t) f += problem_.stage_cost(t).Evaluate(StateAt(z, t), ControlAt(z, t), theta);
+  return f + problem_.terminal_cost().Evaluate(StateAt(z, horizon_), Vector(), theta);
+}
+
+void TranscriptionForm::ObjectiveGradient(const double* z, double* gradient) const {
+  Eigen::Map<Vector> grad(gradient, n_);
+  grad.setZero();
+  const auto theta = Theta(z);
+  const int nxu = nx_ + nu_;
+  for (int t = 0; t < horizon_; ++t) {
+    problem_.stage_cost(t).Gradient(StateAt(z, t), ControlAt(z, t), theta, g_);
+    grad.segment(state_offset(t), nxu) += g_.head(nxu);
+    grad.tail(np_) += g_.tail(np_);
+  }
+  auto g_terminal = g_.head(nx_ + np_);
+  problem_.terminal_cost().Gradient(StateAt(z, horizon_), Vector(), theta, g_terminal);
+  grad.segment(state_offset(horizon_), nx_) += g_terminal.head(nx_);
+  grad.tail(np_) += g_terminal.tail(np_);
+}
+
+void TranscriptionForm::Constraints(const double* z, double* c) const {
+  Eigen::Map<Vector> con(c, m_);
+  const auto theta = Theta(z);
+  problem_.InitialState(theta, f_);
+  con.head(nx_) = StateAt(z, 0) - f_;
+  for (int t = 0; t < horizon_; ++t) {
+    problem_.dynamics(t).Evaluate(StateAt(z, t), ControlAt(z, t), theta, f_);
+    con.segment((t + 1) * nx_, nx_) = StateAt(z, t + 1) - f_;
+  }
+}
+
+void TranscriptionForm::JacobianValues(const double* z, double* values) const {
+  const auto theta = Theta(z);
+  const int nxu = nx_ + nu_;
+  int k = 0;
+  const bool parametric = problem_.has_parametric_initial_state();
+  if (parametric) problem_.initial_state_model().Jacobian(theta, f_, X0_jac_);
+  for (int i = 0; i < nx_; ++i) {
+    values[k++] = 1.0;
+    if (parametric)
+      for (int j = 0; j < np_; ++j) values[k++] = -X0_jac_(i, j);
+  }
+  for (int t = 0; t < horizon_; ++t) {
+    problem_.dynamics(t).Jacobian(StateAt(z, t), ControlAt(z, t), theta, f_, J_);
+    for (int i = 0; i < nx_; ++i) {
+      for (int j = 0; j < nxu; ++j) values[k++] = -J_(i, j);
+      values[k++] = 1.0;
+      for (int j = 0; j < np_; ++j) values[k++] = -J_(i, nxu + j);
+    }
+  }
+}
+
+void TranscriptionForm::HessianValues(const double* z, double sigma, const double* lambda, double* values) const {
+  const auto theta = Theta(z);
+  const int nxu = nx_ + nu_;
+  theta_hessian_.setZero();
+  auto accumulate_theta = [&](const Matrix& H, int offset) {
+    int k = 0;
+    for (int i = 0; i < np_; ++i)
+      for (int j = 0; j <= i; ++j) theta_hessian_[k++] += H(offset + i, offset + j);
+  };
+  // Stage blocks: σ∇²ℓ_t - Σ_i λ_{t+1,i} ∇²F_t,i  (c_{t+1} = x_{t+1} - F_t).
+  int k = 0;
+  const int theta_rows_start = horizon_ * nxu * (nxu + 1) / 2 + nx_ * (nx_ + 1) / 2;
+  int kt = theta_rows_start;  // θ rows against stage variables, in pattern order
+  for (int t = 0; t < horizon_; ++t) {
+    const auto x = StateAt(z, t);
+    const auto u = ControlAt(z, t);
+    lambda_ = -Eigen::Map<const Vector>(lambda + (t + 1) * nx_, nx_);
+    problem_.dynamics(t).WeightedHessian(x, u, theta, lambda_, H_);
+    problem_.stage_cost(t).GradientAndHessian(x, u, theta, g_, H_cost_);
+    H_ += sigma * H_cost_;
+    for (int a = 0; a < nxu; ++a)
+      for (int b = 0; b <= a; ++b) values[k++] = H_(a, b);
+    for (int i = 0; i < np_; ++i)
+      for (int a = 0; a < nxu; ++a) values[kt++] = H_(nxu + i, a);
+    accumulate_theta(H_, nxu);
+  }
+  // Terminal: σ∇²Φ over (x_T, θ).
+  auto g_terminal = g_.head(nx_ + np_);
+  auto H_terminal = H_cost_.topLeftCorner(nx_ + np_, nx_ + np_);
+  problem_.terminal_cost().GradientAndHessian(StateAt(z, horizon_), Vector(), theta, g_terminal, H_terminal);
+  H_.topLeftCorner(nx_ + np_, nx_ + np_) = sigma * H_terminal;
+  for (int a = 0; a < nx_; ++a)
+    for (int b = 0; b <= a; ++b) values[k++] = H_(a, b);
+  for (int i = 0; i < np_; ++i)
+    for (int a = 0; a < nx_; ++a) values[kt++] = H_(nx_ + i, a);
+  accumulate_theta(H_, nx_);
+  // c_0 = x_0 - x_0(θ): -Σ λ_0,i ∇²x_0,i(θ).
+  if (problem_.has_parametric_initial_state()) {
+    lambda_ = -Eigen::Map<const Vector>(lambda, nx_);
+    problem_.initial_state_model().WeightedHessian(theta, lambda_, X0_hess_);
+    int kk = 0;
+    for (int i = 0; i < np_; ++i)
+      for (int j = 0; j <= i; ++j) theta_hessian_[kk++] += X0_hess_(i, j);
+  }
+  for (int i = 0; i < theta_hessian_.size(); ++i) values[kt++] = theta_hessian_[i];
+}
+
+double TranscriptionForm::MaxDefect(const double* z) const {
+  Vector c(m_);
+  Constraints(z, c.data());
+  return c.cwiseAbs().maxCoeff();
+}
+
+}  // namespace ocp

@@ -1,0 +1,106 @@
+// The transcription NLP's derivatives against finite differences on every task: gradient of
+// f, Jacobian of c, and the exact Lagrangian Hessian (against central differences of the
+// exact Lagrangian gradient σ∇f + Jᵀλ). Also the layout and the initial guess.
+#include "ocp/transcription_form.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "problems/registry.h"
+
+namespace ocp {
+namespace {
+
+Matrix DenseJacobian(const TranscriptionForm& form, const Vector& z) {
+  std::vector<double> values(form.jacobian_nonzeros());
+  form.JacobianValues(z.data(), values.data());
+  Matrix J = Matrix::Zero(form.num_constraints(), form.num_variables());
+  for (int k = 0; k < form.jacobian_nonzeros(); ++k) J(form.jacobian_rows()[k], form.jacobian_cols()[k]) += values[k];
+  return J;
+}
+
+Vector LagrangianGradient(const TranscriptionForm& form, const Vector& z, double sigma, const Vector& lambda) {
+  Vector g(form.num_variables());
+  form.ObjectiveGradient(z.data(), g.data());
+  return sigma * g + DenseJacobian(form, z).transpose() * lambda;
+}
+
+class TranscriptionTasks : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(TranscriptionTasks, DerivativesMatchFiniteDifferences) {
+  const TranscriptionForm form(tasks::FindTask(GetParam()).make({20, Integrator::kRK4}));
+  const Problem& p = form.problem();
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  Vector z;
+  const Matrix U = p.initial_controls() + 0.2 * Matrix::NullaryExpr(p.nu(), p.horizon(), [&] { return unit(rng); });
+  ASSERT_TRUE(form.InitialGuess(U, p.nominal_theta(), z));
+  z.head(z.size() - p.np()) += 0.1 * Vector::NullaryExpr(z.size() - p.np(), [&] { return unit(rng); });
+  const int n = form.num_variables(), m = form.num_constraints();
+  const Vector lambda = Vector::NullaryExpr(m, [&] { return unit(rng); });
+  const double sigma = 0.7;
+  // Relative steps: θ components have their own scales.
+  auto step = [&](int j) { return 1e-6 * std::max(j >= form.theta_offset() ? std::abs(z[j]) : 1.0, std::abs(z[j])); };
+
+  Vector g(n), c_plus(m), c_minus(m);
+  form.ObjectiveGradient(z.data(), g.data());
+  const Matrix J = DenseJacobian(form, z);
+  const Vector grad_L = LagrangianGradient(form, z, sigma, lambda);
+  std::vector<double> h(form.hessian_nonzeros());
+  form.HessianValues(z.data(), sigma, lambda.data(), h.data());
+  Matrix H = Matrix::Zero(n, n);
+  for (int k = 0; k < form.hessian_nonzeros(); ++k) {
+    const int r = form.hessian_rows()[k], col = form.hessian_cols()[k];
+    ASSERT_GE(r, col) << "lower triangle only";
+    H(r, col) += h[k];
+    if (r != col) H(col, r) += h[k];
+  }
+  double g_err = 0, J_err = 0, H_err = 0;
+  const double g_scale = std::max(1.0, g.cwiseAbs().maxCoeff()), J_scale = std::max(1.0, J.cwiseAbs().maxCoeff()),
+               H_scale = std::max(1.0, H.cwiseAbs().maxCoeff());
+  for (int j = 0; j < n; ++j) {
+    Vector zp = z, zm = z;
+    const double hj = step(j);
+    zp[j] += hj;
+    zm[j] -= hj;
+    g_err = std::max(g_err, std::abs((form.Objective(zp.data()) - form.Objective(zm.data())) / (2 * hj) - g[j]));
+    form.Constraints(zp.data(), c_plus.data());
+    form.Constraints(zm.data(), c_minus.data());
+    J_err = std::max(J_err, ((c_plus - c_minus) / (2 * hj) - J.col(j)).cwiseAbs().maxCoeff());
+    const Vector dgrad = (LagrangianGradient(form, zp, sigma, lambda) - LagrangianGradient(form, zm, sigma, lambda)) / (2 * hj);
+    H_err = std::max(H_err, (dgrad - H.col(j)).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(g_err / g_scale, 1e-6);
+  EXPECT_LT(J_err / J_scale, 1e-6);
+  EXPECT_LT(H_err / H_scale, 1e-5);
+  // The initial guess is a rollout: only the perturbed states leave defects.
+  Vector z0;
+  ASSERT_TRUE(form.InitialGuess(U, p.nominal_theta(), z0));
+  EXPECT_LT(form.MaxDefect(z0.data()), 1e-12);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllTasks, TranscriptionTasks,
+                         ::testing::Values("lqr", "pendulum", "cartpole", "acrobot", "quadrotor", "brachistochrone"),
+                         [](const auto& info) { return info.param; });
+
+TEST(TranscriptionForm, LayoutAndBounds) {
+  const TranscriptionForm form(tasks::FindTask("pendulum").make({3}));
+  EXPECT_EQ(form.num_variables(), 3 * 3 + 2 + 3);
+  EXPECT_EQ(form.num_constraints(), 4 * 2);
+  EXPECT_EQ(form.control_offset(1), 5);
+  EXPECT_EQ(form.theta_offset(), 11);
+  Vector lower, upper;
+  form.VariableBounds(lower, upper);
+  EXPECT_EQ(upper[form.control_offset(2)], 5.0);
+  EXPECT_EQ(lower[form.state_offset(0)], -INFINITY);
+  Matrix X = Matrix::Random(2, 4), U = Matrix::Random(1, 3), X2, U2;
+  Vector theta = Vector::Random(3), theta2;
+  form.Unpack(form.Pack(X, U, theta), X2, U2, theta2);
+  EXPECT_EQ(X, X2);
+  EXPECT_EQ(U, U2);
+  EXPECT_EQ(theta, theta2);
+}
+
+}  // namespace
+}  // namespace ocp
