@@ -75,12 +75,13 @@ add_library(ocp_solvers
   solvers/ddp/box_qp.cpp
   solvers/ddp/pddp_solver.cpp
   solvers/ddp/pddp_workspace.cpp
+  solvers/ipopt/ipopt_solver.cpp
 )
 add_library(ocpbench::solvers ALIAS ocp_solvers)
 set_target_properties(ocp_solvers PROPERTIES EXPORT_NAME solvers)
 target_include_directories(ocp_solvers PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/solvers>
                                               $<INSTALL_INTERFACE:include/ocpbench/solvers>)
-target_link_libraries(ocp_solvers PUBLIC ocp PRIVATE ocp_warnings)
+target_link_libraries(ocp_solvers PUBLIC ocp PRIVATE PkgConfig::IPOPT ocp_warnings)
 
 # ---- CLI and benchmarks ------------------------------------------------------------------------
 if(OCP_BUILD_BENCHMARKS)

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "ddp/pddp_solver.h"
+#include "ipopt/ipopt_solver.h"
 #include "ocp/autodiff.h"
 #include "ocp/derivative_check.h"
 #include "ocp/problem.h"
@@ -36,6 +38,7 @@ int main() {
   def.terminal_cost = ocp::MakeAutoDiffTerminalCost(Final{});
   def.x0 = ocp::Vector::Ones(2);
   def.theta = ocp::Vector::Constant(1, 4.0);
+  def.theta_bounds = ocp::Bounds::Box(ocp::Vector::Constant(1, 1.0), ocp::Vector::Constant(1, 10.0));
   const ocp::Problem problem(def);
 
   const ocp::Vector x = ocp::Vector::Ones(2), u = ocp::Vector::Constant(1, 0.3), lambda = ocp::Vector::Ones(2);
@@ -43,6 +46,12 @@ int main() {
   std::printf("outside task %s: T=%d nx=%d nu=%d np=%d, %s; built-in tasks: %zu\n", problem.name().c_str(),
               problem.horizon(), problem.nx(), problem.nu(), problem.np(), check.Summary().c_str(),
               ocp::tasks::AllTasks().size());
-  const bool ok = check.first_order_error < 1e-6 && check.second_order_error < 1e-4 && ocp::tasks::AllTasks().size() >= 5;
+  // Solve it with PDDP (stiffness free) and with Ipopt on the transcription: same optimum.
+  const ocp::SolveReport pddp = ocp::PddpSolver(problem).Solve();
+  const ocp::SolveReport ipopt = ocp::IpoptSolver(problem).Solve();
+  std::printf("%s\n%s\n", pddp.BriefReport().c_str(), ipopt.BriefReport().c_str());
+  const bool ok = check.first_order_error < 1e-6 && check.second_order_error < 1e-4 &&
+                  ocp::tasks::AllTasks().size() >= 5 && pddp.status == ocp::SolveStatus::kConverged &&
+                  ipopt.status == ocp::SolveStatus::kConverged && std::abs(pddp.cost - ipopt.cost) < 1e-6 * pddp.cost;
   return ok ? 0 : 1;
 }

@@ -1,0 +1,259 @@
+#include "ipopt_solver.h"
+
+#include <IpIpoptApplication.hpp>
+#include <IpIpoptCalculatedQuantities.hpp>
+#include <IpTNLP.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "ocp/shooting_form.h"
+#include "ocp/transcription_form.h"
+
+namespace ocp {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double Seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+
+// The TNLP adapter: forwards every callback to the TranscriptionForm, times them, and keeps
+// the iteration log and the final point.
+class TranscriptionTnlp final : public Ipopt::TNLP {
+ public:
+  // fix_parameters: θ's bounds collapse to its starting value (Ipopt then treats it as fixed).
+  TranscriptionTnlp(const TranscriptionForm& form, Vector start, bool fix_parameters, SolveReport& report,
+                    Clock::time_point t0)
+      : form_(form), start_(std::move(start)), report_(report), t0_(t0) {
+    form_.VariableBounds(lower_, upper_);
+    if (fix_parameters) {
+      const int np = form_.problem().np();
+      lower_.tail(np) = upper_.tail(np) = start_.tail(np);
+    }
+  }
+
+  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac, Ipopt::Index& nnz_h,
+                    IndexStyleEnum& style) override {
+    n = form_.num_variables();
+    m = form_.num_constraints();
+    nnz_jac = form_.jacobian_nonzeros();
+    nnz_h = form_.hessian_nonzeros();
+    style = C_STYLE;
+    return true;
+  }
+  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index m, Ipopt::Number* g_l,
+                       Ipopt::Number* g_u) override {
+    for (Ipopt::Index i = 0; i < n; ++i) {
+      x_l[i] = std::isfinite(lower_[i]) ? lower_[i] : -2e19;  // Ipopt's "infinite" bounds
+      x_u[i] = std::isfinite(upper_[i]) ? upper_[i] : 2e19;
+    }
+    for (Ipopt::Index j = 0; j < m; ++j) g_l[j] = g_u[j] = 0.0;
+    return true;
+  }
+  bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z, Ipopt::Number*, Ipopt::Number*,
+                          Ipopt::Index, bool init_lambda, Ipopt::Number*) override {
+    if (!init_x || init_z || init_lambda) return false;  // only primal starts are provided
+    for (Ipopt::Index i = 0; i < n; ++i) x[i] = start_[i];
+    return true;
+  }
+  bool eval_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number& f) override {
+    const auto t = Clock::now();
+    f = form_.Objective(x);
+    eval_seconds_ += Seconds(t);
+    return std::isfinite(f);
+  }
+  bool eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number* g) override {
+    const auto t = Clock::now();
+    form_.ObjectiveGradient(x, g);
+    eval_seconds_ += Seconds(t);
+    return true;
+  }
+  bool eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Number* g) override {
+    const auto t = Clock::now();
+    form_.Constraints(x, g);
+    eval_seconds_ += Seconds(t);
+    return true;
+  }
+  bool eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Index nele, Ipopt::Index* rows,
+                  Ipopt::Index* cols, Ipopt::Number* values) override {
+    if (values == nullptr) {
+      for (Ipopt::Index k = 0; k < nele; ++k) {
+        rows[k] = form_.jacobian_rows()[k];
+        cols[k] = form_.jacobian_cols()[k];
+      }
+      return true;
+    }
+    const auto t = Clock::now();
+    form_.JacobianValues(x, values);
+    eval_seconds_ += Seconds(t);
+    return true;
+  }
+  bool eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number sigma, Ipopt::Index, const Ipopt::Number* lambda,
+              bool, Ipopt::Index nele, Ipopt::Index* rows, Ipopt::Index* cols, Ipopt::Number* values) override {
+    if (values == nullptr) {
+      for (Ipopt::Index k = 0; k < nele; ++k) {
+        rows[k] = form_.hessian_rows()[k];
+        cols[k] = form_.hessian_cols()[k];
+      }
+      return true;
+    }
+    const auto t = Clock::now();
+    form_.HessianValues(x, sigma, lambda, values);
+    eval_seconds_ += Seconds(t);
+    return true;
+  }
+  bool intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number obj, Ipopt::Number inf_pr,
+                             Ipopt::Number inf_du, Ipopt::Number, Ipopt::Number, Ipopt::Number regularization,
+                             Ipopt::Number, Ipopt::Number alpha_pr, Ipopt::Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    report_.history.push_back({iter, Seconds(t0_), obj, inf_pr, inf_du, alpha_pr, regularization});
+    return true;
+  }
+  void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number*,
+                         const Ipopt::Number*, Ipopt::Index, const Ipopt::Number*, const Ipopt::Number*,
+                         Ipopt::Number obj, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities* cq) override {
+    solution_ = Eigen::Map<const Vector>(x, n);
+    objective_ = obj;
+    if (cq != nullptr) {
+      dual_infeasibility_ = cq->unscaled_curr_dual_infeasibility(Ipopt::NORM_MAX);
+      constraint_violation_ = cq->unscaled_curr_nlp_constraint_violation(Ipopt::NORM_MAX);
+    }
+  }
+
+  const Vector& solution() const { return solution_; }
+  double objective() const { return objective_; }
+  double dual_infeasibility() const { return dual_infeasibility_; }
+  double eval_seconds() const { return eval_seconds_; }
+
+ private:
+  const TranscriptionForm& form_;
+  Vector start_, lower_, upper_, solution_;
+  SolveReport& report_;
+  Clock::time_point t0_;
+  double objective_ = std::numeric_limits<double>::quiet_NaN();
+  double dual_infeasibility_ = std::numeric_limits<double>::quiet_NaN();
+  double constraint_violation_ = std::numeric_limits<double>::quiet_NaN();
+  double eval_seconds_ = 0.0;
+};
+
+// Ipopt's return codes as a SolveStatus and words.
+SolveStatus MapStatus(Ipopt::ApplicationReturnStatus s, std::string* reason) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded: *reason = "Ipopt: optimal solution found (Solve_Succeeded)"; return SolveStatus::kConverged;
+    case Ipopt::Solved_To_Acceptable_Level:
+      *reason = "Ipopt: solved to acceptable level (acceptable_tol)";
+      return SolveStatus::kConverged;
+    case Ipopt::Maximum_Iterations_Exceeded:
+      *reason = "Ipopt: maximum iterations exceeded";
+      return SolveStatus::kMaxIterations;
+    case Ipopt::Maximum_CpuTime_Exceeded: *reason = "Ipopt: maximum CPU time exceeded"; return SolveStatus::kMaxIterations;
+    case Ipopt::Diverging_Iterates: *reason = "Ipopt: diverging iterates"; return SolveStatus::kDiverged;
+    case Ipopt::Infeasible_Problem_Detected:
+      *reason = "Ipopt: converged to a point of local infeasibility (Infeasible_Problem_Detected)";
+      return SolveStatus::kNumericalFailure;
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+      *reason = "Ipopt: search direction becomes too small";
+      return SolveStatus::kNumericalFailure;
+    case Ipopt::Restoration_Failed: *reason = "Ipopt: restoration phase failed"; return SolveStatus::kNumericalFailure;
+    case Ipopt::Error_In_Step_Computation:
+      *reason = "Ipopt: error in step computation";
+      return SolveStatus::kNumericalFailure;
+    case Ipopt::Invalid_Number_Detected:
+      *reason = "Ipopt: invalid number (NaN/Inf) in a function or derivative";
+      return SolveStatus::kDiverged;
+    case Ipopt::Not_Enough_Degrees_Of_Freedom:
+      *reason = "Ipopt: not enough degrees of freedom";
+      return SolveStatus::kInvalidProblem;
+    case Ipopt::Invalid_Problem_Definition: *reason = "Ipopt: invalid problem definition"; return SolveStatus::kInvalidProblem;
+    case Ipopt::Invalid_Option: *reason = "Ipopt: invalid option"; return SolveStatus::kInvalidOptions;
+    default: *reason = "Ipopt: return status " + std::to_string(static_cast<int>(s)); return SolveStatus::kNumericalFailure;
+  }
+}
+
+}  // namespace
+
+bool IpoptOptions::IsValid(std::string* why) const {
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (!(tolerance > 0.0)) return fail("tolerance must be > 0");
+  if (!(acceptable_tolerance >= tolerance)) return fail("acceptable_tolerance must be >= tolerance");
+  if (!(constraint_tolerance > 0.0)) return fail("constraint_tolerance must be > 0");
+  if (max_iterations < 0) return fail("max_iterations must be >= 0");
+  if (print_level < 0 || print_level > 12) return fail("print_level must lie in [0, 12]");
+  if (mu_strategy != "adaptive" && mu_strategy != "monotone") return fail("mu_strategy must be adaptive or monotone");
+  return true;
+}
+
+IpoptSolver::IpoptSolver(Problem problem, IpoptOptions options) : problem_(std::move(problem)), options_(std::move(options)) {}
+
+SolveReport IpoptSolver::Solve() { return Solve(problem_.initial_controls(), problem_.nominal_theta()); }
+
+SolveReport IpoptSolver::Solve(const Matrix& initial_controls, const Vector& initial_theta) {
+  const Clock::time_point start = Clock::now();
+  SolveReport report;
+  report.solver = options_.exact_hessian ? "ipopt" : "ipopt-lbfgs";
+  if (!options_.optimize_parameters) report.solver += "-fixed-theta";
+  report.derivative_source = DerivativeSourceName(problem_.dynamics(0).derivative_source());
+  std::string why;
+  if (!options_.IsValid(&why)) {
+    report.status = SolveStatus::kInvalidOptions;
+    report.reason = why;
+    return report;
+  }
+  if (initial_controls.rows() != problem_.nu() || initial_controls.cols() != problem_.horizon() ||
+      initial_theta.size() != problem_.np() || !initial_controls.allFinite() || !initial_theta.allFinite()) {
+    report.status = SolveStatus::kInvalidProblem;
+    report.reason = "initial guess: U must be a finite nu x T matrix and theta a finite np vector";
+    return report;
+  }
+  const TranscriptionForm form(problem_);
+  Vector z0;
+  if (!form.InitialGuess(initial_controls, initial_theta, z0)) {
+    report.status = SolveStatus::kDiverged;
+    report.reason = "initial rollout is not finite";
+    return report;
+  }
+  report.initial_cost = form.Objective(z0.data());
+
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  Ipopt::OptionsList& o = *app->Options();
+  o.SetStringValue("sb", "yes");  // no banner
+  o.SetNumericValue("tol", options_.tolerance);
+  o.SetNumericValue("acceptable_tol", options_.acceptable_tolerance);
+  o.SetNumericValue("constr_viol_tol", options_.constraint_tolerance);
+  o.SetIntegerValue("max_iter", options_.max_iterations);
+  o.SetIntegerValue("print_level", options_.print_level);
+  o.SetStringValue("mu_strategy", options_.mu_strategy);
+  o.SetStringValue("linear_solver", options_.linear_solver);
+  o.SetStringValue("hessian_approximation", options_.exact_hessian ? "exact" : "limited-memory");
+  bool options_ok = true;
+  for (const auto& [k, v] : options_.string_options) options_ok = options_ok && o.SetStringValue(k, v);
+  for (const auto& [k, v] : options_.numeric_options) options_ok = options_ok && o.SetNumericValue(k, v);
+  for (const auto& [k, v] : options_.integer_options) options_ok = options_ok && o.SetIntegerValue(k, v);
+  if (!options_ok || app->Initialize() != Ipopt::Solve_Succeeded) {
+    report.status = SolveStatus::kInvalidOptions;
+    report.reason = "Ipopt rejected an option (see string/numeric/integer_options)";
+    return report;
+  }
+
+  Ipopt::SmartPtr<TranscriptionTnlp> nlp = new TranscriptionTnlp(form, z0, !options_.optimize_parameters, report, start);
+  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
+  report.status = MapStatus(status, &report.reason);
+  report.timing.total_s = Seconds(start);
+  report.timing.derivatives_s = nlp->eval_seconds();
+  report.timing.backward_s = report.timing.total_s - report.timing.derivatives_s;  // KKT factorisation and the rest
+  report.iterations = report.history.empty() ? 0 : report.history.back().iteration;
+  if (nlp->solution().size() == form.num_variables()) {
+    const Vector& z = nlp->solution();
+    form.Unpack(z, report.states, report.controls, report.theta);
+    report.cost = form.Objective(z.data());
+    report.max_defect = form.MaxDefect(z.data());
+    report.max_bound_violation = ShootingForm(problem_).BoundViolation(report.states, report.controls, report.theta);
+    report.stationarity = nlp->dual_infeasibility();
+  }
+  return report;
+}
+
+}  // namespace ocp

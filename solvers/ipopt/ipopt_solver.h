@@ -1,0 +1,50 @@
+// Ipopt (interior point, exact sparse Hessian) on the TranscriptionForm: the baseline a careful
+// user would set up, with the same initial guess PDDP gets (a rollout of the initial controls).
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "ocp/problem.h"
+#include "ocp/solve_report.h"
+
+namespace ocp {
+
+struct IpoptOptions {
+  double tolerance = 1e-8;              // Ipopt "tol": scaled NLP error at convergence
+  double acceptable_tolerance = 1e-6;   // "acceptable_tol": reported as converged (acceptable) if stuck there
+  double constraint_tolerance = 1e-8;   // "constr_viol_tol": absolute max defect at convergence
+  int max_iterations = 3000;            // "max_iter"
+  int print_level = 0;                  // "print_level": 0 silent ... 12 everything
+  std::string mu_strategy = "adaptive"; // "mu_strategy": adaptive (robust) or monotone (Fiacco-McCormick)
+  std::string linear_solver = "mumps";  // "linear_solver": Debian's Ipopt 3.11 ships MUMPS
+  // true: θ is a decision variable; false: θ is held at its initial value (as DDP / iLQR do).
+  bool optimize_parameters = true;
+  // true: the exact Lagrangian Hessian; false: Ipopt's limited-memory quasi-Newton (for comparison runs).
+  bool exact_hessian = true;
+  // Any other Ipopt option, passed through as given (e.g. {"nlp_scaling_method", "none"}).
+  std::vector<std::pair<std::string, std::string>> string_options;
+  std::vector<std::pair<std::string, double>> numeric_options;
+  std::vector<std::pair<std::string, int>> integer_options;
+
+  // Names the first field that breaks a rule; true if none does.
+  bool IsValid(std::string* why) const;
+};
+
+class IpoptSolver {
+ public:
+  explicit IpoptSolver(Problem problem, IpoptOptions options = {});
+  // From a rollout of the problem's initial controls with its nominal θ.
+  SolveReport Solve();
+  // From a rollout of the given controls and parameters.
+  SolveReport Solve(const Matrix& initial_controls, const Vector& initial_theta);
+
+  const Problem& problem() const { return problem_; }
+
+ private:
+  Problem problem_;
+  IpoptOptions options_;
+};
+
+}  // namespace ocp

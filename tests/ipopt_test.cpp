@@ -1,0 +1,120 @@
+// Ipopt on the transcription form against independent answers: the Riccati optimum, DDP's
+// swing-up optima, parameter recovery from noiseless data, and bad input as statuses.
+#include "ipopt/ipopt_solver.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ddp/pddp_solver.h"
+#include "ocp/autodiff.h"
+#include "problems/lqr.h"
+#include "problems/pendulum.h"
+#include "problems/quadratic_costs.h"
+#include "problems/registry.h"
+
+namespace ocp {
+namespace {
+
+IpoptOptions FixedTheta() {
+  IpoptOptions o;
+  o.optimize_parameters = false;
+  o.tolerance = 1e-10;
+  return o;
+}
+PddpOptions Ddp() {
+  PddpOptions o;
+  o.optimize_parameters = false;
+  return o;
+}
+
+TEST(Ipopt, LqrReachesTheDdpRiccatiOptimum) {
+  // DDP solves the LQR exactly in one step (checked against the Riccati recursion in
+  // pddp_test); Ipopt must reach the same cost and controls.
+  const Problem p = tasks::MakeLqr();
+  const SolveReport ddp = PddpSolver(p, Ddp()).Solve();
+  ASSERT_EQ(ddp.status, SolveStatus::kConverged);
+  const SolveReport r = IpoptSolver(p, FixedTheta()).Solve();
+  ASSERT_EQ(r.status, SolveStatus::kConverged) << r.reason;
+  EXPECT_NEAR(r.cost, ddp.cost, 1e-8 * ddp.cost);
+  EXPECT_LT((r.controls - ddp.controls).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_LT(r.max_defect, 1e-9);
+  EXPECT_EQ(r.theta, p.nominal_theta());
+}
+
+TEST(Ipopt, SwingUpsAgreeWithDdpFromTheSameStart) {
+  for (const std::string task : {"pendulum", "cartpole", "acrobot"}) {
+    const Problem p = tasks::FindTask(task).make({});
+    const SolveReport ddp = PddpSolver(p, Ddp()).Solve();
+    const SolveReport ipopt = IpoptSolver(p, FixedTheta()).Solve();
+    ASSERT_EQ(ddp.status, SolveStatus::kConverged) << task;
+    ASSERT_EQ(ipopt.status, SolveStatus::kConverged) << task << ": " << ipopt.reason;
+    std::printf("%s: DDP %.10f (%d it), Ipopt %.10f (%d it)\n", task.c_str(), ddp.cost, ddp.iterations, ipopt.cost,
+                ipopt.iterations);
+    EXPECT_NEAR(ipopt.cost, ddp.cost, 1e-6 * ddp.cost) << task;
+    EXPECT_LE(ipopt.max_bound_violation, 1e-8) << task;
+    EXPECT_LT(ipopt.max_defect, 1e-7) << task;  // Ipopt stops once its scaled error is below tol
+  }
+}
+
+TEST(Ipopt, RecoversPendulumParametersFromNoiselessStates) {
+  const int T = 80;
+  const double dt = 0.05;
+  const Vector theta_true = (Vector(3) << 1.0, 1.0, 0.1).finished();
+  const auto dynamics = MakeDiscretizedDynamics(tasks::PendulumDynamics{}, Integrator::kRK4, dt);
+  Matrix X(2, T + 1), U(1, T);
+  X.col(0) << 0.3, 0.0;
+  for (int t = 0; t < T; ++t) {
+    U(0, t) = 2.0 * std::sin(0.15 * t) + 0.5 * std::cos(0.41 * t);
+    dynamics->Evaluate(X.col(t), U.col(t), theta_true, X.col(t + 1));
+  }
+  ProblemDefinition def;
+  for (int t = 0; t < T; ++t) {
+    tasks::DiagonalQuadraticStageCost<2, 1, 3> cost;
+    cost.q = {100.0, 10.0};
+    cost.r = {10.0};
+    cost.x_ref = {X(0, t), X(1, t)};
+    cost.u_ref = {U(0, t)};
+    def.stages.push_back({dynamics, MakeAutoDiffStageCost(cost)});
+  }
+  tasks::DiagonalQuadraticTerminalCost<2, 3> terminal;
+  terminal.q = {100.0, 10.0};
+  terminal.x_ref = {X(0, T), X(1, T)};
+  def.terminal_cost = MakeAutoDiffTerminalCost(terminal);
+  def.x0 = X.col(0);
+  def.theta = (Vector(3) << 1.4, 0.8, 0.3).finished();
+  def.theta_bounds = Bounds::Box((Vector(3) << 0.1, 0.2, 0.0).finished(), (Vector(3) << 10.0, 5.0, 2.0).finished());
+  def.initial_controls = U;
+  IpoptOptions o;
+  o.tolerance = 1e-12;
+  const SolveReport r = IpoptSolver(Problem(def), o).Solve();
+  ASSERT_EQ(r.status, SolveStatus::kConverged) << r.reason;
+  EXPECT_LT(((r.theta - theta_true).array() / theta_true.array()).abs().maxCoeff(), 1e-6) << r.theta.transpose();
+}
+
+TEST(Ipopt, BadInputBecomesAStatus) {
+  const Problem p = tasks::MakePendulum({20});
+  SolveReport r = IpoptSolver(p).Solve(Matrix::Constant(1, 20, NAN), p.nominal_theta());
+  EXPECT_EQ(r.status, SolveStatus::kInvalidProblem);
+  IpoptOptions bad;
+  bad.mu_strategy = "fastest";
+  r = IpoptSolver(p, bad).Solve();
+  EXPECT_EQ(r.status, SolveStatus::kInvalidOptions);
+  EXPECT_NE(r.reason.find("mu_strategy"), std::string::npos);
+  IpoptOptions unknown;
+  unknown.string_options = {{"no_such_option", "yes"}};
+  EXPECT_EQ(IpoptSolver(p, unknown).Solve().status, SolveStatus::kInvalidOptions);
+
+  // States that the torque limit cannot reach: φ ≥ 3 from the very first step.
+  ProblemDefinition def = p.definition();
+  def.state_bounds = Bounds::Box((Vector(2) << 3.0, -INFINITY).finished(), (Vector(2) << INFINITY, INFINITY).finished());
+  IpoptOptions quick;
+  quick.max_iterations = 200;
+  quick.optimize_parameters = false;
+  r = IpoptSolver(Problem(def), quick).Solve();
+  EXPECT_FALSE(r.status == SolveStatus::kConverged) << r.reason;
+  EXPECT_FALSE(r.reason.empty());
+}
+
+}  // namespace
+}  // namespace ocp
