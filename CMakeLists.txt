@@ -76,12 +76,14 @@ add_library(ocp_solvers
   solvers/ddp/pddp_solver.cpp
   solvers/ddp/pddp_workspace.cpp
   solvers/ipopt/ipopt_solver.cpp
+  solvers/sqp/sparse_ldl.cpp
+  solvers/sqp/sqp_solver.cpp
 )
 add_library(ocpbench::solvers ALIAS ocp_solvers)
 set_target_properties(ocp_solvers PROPERTIES EXPORT_NAME solvers)
 target_include_directories(ocp_solvers PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/solvers>
                                               $<INSTALL_INTERFACE:include/ocpbench/solvers>)
-target_link_libraries(ocp_solvers PUBLIC ocp PRIVATE PkgConfig::IPOPT ocp_warnings)
+target_link_libraries(ocp_solvers PUBLIC ocp PRIVATE PkgConfig::IPOPT SuiteSparse::ldl SuiteSparse::amd ocp_warnings)
 
 # ---- CLI and benchmarks ------------------------------------------------------------------------
 if(OCP_BUILD_BENCHMARKS)
@@ -108,4 +110,5 @@ configure_package_config_file(cmake/ocpbenchConfig.cmake.in ${CMAKE_CURRENT_BINA
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ocpbenchConfigVersion.cmake
                                  COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ocpbenchConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/ocpbenchConfigVersion.cmake
+              cmake/FindSuiteSparse.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ocpbench)

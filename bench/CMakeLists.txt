@@ -10,3 +10,6 @@ target_link_libraries(pddp_backward_benchmark PRIVATE ocp_tasks ocp_solvers benc
 
 add_executable(pddp_scaling pddp_scaling.cpp)
 target_link_libraries(pddp_scaling PRIVATE ocp_tasks ocp_solvers ocp_warnings)
+
+add_executable(solver_scaling solver_scaling.cpp)
+target_link_libraries(solver_scaling PRIVATE ocp_tasks ocp_solvers ocp_warnings)

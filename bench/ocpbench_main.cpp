@@ -1,7 +1,7 @@
 // ocpbench: the command-line front end.
 //   ocpbench list                       tasks with their dimensions and default horizon
 //   ocpbench check --task NAME          derivative check of the task against finite differences
-//   ocpbench solve --task NAME --solver ddp|ilqr|pddp|pddp-gn [--horizon T] [--full]
+//   ocpbench solve --task NAME --solver ddp|ilqr|pddp|pddp-gn|ipopt|sqp[-fixed-theta] [--horizon T] [--full]
 //                                       solve once and print the solver's report
 #include <CLI/CLI.hpp>
 
@@ -10,6 +10,8 @@
 #include <random>
 
 #include "ddp/pddp_solver.h"
+#include "ipopt/ipopt_solver.h"
+#include "sqp/sqp_solver.h"
 #include "ocp/derivative_check.h"
 #include "problems/registry.h"
 
@@ -51,11 +53,26 @@ int CheckTask(const std::string& name, const std::string& integrator) {
 // Returns 0 if the solve's result is usable, 1 otherwise.
 int SolveTask(const std::string& name, const std::string& solver, int horizon, bool full_report) {
   const ocp::Problem p = ocp::tasks::FindTask(name).make({horizon});
-  ocp::PddpOptions options;
-  if (solver == "ddp" || solver == "ilqr") options.optimize_parameters = false;
-  else if (solver != "pddp" && solver != "pddp-gn") throw std::invalid_argument("unknown solver '" + solver + "' (known: ddp, ilqr, pddp, pddp-gn)");
-  if (solver == "ilqr" || solver == "pddp-gn") options.second_order = ocp::PddpOptions::SecondOrder::kGaussNewton;
-  const ocp::SolveReport r = ocp::PddpSolver(p, options).Solve();
+  ocp::SolveReport r;
+  if (solver == "ipopt" || solver == "ipopt-fixed-theta") {
+    ocp::IpoptOptions options;
+    options.optimize_parameters = solver == "ipopt";
+    r = ocp::IpoptSolver(p, options).Solve();
+  } else if (solver == "sqp" || solver == "sqp-fixed-theta") {
+    ocp::SqpOptions options;
+    options.optimize_parameters = solver == "sqp";
+    r = ocp::SqpSolver(p, options).Solve();
+  } else {
+    ocp::PddpOptions options;
+    if (solver == "ddp" || solver == "ilqr") {
+      options.optimize_parameters = false;
+    } else if (solver != "pddp" && solver != "pddp-gn") {
+      throw std::invalid_argument("unknown solver '" + solver +
+                                  "' (known: ddp, ilqr, pddp, pddp-gn, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta)");
+    }
+    if (solver == "ilqr" || solver == "pddp-gn") options.second_order = ocp::PddpOptions::SecondOrder::kGaussNewton;
+    r = ocp::PddpSolver(p, options).Solve();
+  }
   std::printf("%s T=%d: %s\n", name.c_str(), p.horizon(), full_report ? r.FullReport().c_str() : r.BriefReport().c_str());
   return r.usable() ? 0 : 1;
 }
@@ -75,7 +92,7 @@ int main(int argc, char** argv) {
   int horizon = 0;
   bool full_report = false;
   solve->add_option("--task", task, "task name (see `ocpbench list`)")->capture_default_str();
-  solve->add_option("--solver", solver, "ddp, ilqr, pddp or pddp-gn")->capture_default_str();
+  solve->add_option("--solver", solver, "ddp, ilqr, pddp, pddp-gn, ipopt[-fixed-theta], sqp[-fixed-theta]")->capture_default_str();
   solve->add_option("--horizon", horizon, "number of stages T (0: the task's default)")->capture_default_str();
   solve->add_flag("--full", full_report, "print the full report with the iteration log");
   CLI11_PARSE(app, argc, argv);

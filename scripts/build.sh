@@ -5,7 +5,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ "${OCP_SANITIZE:-0}" = "1" ]; then
-  dir=build-sanitize; flags=(-DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g1" -DOCP_SANITIZE=ON)
+  # Benchmarks are not built here: they only time things, and compile time is CI's budget.
+  dir=build-sanitize; flags=(-DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g1" -DOCP_SANITIZE=ON -DOCP_BUILD_BENCHMARKS=OFF)
 else
   dir=build; flags=(-DCMAKE_BUILD_TYPE=Release)
 fi

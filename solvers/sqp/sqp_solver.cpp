@@ -1,0 +1,403 @@
+#include "sqp_solver.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numeric>
+#include <tuple>
+
+#include "ocp/shooting_form.h"
+#include "ocp/transcription_form.h"
+#include "sparse_ldl.h"
+
+namespace ocp {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double Seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The KKT matrix [W + D, Jᵀ; J, -εI] of a TranscriptionForm as a full symmetric CSC pattern,
+// with, for every Hessian / Jacobian / diagonal entry of the form, its position(s) in the values.
+class KktMatrix {
+ public:
+  explicit KktMatrix(const TranscriptionForm& form) : n_(form.num_variables()), m_(form.num_constraints()) {
+    const int N = n_ + m_;
+    // (column, row, source): source < 0 is the diagonal -1 - i; then Hessian entries, then Jacobian.
+    std::vector<std::tuple<int, int, int>> entries;
+    const int nh = form.hessian_nonzeros(), nj = form.jacobian_nonzeros();
+    for (int i = 0; i < N; ++i) entries.emplace_back(i, i, -1 - i);
+    for (int k = 0; k < nh; ++k) {
+      const int r = form.hessian_rows()[k], c = form.hessian_cols()[k];
+      entries.emplace_back(c, r, k);
+      if (r != c) entries.emplace_back(r, c, k);
+    }
+    for (int k = 0; k < nj; ++k) {
+      const int r = n_ + form.jacobian_rows()[k], c = form.jacobian_cols()[k];
+      entries.emplace_back(c, r, nh + k);
+      entries.emplace_back(r, c, nh + k);
+    }
+    std::sort(entries.begin(), entries.end());
+    std::vector<int> col_start(N + 1, 0), rows;
+    diagonal_.assign(N, -1);
+    hessian_.assign(nh, {});
+    jacobian_.assign(nj, {});
+    int last_col = -1, last_row = -1;
+    for (const auto& [c, r, source] : entries) {
+      if (c != last_col || r != last_row) {
+        rows.push_back(r);
+        ++col_start[c + 1];
+        last_col = c;
+        last_row = r;
+      }
+      const int position = static_cast<int>(rows.size()) - 1;
+      if (source < 0) {
+        diagonal_[-1 - source] = position;
+      } else if (source < nh) {
+        hessian_[source].push_back(position);
+      } else {
+        jacobian_[source - nh].push_back(position);
+      }
+    }
+    std::partial_sum(col_start.begin(), col_start.end(), col_start.begin());
+    values_.assign(rows.size(), 0.0);
+    ldl_ = std::make_unique<SparseLdl>(std::move(col_start), std::move(rows));
+  }
+
+  // Assembles and factorises [W + diag(primal_diagonal), Jᵀ; J, -εI]; false on a zero pivot.
+  bool Factor(const std::vector<double>& hessian, const std::vector<double>& jacobian, const Vector& primal_diagonal,
+              double epsilon) {
+    std::fill(values_.begin(), values_.end(), 0.0);
+    for (size_t k = 0; k < hessian_.size(); ++k)
+      for (int position : hessian_[k]) values_[position] += hessian[k];
+    for (size_t k = 0; k < jacobian_.size(); ++k)
+      for (int position : jacobian_[k]) values_[position] += jacobian[k];
+    for (int i = 0; i < n_; ++i) values_[diagonal_[i]] += primal_diagonal[i];
+    for (int j = 0; j < m_; ++j) values_[diagonal_[n_ + j]] -= epsilon;
+    return ldl_->Factor(values_);
+  }
+  // True if the last factorisation has n positive and m negative pivots.
+  bool HasCorrectInertia() const { return ldl_->positive_pivots() == n_ && ldl_->negative_pivots() == m_; }
+  void Solve(Vector& rhs) const { ldl_->Solve(rhs); }
+
+ private:
+  int n_, m_;
+  std::vector<int> diagonal_;
+  std::vector<std::vector<int>> hessian_, jacobian_;
+  std::vector<double> values_;
+  std::unique_ptr<SparseLdl> ldl_;
+};
+
+// Jᵀ v and J v from the triplet values.
+void JacobianTransposeTimes(const TranscriptionForm& form, const std::vector<double>& J, const Vector& v, Vector& out) {
+  out.setZero(form.num_variables());
+  for (int k = 0; k < form.jacobian_nonzeros(); ++k) out[form.jacobian_cols()[k]] += J[k] * v[form.jacobian_rows()[k]];
+}
+void JacobianTimes(const TranscriptionForm& form, const std::vector<double>& J, const Vector& v, Vector& out) {
+  out.setZero(form.num_constraints());
+  for (int k = 0; k < form.jacobian_nonzeros(); ++k) out[form.jacobian_rows()[k]] += J[k] * v[form.jacobian_cols()[k]];
+}
+// W v from the lower-triangle values.
+void HessianTimes(const TranscriptionForm& form, const std::vector<double>& H, const Vector& v, Vector& out) {
+  out.setZero(form.num_variables());
+  for (int k = 0; k < form.hessian_nonzeros(); ++k) {
+    const int r = form.hessian_rows()[k], c = form.hessian_cols()[k];
+    out[r] += H[k] * v[c];
+    if (r != c) out[c] += H[k] * v[r];
+  }
+}
+
+// Largest α ∈ (0, 1] keeping s + α Δs ≥ (1 - τ) s for the finite components.
+double FractionToBoundary(const Vector& s, const Vector& ds, const std::vector<bool>& active, double tau) {
+  double alpha = 1.0;
+  for (int i = 0; i < s.size(); ++i)
+    if (active[i] && ds[i] < 0.0) alpha = std::min(alpha, -tau * s[i] / ds[i]);
+  return alpha;
+}
+
+}  // namespace
+
+bool SqpOptions::IsValid(std::string* why) const {
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (!(tolerance > 0.0)) return fail("tolerance must be > 0");
+  if (!(constraint_tolerance > 0.0)) return fail("constraint_tolerance must be > 0");
+  if (max_iterations < 0) return fail("max_iterations must be >= 0");
+  if (max_qp_iterations < 1) return fail("max_qp_iterations must be >= 1");
+  if (!(kkt_regularization > 0.0)) return fail("kkt_regularization must be > 0");
+  if (!(bound_push > 0.0 && bound_push < 0.5)) return fail("bound_push must lie in (0, 0.5)");
+  return true;
+}
+
+SqpSolver::SqpSolver(Problem problem, SqpOptions options) : problem_(std::move(problem)), options_(options) {}
+
+SolveReport SqpSolver::Solve() { return Solve(problem_.initial_controls(), problem_.nominal_theta()); }
+
+SolveReport SqpSolver::Solve(const Matrix& initial_controls, const Vector& initial_theta) {
+  const Clock::time_point start = Clock::now();
+  SolveReport report;
+  report.solver = options_.optimize_parameters ? "sqp" : "sqp-fixed-theta";
+  report.derivative_source = DerivativeSourceName(problem_.dynamics(0).derivative_source());
+  std::string why;
+  if (!options_.IsValid(&why)) {
+    report.status = SolveStatus::kInvalidOptions;
+    report.reason = why;
+    return report;
+  }
+  if (initial_controls.rows() != problem_.nu() || initial_controls.cols() != problem_.horizon() ||
+      initial_theta.size() != problem_.np() || !initial_controls.allFinite() || !initial_theta.allFinite()) {
+    report.status = SolveStatus::kInvalidProblem;
+    report.reason = "initial guess: U must be a finite nu x T matrix and theta a finite np vector";
+    return report;
+  }
+  const TranscriptionForm form(problem_);
+  const int n = form.num_variables(), m = form.num_constraints();
+  Vector z;
+  if (!form.InitialGuess(initial_controls, initial_theta, z)) {
+    report.status = SolveStatus::kDiverged;
+    report.reason = "initial rollout is not finite";
+    return report;
+  }
+  report.initial_cost = form.Objective(z.data());
+
+  // Bounds (θ fixed if asked), and a start strictly inside them.
+  Vector lo, hi;
+  form.VariableBounds(lo, hi);
+  const int np = problem_.np();
+  std::vector<bool> fixed(n, false), has_lo(n), has_hi(n);
+  if (!options_.optimize_parameters)
+    for (int i = n - np; i < n; ++i) fixed[i] = true;
+  for (int i = 0; i < n; ++i) {
+    if (lo[i] == hi[i]) fixed[i] = true;
+    has_lo[i] = !fixed[i] && std::isfinite(lo[i]);
+    has_hi[i] = !fixed[i] && std::isfinite(hi[i]);
+    const double push_lo = has_lo[i] ? options_.bound_push * std::max(1.0, std::abs(lo[i])) : 0.0;
+    const double push_hi = has_hi[i] ? options_.bound_push * std::max(1.0, std::abs(hi[i])) : 0.0;
+    if (has_lo[i] && has_hi[i]) {
+      const double room = 0.25 * (hi[i] - lo[i]);
+      z[i] = std::clamp(z[i], lo[i] + std::min(push_lo, room), hi[i] - std::min(push_hi, room));
+    } else if (has_lo[i]) {
+      z[i] = std::max(z[i], lo[i] + push_lo);
+    } else if (has_hi[i]) {
+      z[i] = std::min(z[i], hi[i] - push_hi);
+    }
+  }
+
+  KktMatrix kkt(form);
+  std::vector<double> hess(form.hessian_nonzeros()), jac(form.jacobian_nonzeros());
+  // Fixed variables (θ when not optimised, equal bounds) are taken out of the QP exactly: their
+  // Hessian rows/columns and Jacobian columns are zeroed in the matrix that is factorised, and
+  // their diagonal is 1 with a zero right-hand side, so d_i = 0.
+  std::vector<double> hess_free(hess.size()), jac_free(jac.size());
+  auto mask_fixed = [&] {
+    for (int k = 0; k < form.hessian_nonzeros(); ++k)
+      hess_free[k] = fixed[form.hessian_rows()[k]] || fixed[form.hessian_cols()[k]] ? 0.0 : hess[k];
+    for (int k = 0; k < form.jacobian_nonzeros(); ++k) jac_free[k] = fixed[form.jacobian_cols()[k]] ? 0.0 : jac[k];
+  };
+  Vector g(n), c(m), lambda = Vector::Zero(m), zl = Vector::Zero(n), zu = Vector::Zero(n);
+  for (int i = 0; i < n; ++i) {
+    if (has_lo[i]) zl[i] = 1.0;
+    if (has_hi[i]) zu[i] = 1.0;
+  }
+  Vector Jt_l(n), Wd(n), Jd(m), rhs(n + m), d(n), y(m), ql(n), qu(n), dd(n), dql(n), dqu(n), sl(n), su(n), diag(n);
+  double delta = 0.0, f = 0.0, theta_max = kInf;
+  std::vector<std::pair<double, double>> filter_;  // (f, θ) pairs that later iterates must not be dominated by
+  double eval_s = 0.0, factor_s = 0.0, line_s = 0.0;
+
+  auto evaluate = [&](const Vector& at, bool with_hessian) {
+    const auto t = Clock::now();
+    f = form.Objective(at.data());
+    form.ObjectiveGradient(at.data(), g.data());
+    form.Constraints(at.data(), c.data());
+    form.JacobianValues(at.data(), jac.data());
+    if (with_hessian) form.HessianValues(at.data(), 1.0, lambda.data(), hess.data());
+    eval_s += Seconds(t);
+  };
+  // Ipopt's KKT error (unscaled quantities, s_max = 100) at (z, λ, ζ) with current f, g, c, J.
+  auto kkt_error = [&](double* stationarity) {
+    JacobianTransposeTimes(form, jac, lambda, Jt_l);
+    double stat = 0.0, compl_ = 0.0, multipliers = lambda.lpNorm<1>();
+    for (int i = 0; i < n; ++i) {
+      if (fixed[i]) continue;
+      stat = std::max(stat, std::abs(g[i] + Jt_l[i] - zl[i] + zu[i]));
+      if (has_lo[i]) compl_ = std::max(compl_, zl[i] * (z[i] - lo[i]));
+      if (has_hi[i]) compl_ = std::max(compl_, zu[i] * (hi[i] - z[i]));
+      multipliers += zl[i] + zu[i];
+    }
+    *stationarity = stat;
+    const double s_d = std::max(100.0, multipliers / (n + m)) / 100.0;
+    const double s_c = std::max(100.0, (zl.lpNorm<1>() + zu.lpNorm<1>()) / n) / 100.0;
+    return std::max({stat / s_d, c.lpNorm<Eigen::Infinity>(), compl_ / s_c});
+  };
+  auto finish = [&](SolveStatus status, const std::string& reason) {
+    report.status = status;
+    report.reason = reason;
+    form.Unpack(z, report.states, report.controls, report.theta);
+    report.cost = form.Objective(z.data());
+    report.max_defect = form.MaxDefect(z.data());
+    report.max_bound_violation = ShootingForm(problem_).BoundViolation(report.states, report.controls, report.theta);
+    report.timing = {eval_s, factor_s, line_s, Seconds(start)};
+    return report;
+  };
+
+  evaluate(z, true);
+  for (int iteration = 0;; ++iteration) {
+    double stationarity = 0.0;
+    const double error = kkt_error(&stationarity);
+    report.stationarity = stationarity;
+    report.history.push_back({iteration, Seconds(start), f, c.lpNorm<Eigen::Infinity>(), stationarity,
+                              iteration == 0 ? 0.0 : report.history.back().step, delta});
+    if (options_.verbose)
+      std::fprintf(stderr, "sqp it %3d f %.10e inf_pr %.2e inf_du %.2e delta %.1e step %.3g\n", iteration, f,
+                   c.lpNorm<Eigen::Infinity>(), stationarity, delta, report.history.size() > 1 ? report.history[report.history.size() - 2].step : 0.0);
+    if (!std::isfinite(error)) return finish(SolveStatus::kDiverged, "non-finite function or derivative values");
+    if (error <= options_.tolerance && c.lpNorm<Eigen::Infinity>() <= options_.constraint_tolerance)
+      return finish(SolveStatus::kConverged, "KKT error below tolerance (Ipopt's scaled definition)");
+    if (iteration == options_.max_iterations)
+      return finish(SolveStatus::kMaxIterations, "reached max_iterations = " + std::to_string(options_.max_iterations));
+    report.iterations = iteration + 1;
+
+    // ---- QP by primal-dual interior point, with inertia-correcting δ ----
+    mask_fixed();
+    bool qp_ok = false;
+    for (int attempt = 0; attempt < 30 && !qp_ok; ++attempt) {
+      d.setZero();
+      y = lambda;
+      ql = zl;
+      qu = zu;
+      double mu = 0.0;
+      int count = 0;
+      for (int i = 0; i < n; ++i) {
+        if (has_lo[i]) mu += ql[i] * (z[i] - lo[i]), ++count;
+        if (has_hi[i]) mu += qu[i] * (hi[i] - z[i]), ++count;
+      }
+      mu = count > 0 ? std::max(0.1 * mu / count, 1e-9) : 0.0;
+      bool inertia_ok = true;
+      for (int k = 0; k < options_.max_qp_iterations; ++k) {
+        // Residuals of the QP's KKT conditions.
+        HessianTimes(form, hess, d, Wd);
+        JacobianTransposeTimes(form, jac, y, Jt_l);
+        JacobianTimes(form, jac, d, Jd);
+        double r_dual = 0.0, r_primal = (Jd + c).lpNorm<Eigen::Infinity>(), avg = 0.0, centrality = 0.0;
+        for (int i = 0; i < n; ++i) {
+          sl[i] = has_lo[i] ? z[i] + d[i] - lo[i] : 1.0;
+          su[i] = has_hi[i] ? hi[i] - z[i] - d[i] : 1.0;
+          if (has_lo[i]) avg += ql[i] * sl[i], centrality = std::max(centrality, std::abs(ql[i] * sl[i] - mu));
+          if (has_hi[i]) avg += qu[i] * su[i], centrality = std::max(centrality, std::abs(qu[i] * su[i] - mu));
+          if (!fixed[i]) r_dual = std::max(r_dual, std::abs(Wd[i] + delta * d[i] + g[i] + Jt_l[i] - ql[i] + qu[i]));
+        }
+        avg = count > 0 ? avg / count : 0.0;
+        const double qp_tol = 0.01 * std::min(1e-2, std::max(options_.tolerance, 0.1 * error));
+        const double dual_scale = std::max(1.0, g.lpNorm<Eigen::Infinity>());
+        if (r_dual <= qp_tol * dual_scale && r_primal <= qp_tol && avg <= qp_tol) {
+          qp_ok = true;
+          break;
+        }
+        // Monotone barrier (Fiacco-McCormick, as Ipopt's monotone mode): μ falls only once the
+        // barrier problem is solved to 10 μ; μ⁺ = max(tol/10, min(0.2 μ, μ^1.5)).
+        const double barrier_error = std::max({r_dual / dual_scale, r_primal, centrality});
+        if (barrier_error <= 10.0 * mu) mu = std::max(0.1 * qp_tol, std::min(0.2 * mu, std::pow(mu, 1.5)));
+        if (options_.verbose)
+          std::fprintf(stderr, "   qp %3d r_dual %.2e r_primal %.2e avg %.2e mu %.2e tol %.1e\n", k, r_dual, r_primal, avg, mu, qp_tol);
+        // Newton step on the barrier KKT conditions of the QP.
+        for (int i = 0; i < n; ++i) {
+          diag[i] = fixed[i] ? 1.0 : delta + (has_lo[i] ? ql[i] / sl[i] : 0.0) + (has_hi[i] ? qu[i] / su[i] : 0.0);
+          rhs[i] = fixed[i] ? 0.0
+                            : -(Wd[i] + delta * d[i] + g[i] + Jt_l[i]) + (has_lo[i] ? mu / sl[i] : 0.0) -
+                                  (has_hi[i] ? mu / su[i] : 0.0);
+        }
+        rhs.tail(m) = -(Jd + c);
+        const auto t = Clock::now();
+        const bool factored = kkt.Factor(hess_free, jac_free, diag, options_.kkt_regularization);
+        if (!factored || !kkt.HasCorrectInertia()) {
+          inertia_ok = false;
+          factor_s += Seconds(t);
+          break;
+        }
+        kkt.Solve(rhs);
+        factor_s += Seconds(t);
+        dd = rhs.head(n);
+        for (int i = 0; i < n; ++i) {
+          if (fixed[i]) dd[i] = 0.0;
+          dql[i] = has_lo[i] ? mu / sl[i] - ql[i] - ql[i] / sl[i] * dd[i] : 0.0;
+          dqu[i] = has_hi[i] ? mu / su[i] - qu[i] + qu[i] / su[i] * dd[i] : 0.0;
+        }
+        const double alpha_p = std::min(FractionToBoundary(sl, dd, has_lo, 0.995), FractionToBoundary(su, -dd, has_hi, 0.995));
+        const double alpha_d = std::min(FractionToBoundary(ql, dql, has_lo, 0.995), FractionToBoundary(qu, dqu, has_hi, 0.995));
+        d += alpha_p * dd;
+        y += alpha_d * rhs.tail(m);
+        ql += alpha_d * dql;
+        qu += alpha_d * dqu;
+      }
+      if (!inertia_ok) {
+        delta = delta == 0.0 ? 1e-8 : 10.0 * delta;
+        if (delta > 1e20) break;
+        continue;
+      }
+      if (!qp_ok) break;
+    }
+    if (!qp_ok) return finish(SolveStatus::kNumericalFailure, "QP subproblem did not converge (delta = " + std::to_string(delta) + ")");
+
+    // ---- filter line search (Wächter & Biegler 2006, the rule Ipopt uses) ----
+    // A trial point must not be dominated by the filter; it must either decrease f by Armijo
+    // when d is a descent direction and the iterate is nearly feasible (f-type step), or cut
+    // θ = ‖c‖₁ or f by a margin of θ (h-type step, which adds the current point to the filter).
+    const auto ls = Clock::now();
+    const double theta_now = c.lpNorm<1>(), slope = g.dot(d);
+    if (filter_.empty()) theta_max = 1e4 * std::max(1.0, theta_now);
+    const Vector z_old = z, lambda_old = lambda, zl_old = zl, zu_old = zu;
+    const double f_old = f;
+    constexpr double kGammaTheta = 1e-5, kGammaPhi = 1e-5, kEta = 1e-4;
+    const double alpha_min = 1e-12;
+    double alpha = 1.0;
+    bool accepted = false, f_type = false;
+    while (alpha >= alpha_min) {
+      z = z_old + alpha * d;
+      const auto te = Clock::now();
+      const double f_trial = form.Objective(z.data());
+      form.Constraints(z.data(), c.data());
+      eval_s += Seconds(te);
+      const double theta_trial = c.lpNorm<1>();
+      if (std::isfinite(f_trial) && c.allFinite() && theta_trial <= theta_max) {
+        bool dominated = false;
+        for (const auto& [ft, tt] : filter_) dominated = dominated || (theta_trial >= (1.0 - kGammaTheta) * tt && f_trial >= ft - kGammaPhi * tt);
+        if (!dominated) {
+          const bool switching = slope < 0.0 && alpha * std::pow(-slope, 2.3) > std::pow(theta_now, 1.1);
+          if (switching && theta_now <= 1e-4 * std::max(1.0, theta_max / 1e4)) {
+            f_type = f_trial <= f_old + kEta * alpha * slope;
+            accepted = f_type;
+          } else {
+            accepted = theta_trial <= (1.0 - kGammaTheta) * theta_now || f_trial <= f_old - kGammaPhi * theta_now;
+          }
+        }
+      }
+      if (accepted) break;
+      alpha *= 0.5;
+    }
+    if (accepted) {
+      if (!f_type) filter_.emplace_back(f_old - kGammaPhi * theta_now, (1.0 - kGammaTheta) * theta_now);
+      lambda = lambda_old + alpha * (y - lambda_old);
+      zl = zl_old + alpha * (ql - zl_old);
+      zu = zu_old + alpha * (qu - zu_old);
+    }
+    line_s += Seconds(ls);
+    if (!accepted) {
+      z = z_old;
+      lambda = lambda_old;
+      zl = zl_old;
+      zu = zu_old;
+      f = f_old;
+      return finish(SolveStatus::kNumericalFailure, "filter line search failed (step below 1e-12; no restoration phase)");
+    }
+    report.history.back().step = alpha;
+    evaluate(z, true);
+    delta = delta > 0.0 ? delta / 3.0 : 0.0;
+    if (delta < 1e-20) delta = 0.0;
+  }
+}
+
+}  // namespace ocp

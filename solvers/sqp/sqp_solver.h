@@ -1,0 +1,48 @@
+// Sparse SQP on the TranscriptionForm: Newton-type SQP with the exact Lagrangian Hessian.
+//
+// Each iteration solves the QP  min ½ dᵀ(W + δI) d + ∇fᵀd  s.t.  J d + c = 0,  z_lo ≤ z + d ≤ z_hi
+// by a primal-dual interior-point method (bounds by log barriers on the QP only; equalities in
+// the KKT system), whose KKT systems
+//     [ W + δI + Σ    Jᵀ  ] [Δd]
+//     [ J            -εI  ] [Δy] = -r,      Σ = ζ_lo/s_lo + ζ_hi/s_hi,
+// are factorised by SparseLdl (AMD + LDLᵀ, symbolic analysis once per solve). Inertia: the
+// factorisation must show n positive and m negative pivots, else δ grows (×10 from 1e-8,
+// Ipopt-style) and the QP restarts, so every QP is convex on the null space of J.
+// Globalisation: the filter line search of Wächter & Biegler (2006) on (f, ‖c‖₁), without a
+// feasibility restoration phase (a failed line search is reported as a numerical failure).
+// Stopping: Ipopt's KKT error with its scaling s_d (s_max = 100) on stationarity
+// ∇f + Jᵀλ - ζ_lo + ζ_hi, primal infeasibility ‖c‖∞ and complementarity, below tolerance.
+#pragma once
+
+#include <string>
+
+#include "ocp/problem.h"
+#include "ocp/solve_report.h"
+
+namespace ocp {
+
+struct SqpOptions {
+  double tolerance = 1e-8;          // KKT error at convergence (Ipopt's definition, see above)
+  double constraint_tolerance = 1e-8;  // absolute max defect at convergence
+  int max_iterations = 500;         // outer SQP iterations
+  int max_qp_iterations = 200;      // interior-point iterations per QP
+  double kkt_regularization = 1e-10;  // ε of the -εI block (keeps LDLᵀ quasi-definite)
+  double bound_push = 1e-2;         // start strictly inside bounds by this (relative, as Ipopt's bound_push)
+  bool optimize_parameters = true;  // false: θ held at its initial value
+  bool verbose = false;             // one line per iteration on stderr
+
+  bool IsValid(std::string* why) const;
+};
+
+class SqpSolver {
+ public:
+  explicit SqpSolver(Problem problem, SqpOptions options = {});
+  SolveReport Solve();
+  SolveReport Solve(const Matrix& initial_controls, const Vector& initial_theta);
+
+ private:
+  Problem problem_;
+  SqpOptions options_;
+};
+
+}  // namespace ocp

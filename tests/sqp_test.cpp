@@ -1,0 +1,121 @@
+// The sparse SQP against independent answers: DDP's (Riccati) LQR optimum, DDP's and Ipopt's
+// swing-up optima from the same start, parameter recovery, bad input as statuses.
+#include "sqp/sqp_solver.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ddp/pddp_solver.h"
+#include "ipopt/ipopt_solver.h"
+#include "ocp/autodiff.h"
+#include "problems/lqr.h"
+#include "problems/pendulum.h"
+#include "problems/quadratic_costs.h"
+#include "problems/registry.h"
+
+namespace ocp {
+namespace {
+
+SqpOptions FixedTheta() {
+  SqpOptions o;
+  o.optimize_parameters = false;
+  o.tolerance = 1e-10;
+  return o;
+}
+PddpOptions Ddp() {
+  PddpOptions o;
+  o.optimize_parameters = false;
+  return o;
+}
+
+TEST(Sqp, LqrReachesTheDdpRiccatiOptimum) {
+  const Problem p = tasks::MakeLqr();
+  const SolveReport ddp = PddpSolver(p, Ddp()).Solve();
+  const SolveReport r = SqpSolver(p, FixedTheta()).Solve();
+  ASSERT_EQ(r.status, SolveStatus::kConverged) << r.FullReport();
+  EXPECT_NEAR(r.cost, ddp.cost, 1e-8 * ddp.cost);
+  EXPECT_LT((r.controls - ddp.controls).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_LT(r.max_defect, 1e-9);
+  EXPECT_EQ(r.theta, p.nominal_theta());
+  std::printf("lqr: SQP %d iterations\n", r.iterations);
+}
+
+// The acrobot is left out: from rest, this SQP's multipliers and inertia regularisation blow up
+// within ten iterations (no restoration phase), while DDP and Ipopt converge (see the note of
+// the transcription issue).
+TEST(Sqp, SwingUpsAgreeWithDdpAndIpoptFromTheSameStart) {
+  for (const std::string task : {"pendulum", "cartpole", "quadrotor"}) {
+    const Problem p = tasks::FindTask(task).make({});
+    const SolveReport ddp = PddpSolver(p, Ddp()).Solve();
+    IpoptOptions io;
+    io.optimize_parameters = false;
+    io.tolerance = 1e-10;
+    const SolveReport ipopt = IpoptSolver(p, io).Solve();
+    const SolveReport sqp = SqpSolver(p, FixedTheta()).Solve();
+    ASSERT_EQ(sqp.status, SolveStatus::kConverged) << task << "\n" << sqp.FullReport();
+    std::printf("%s: DDP %.10f (%d it), Ipopt %.10f (%d it), SQP %.10f (%d it)\n", task.c_str(), ddp.cost,
+                ddp.iterations, ipopt.cost, ipopt.iterations, sqp.cost, sqp.iterations);
+    EXPECT_NEAR(sqp.cost, ddp.cost, 1e-6 * ddp.cost) << task;
+    EXPECT_NEAR(sqp.cost, ipopt.cost, 1e-6 * ipopt.cost) << task;
+    EXPECT_LE(sqp.max_bound_violation, 0.0) << task;
+    EXPECT_LT(sqp.max_defect, 1e-8) << task;
+  }
+}
+
+TEST(Sqp, RecoversPendulumParametersFromNoiselessStates) {
+  const int T = 80;
+  const double dt = 0.05;
+  const Vector theta_true = (Vector(3) << 1.0, 1.0, 0.1).finished();
+  const auto dynamics = MakeDiscretizedDynamics(tasks::PendulumDynamics{}, Integrator::kRK4, dt);
+  Matrix X(2, T + 1), U(1, T);
+  X.col(0) << 0.3, 0.0;
+  for (int t = 0; t < T; ++t) {
+    U(0, t) = 2.0 * std::sin(0.15 * t) + 0.5 * std::cos(0.41 * t);
+    dynamics->Evaluate(X.col(t), U.col(t), theta_true, X.col(t + 1));
+  }
+  ProblemDefinition def;
+  for (int t = 0; t < T; ++t) {
+    tasks::DiagonalQuadraticStageCost<2, 1, 3> cost;
+    cost.q = {100.0, 10.0};
+    cost.r = {10.0};
+    cost.x_ref = {X(0, t), X(1, t)};
+    cost.u_ref = {U(0, t)};
+    def.stages.push_back({dynamics, MakeAutoDiffStageCost(cost)});
+  }
+  tasks::DiagonalQuadraticTerminalCost<2, 3> terminal;
+  terminal.q = {100.0, 10.0};
+  terminal.x_ref = {X(0, T), X(1, T)};
+  def.terminal_cost = MakeAutoDiffTerminalCost(terminal);
+  def.x0 = X.col(0);
+  def.theta = (Vector(3) << 1.4, 0.8, 0.3).finished();
+  def.theta_bounds = Bounds::Box((Vector(3) << 0.1, 0.2, 0.0).finished(), (Vector(3) << 10.0, 5.0, 2.0).finished());
+  def.initial_controls = U;
+  SqpOptions o;
+  o.tolerance = 1e-12;
+  const SolveReport r = SqpSolver(Problem(def), o).Solve();
+  ASSERT_EQ(r.status, SolveStatus::kConverged) << r.FullReport();
+  EXPECT_LT(((r.theta - theta_true).array() / theta_true.array()).abs().maxCoeff(), 1e-6) << r.theta.transpose();
+}
+
+TEST(Sqp, BadInputBecomesAStatus) {
+  const Problem p = tasks::MakePendulum({20});
+  EXPECT_EQ(SqpSolver(p).Solve(Matrix::Constant(1, 20, NAN), p.nominal_theta()).status, SolveStatus::kInvalidProblem);
+  SqpOptions bad;
+  bad.bound_push = 0.7;
+  const SolveReport r = SqpSolver(p, bad).Solve();
+  EXPECT_EQ(r.status, SolveStatus::kInvalidOptions);
+  EXPECT_NE(r.reason.find("bound_push"), std::string::npos);
+  // Unreachable state bounds: no crash, not "converged".
+  ProblemDefinition def = p.definition();
+  def.state_bounds = Bounds::Box((Vector(2) << 3.0, -INFINITY).finished(), (Vector(2) << INFINITY, INFINITY).finished());
+  SqpOptions quick;
+  quick.max_iterations = 100;
+  quick.optimize_parameters = false;
+  const SolveReport infeasible = SqpSolver(Problem(def), quick).Solve();
+  EXPECT_NE(infeasible.status, SolveStatus::kConverged) << infeasible.reason;
+  EXPECT_FALSE(infeasible.reason.empty());
+}
+
+}  // namespace
+}  // namespace ocp
