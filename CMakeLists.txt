@@ -62,6 +62,7 @@ add_library(ocp_tasks
   problems/pendulum.cpp
   problems/quadrotor.cpp
   problems/registry.cpp
+  problems/switched_lq.cpp
   problems/task_options.cpp
 )
 add_library(ocpbench::tasks ALIAS ocp_tasks)

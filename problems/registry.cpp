@@ -8,6 +8,7 @@
 #include "problems/lqr.h"
 #include "problems/pendulum.h"
 #include "problems/quadrotor.h"
+#include "problems/switched_lq.h"
 
 namespace ocp::tasks {
 
@@ -21,6 +22,7 @@ const std::vector<TaskInfo>& AllTasks() {
       {"quadrotor", "12-state quadrotor point-to-point flight (Luukkonen 2011); theta = (mass, arm, Ixx, Iyy, Izz)",
        MakeQuadrotor},
       {"brachistochrone", "minimum-time bead descent to x = 1, free final time; theta = (t_f)", MakeBrachistochrone},
+      {"switched_lq", "two-mode switched LQ of Xu & Antsaklis (OCS2 EXP0); theta = (switch time t1)", MakeSwitchedLq},
   };
   return tasks;
 }

@@ -12,6 +12,7 @@
 #include "problems/pendulum.h"
 #include "problems/quadratic_costs.h"
 #include "problems/registry.h"
+#include "problems/switched_lq.h"
 
 namespace ocp {
 namespace {
@@ -114,6 +115,27 @@ TEST(Ipopt, BadInputBecomesAStatus) {
   r = IpoptSolver(Problem(def), quick).Solve();
   EXPECT_FALSE(r.status == SolveStatus::kConverged) << r.reason;
   EXPECT_FALSE(r.reason.empty());
+}
+
+}  // namespace
+}  // namespace ocp
+
+namespace ocp {
+namespace {
+
+TEST(Ipopt, SwitchedLqAgreesWithPddpAndThePublishedOptimum) {
+  const tasks::SwitchedLqConstants c;
+  const Problem p = tasks::MakeSwitchedLq({200});
+  IpoptOptions o;
+  o.tolerance = 1e-10;
+  const SolveReport ipopt = IpoptSolver(p, o).Solve();
+  const SolveReport pddp = PddpSolver(p).Solve();
+  ASSERT_EQ(ipopt.status, SolveStatus::kConverged) << ipopt.reason;
+  ASSERT_EQ(pddp.status, SolveStatus::kConverged);
+  EXPECT_NEAR(ipopt.theta[0], c.reference_switch_time, 1e-3);
+  EXPECT_NEAR(ipopt.cost, c.reference_cost, 1e-3 * c.reference_cost);
+  EXPECT_NEAR(ipopt.theta[0], pddp.theta[0], 1e-6);
+  EXPECT_NEAR(ipopt.cost, pddp.cost, 1e-6 * pddp.cost);
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include "problems/pendulum.h"
 #include "problems/quadratic_costs.h"
 #include "problems/registry.h"
+#include "problems/switched_lq.h"
 
 namespace ocp {
 namespace {
@@ -369,6 +370,24 @@ TEST(Pddp, DivergingInitialRolloutIsReportedNotPropagated) {
   const SolveReport r = PddpSolver(Problem(def), Ddp()).Solve();
   EXPECT_EQ(r.status, SolveStatus::kDiverged);
   EXPECT_FALSE(r.usable());
+}
+
+}  // namespace
+}  // namespace ocp
+
+namespace ocp {
+namespace {
+
+// Xu & Antsaklis switched LQ (OCS2 EXP0): the switching time as θ; PDDP (full second order:
+// the running cost is a state, so Q_uu comes from V'_x·F_uu) against the published optimum.
+TEST(Pddp, SwitchedLqReachesThePublishedSwitchingTime) {
+  const tasks::SwitchedLqConstants c;
+  const SolveReport r = PddpSolver(tasks::MakeSwitchedLq({200})).Solve();
+  ASSERT_EQ(r.status, SolveStatus::kConverged) << r.FullReport();
+  std::printf("switched_lq T=200: t1 = %.6f (published %.5f), J = %.6f (published %.4f), %d iterations\n", r.theta[0],
+              c.reference_switch_time, r.cost, c.reference_cost, r.iterations);
+  EXPECT_NEAR(r.theta[0], c.reference_switch_time, 1e-3);
+  EXPECT_NEAR(r.cost, c.reference_cost, 1e-3 * c.reference_cost);
 }
 
 }  // namespace

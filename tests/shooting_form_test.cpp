@@ -57,7 +57,7 @@ TEST_P(ShootingFormTasks, AdjointGradientMatchesFiniteDifferences) {
   EXPECT_LT(worst / scale, 1e-6) << "worst absolute error " << worst << ", scale " << scale;
 }
 
-INSTANTIATE_TEST_SUITE_P(AllTasks, ShootingFormTasks, ::testing::Values("lqr", "pendulum", "cartpole", "acrobot", "quadrotor", "brachistochrone"),
+INSTANTIATE_TEST_SUITE_P(AllTasks, ShootingFormTasks, ::testing::Values("lqr", "pendulum", "cartpole", "acrobot", "quadrotor", "brachistochrone", "switched_lq"),
                          [](const auto& info) { return info.param; });
 
 }  // namespace

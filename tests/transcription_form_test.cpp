@@ -81,7 +81,7 @@ TEST_P(TranscriptionTasks, DerivativesMatchFiniteDifferences) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllTasks, TranscriptionTasks,
-                         ::testing::Values("lqr", "pendulum", "cartpole", "acrobot", "quadrotor", "brachistochrone"),
+                         ::testing::Values("lqr", "pendulum", "cartpole", "acrobot", "quadrotor", "brachistochrone", "switched_lq"),
                          [](const auto& info) { return info.param; });
 
 TEST(TranscriptionForm, LayoutAndBounds) {
