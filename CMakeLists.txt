@@ -57,11 +57,13 @@ target_link_libraries(ocp PUBLIC Eigen3::Eigen Ceres::ceres PRIVATE ocp_warnings
 add_library(ocp_tasks
   problems/acrobot.cpp
   problems/brachistochrone.cpp
+  problems/bryson_denham.cpp
   problems/cartpole.cpp
   problems/lqr.cpp
   problems/pendulum.cpp
   problems/quadrotor.cpp
   problems/registry.cpp
+  problems/steering.cpp
   problems/switched_lq.cpp
   problems/task_options.cpp
 )

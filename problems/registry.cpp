@@ -4,10 +4,12 @@
 
 #include "problems/acrobot.h"
 #include "problems/brachistochrone.h"
+#include "problems/bryson_denham.h"
 #include "problems/cartpole.h"
 #include "problems/lqr.h"
 #include "problems/pendulum.h"
 #include "problems/quadrotor.h"
+#include "problems/steering.h"
 #include "problems/switched_lq.h"
 
 namespace ocp::tasks {
@@ -22,6 +24,9 @@ const std::vector<TaskInfo>& AllTasks() {
       {"quadrotor", "12-state quadrotor point-to-point flight (Luukkonen 2011); theta = (mass, arm, Ixx, Iyy, Izz)",
        MakeQuadrotor},
       {"brachistochrone", "minimum-time bead descent to x = 1, free final time; theta = (t_f)", MakeBrachistochrone},
+      {"bryson_denham", "state-constrained double integrator x <= 1/9, terminal constraints (J* = 4); no theta",
+       MakeBrysonDenham},
+      {"steering", "linear-tangent steering to a terminal manifold, minimum time (COPS); theta = (t_f)", MakeSteering},
       {"switched_lq", "two-mode switched LQ of Xu & Antsaklis (OCS2 EXP0); theta = (switch time t1)", MakeSwitchedLq},
   };
   return tasks;

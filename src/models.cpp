@@ -1,6 +1,7 @@
 // Constructors of the model interfaces: dimensions are checked once, here.
 #include <string>
 
+#include "ocp/constraint_model.h"
 #include "ocp/cost_model.h"
 #include "ocp/dynamics_model.h"
 #include "ocp/initial_state_model.h"
@@ -47,6 +48,12 @@ CostModel::CostModel(int nx, int nu, int np) : nx_(nx), nu_(nu), np_(np) {
   CheckDimension("cost", "nx", nx, 1);
   CheckDimension("cost", "nu", nu, 0);
   CheckDimension("cost", "np", np, 0);
+}
+
+ConstraintModel::ConstraintModel(int nc, int nx, int np) : nc_(nc), nx_(nx), np_(np) {
+  CheckDimension("terminal_constraint", "nc", nc, 1);
+  CheckDimension("terminal_constraint", "nx", nx, 1);
+  CheckDimension("terminal_constraint", "np", np, 0);
 }
 
 InitialStateModel::InitialStateModel(int nx, int np) : nx_(nx), np_(np) {

@@ -89,6 +89,11 @@ Problem::Problem(ProblemDefinition definition) : def_(std::move(definition)) {
   CheckSize("terminal_cost.nu", def_.terminal_cost->nu(), 0, "0 (a terminal cost takes no control)");
   CheckSize("terminal_cost.np", def_.terminal_cost->np(), np_, "np");
 
+  if (def_.terminal_constraint) {
+    CheckSize("terminal_constraint.nx", def_.terminal_constraint->nx(), nx_, "nx");
+    CheckSize("terminal_constraint.np", def_.terminal_constraint->np(), np_, "np");
+  }
+
   if (def_.initial_state) {
     CheckSize("initial_state.nx", def_.initial_state->nx(), nx_, "nx");
     CheckSize("initial_state.np", def_.initial_state->np(), np_, "np");

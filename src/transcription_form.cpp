@@ -13,7 +13,8 @@ TranscriptionForm::TranscriptionForm(Problem problem)
       np_(problem_.np()),
       horizon_(problem_.horizon()),
       n_(horizon_ * (nx_ + nu_) + nx_ + np_),
-      m_((horizon_ + 1) * nx_) {
+      nc_(problem_.num_terminal_constraints()),
+      m_((horizon_ + 1) * nx_ + nc_) {
   const int nz = nx_ + nu_ + np_;
   f_.resize(nx_);
   g_.resize(nz);
@@ -24,6 +25,9 @@ TranscriptionForm::TranscriptionForm(Problem problem)
   X0_jac_.resize(nx_, np_);
   X0_hess_.resize(np_, np_);
   theta_hessian_.resize(np_ * (np_ + 1) / 2);
+  constraint_value_.resize(nc_);
+  constraint_jacobian_.resize(nc_, nx_ + np_);
+  constraint_lambda_.resize(nc_);
   BuildPatterns();
 }
 
@@ -56,6 +60,13 @@ void TranscriptionForm::BuildPatterns() {
         jac_rows_.push_back(row);
         jac_cols_.push_back(th + j);
       }
+    }
+  }
+  // Terminal constraint rows: ∂c_T/∂x_T, ∂c_T/∂θ.
+  for (int i = 0; i < nc_; ++i) {
+    for (int j = 0; j < nx_ + np_; ++j) {
+      jac_rows_.push_back((horizon_ + 1) * nx_ + i);
+      jac_cols_.push_back(j < nx_ ? state_offset(horizon_) + j : th + j - nx_);
     }
   }
   auto add = [&](int r, int c) {
@@ -150,6 +161,10 @@ void TranscriptionForm::Constraints(const double* z, double* c) const {
     problem_.dynamics(t).Evaluate(StateAt(z, t), ControlAt(z, t), theta, f_);
     con.segment((t + 1) * nx_, nx_) = StateAt(z, t + 1) - f_;
   }
+  if (nc_ > 0) {
+    problem_.terminal_constraint().Evaluate(StateAt(z, horizon_), theta, constraint_value_);
+    con.tail(nc_) = constraint_value_;
+  }
 }
 
 void TranscriptionForm::JacobianValues(const double* z, double* values) const {
@@ -170,6 +185,11 @@ void TranscriptionForm::JacobianValues(const double* z, double* values) const {
       values[k++] = 1.0;
       for (int j = 0; j < np_; ++j) values[k++] = -J_(i, nxu + j);
     }
+  }
+  if (nc_ > 0) {
+    problem_.terminal_constraint().Jacobian(StateAt(z, horizon_), theta, constraint_value_, constraint_jacobian_);
+    for (int i = 0; i < nc_; ++i)
+      for (int j = 0; j < nx_ + np_; ++j) values[k++] = constraint_jacobian_(i, j);
   }
 }
 
@@ -204,6 +224,11 @@ void TranscriptionForm::HessianValues(const double* z, double sigma, const doubl
   auto H_terminal = H_cost_.topLeftCorner(nx_ + np_, nx_ + np_);
   problem_.terminal_cost().GradientAndHessian(StateAt(z, horizon_), Vector(), theta, g_terminal, H_terminal);
   H_.topLeftCorner(nx_ + np_, nx_ + np_) = sigma * H_terminal;
+  if (nc_ > 0) {  // + Σ λ_c,i ∇²c_T,i over (x_T, θ)
+    constraint_lambda_ = Eigen::Map<const Vector>(lambda + (horizon_ + 1) * nx_, nc_);
+    problem_.terminal_constraint().WeightedHessian(StateAt(z, horizon_), theta, constraint_lambda_, H_terminal);
+    H_.topLeftCorner(nx_ + np_, nx_ + np_) += H_terminal;
+  }
   for (int a = 0; a < nx_; ++a)
     for (int b = 0; b <= a; ++b) values[k++] = H_(a, b);
   for (int i = 0; i < np_; ++i)

@@ -20,6 +20,7 @@ ocp_test(pddp_allocation_test)
 ocp_test(transcription_form_test)
 ocp_test(ipopt_test)
 ocp_test(sqp_test)
+ocp_test(reference_problems_test)
 
 # An outside CMake project that finds the installed package and defines its own task.
 add_test(NAME outside_project_builds_against_installed_package

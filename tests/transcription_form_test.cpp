@@ -74,14 +74,15 @@ TEST_P(TranscriptionTasks, DerivativesMatchFiniteDifferences) {
   EXPECT_LT(g_err / g_scale, 1e-6);
   EXPECT_LT(J_err / J_scale, 1e-6);
   EXPECT_LT(H_err / H_scale, 1e-5);
-  // The initial guess is a rollout: only the perturbed states leave defects.
-  Vector z0;
+  // The initial guess is a rollout: its dynamics defects vanish (terminal constraints need not hold).
+  Vector z0, c0(m);
   ASSERT_TRUE(form.InitialGuess(U, p.nominal_theta(), z0));
-  EXPECT_LT(form.MaxDefect(z0.data()), 1e-12);
+  form.Constraints(z0.data(), c0.data());
+  EXPECT_LT(c0.head((p.horizon() + 1) * p.nx()).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllTasks, TranscriptionTasks,
-                         ::testing::Values("lqr", "pendulum", "cartpole", "acrobot", "quadrotor", "brachistochrone", "switched_lq"),
+                         ::testing::Values("lqr", "pendulum", "cartpole", "acrobot", "quadrotor", "brachistochrone", "switched_lq", "bryson_denham", "steering"),
                          [](const auto& info) { return info.param; });
 
 TEST(TranscriptionForm, LayoutAndBounds) {

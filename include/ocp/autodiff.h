@@ -12,6 +12,7 @@
 //   stage cost         kNx, kNu, kNp;  template <class T> T operator()(const T* x, const T* u, const T* p) const;
 //   terminal cost      kNx, kNp;       template <class T> T operator()(const T* x, const T* p) const;
 //   initial state      kNx, kNp;       template <class T> void operator()(const T* p, T* x0) const;
+//   terminal constraint kNc, kNx, kNp; template <class T> void operator()(const T* x, const T* p, T* c) const;
 //
 // Outputs must not alias inputs.
 #pragma once
@@ -23,6 +24,7 @@
 #include <memory>
 #include <utility>
 
+#include "ocp/constraint_model.h"
 #include "ocp/cost_model.h"
 #include "ocp/initial_state_model.h"
 #include "ocp/integrator.h"
@@ -255,6 +257,49 @@ class AutoDiffInitialState final : public InitialStateModel {
   Init init_;
 };
 
+// ConstraintModel for a templated terminal constraint c(x; θ) = 0.
+template <class Constraint>
+class AutoDiffTerminalConstraint final : public ConstraintModel {
+ public:
+  static constexpr int kNc = Constraint::kNc, kNx = Constraint::kNx, kNp = Constraint::kNp;
+  static constexpr int kNz = kNx + kNp;
+
+  explicit AutoDiffTerminalConstraint(Constraint c) : ConstraintModel(kNc, kNx, kNp), c_(std::move(c)) {}
+
+  void Evaluate(const ConstVectorRef& x, const ConstVectorRef& p, VectorRef value) const override {
+    c_(x.data(), p.data(), value.data());
+  }
+  void Jacobian(const ConstVectorRef& x, const ConstVectorRef& p, VectorRef value, MatrixRef jacobian) const override {
+    using Jet = ceres::Jet<double, kNz>;
+    std::array<Jet, kNx> xj;
+    std::array<Jet, kNp> pj;
+    std::array<Jet, kNc> out;
+    autodiff_internal::Seed<Jet, kNx>(x.data(), 0, xj);
+    autodiff_internal::Seed<Jet, kNp>(p.data(), kNx, pj);
+    c_(xj.data(), pj.data(), out.data());
+    for (int i = 0; i < kNc; ++i) {
+      value[i] = out[i].a;
+      jacobian.row(i) = out[i].v.transpose();
+    }
+  }
+  void WeightedHessian(const ConstVectorRef& x, const ConstVectorRef& p, const ConstVectorRef& lambda,
+                       MatrixRef hessian) const override {
+    using Jet = SecondOrderJet<kNz>;
+    std::array<Jet, kNx> xj;
+    std::array<Jet, kNp> pj;
+    std::array<Jet, kNc> out;
+    autodiff_internal::Seed<Jet, kNx>(x.data(), 0, xj);
+    autodiff_internal::Seed<Jet, kNp>(p.data(), kNx, pj);
+    c_(xj.data(), pj.data(), out.data());
+    hessian.setZero();
+    for (int i = 0; i < kNc; ++i) hessian += lambda[i] * out[i].h;
+  }
+  DerivativeSource derivative_source() const override { return DerivativeSource::kAutomatic; }
+
+ private:
+  Constraint c_;
+};
+
 // Convenience constructors returning shared, immutable models.
 template <class Map>
 std::shared_ptr<const DynamicsModel> MakeAutoDiffDynamics(Map map) {
@@ -272,6 +317,10 @@ std::shared_ptr<const CostModel> MakeAutoDiffStageCost(Cost cost) {
 template <class Cost>
 std::shared_ptr<const CostModel> MakeAutoDiffTerminalCost(Cost cost) {
   return std::make_shared<const AutoDiffTerminalCost<Cost>>(std::move(cost));
+}
+template <class Constraint>
+std::shared_ptr<const ConstraintModel> MakeAutoDiffTerminalConstraint(Constraint c) {
+  return std::make_shared<const AutoDiffTerminalConstraint<Constraint>>(std::move(c));
 }
 template <class Init>
 std::shared_ptr<const InitialStateModel> MakeAutoDiffInitialState(Init init) {

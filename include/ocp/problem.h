@@ -2,7 +2,8 @@
 //
 //   min_{U, θ}  Σ_{t=0}^{T-1} ℓ_t(x_t, u_t; θ) + Φ(x_T; θ)
 //   s.t.        x_{t+1} = F_t(x_t, u_t; θ),   x_0 = x̂_0 or x_0(θ),
-//               u_lo ≤ u_t ≤ u_hi,  θ_lo ≤ θ ≤ θ_hi,  x_lo ≤ x_t ≤ x_hi (t ≥ 1).
+//               u_lo ≤ u_t ≤ u_hi,  θ_lo ≤ θ ≤ θ_hi,  x_lo ≤ x_t ≤ x_hi (t ≥ 1),
+//               c_T(x_T; θ) = 0 (optional terminal equality constraint).
 //
 // Fill a ProblemDefinition (plain data, mutable), then construct a Problem from it: the
 // constructor checks every rule and throws InvalidProblemError naming the field. A Problem is
@@ -14,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "ocp/constraint_model.h"
 #include "ocp/cost_model.h"
 #include "ocp/dynamics_model.h"
 #include "ocp/initial_state_model.h"
@@ -46,6 +48,7 @@ struct ProblemDefinition {
   std::string name;                                   // task name, for reports
   std::vector<Stage> stages;                          // the T stages; T ≥ 1
   std::shared_ptr<const CostModel> terminal_cost;     // Φ(x_T; θ), a CostModel with nu = 0
+  std::shared_ptr<const ConstraintModel> terminal_constraint;  // optional c_T(x_T; θ) = 0
   Vector x0;                                          // fixed initial state (size nx) ...
   std::shared_ptr<const InitialStateModel> initial_state;  // ... or x_0(θ); then x0 may be empty
   Vector theta;                                       // nominal θ (size np): the guess when θ is optimised
@@ -75,6 +78,11 @@ class Problem {
   const DynamicsModel& dynamics(int t) const { return *def_.stages[t].dynamics; }
   const CostModel& stage_cost(int t) const { return *def_.stages[t].cost; }
   const CostModel& terminal_cost() const { return *def_.terminal_cost; }
+  // True if a terminal equality constraint c_T(x_T; θ) = 0 is part of the problem.
+  bool has_terminal_constraint() const { return def_.terminal_constraint != nullptr; }
+  // Number of terminal constraints (0 if none).
+  int num_terminal_constraints() const { return def_.terminal_constraint ? def_.terminal_constraint->nc() : 0; }
+  const ConstraintModel& terminal_constraint() const { return *def_.terminal_constraint; }
 
   // True if x_0 depends on θ.
   bool has_parametric_initial_state() const { return def_.initial_state != nullptr; }

@@ -3,7 +3,8 @@
 //
 //   z = (x_0, u_0, x_1, u_1, ..., x_{T-1}, u_{T-1}, x_T, θ)     (interleaved by stage: banded)
 //   min f(z) = Σ ℓ_t(x_t, u_t; θ) + Φ(x_T; θ)
-//   s.t. c_0 = x_0 - x_0(θ) = 0,  c_{t+1} = x_{t+1} - F_t(x_t, u_t; θ) = 0,  z_lo ≤ z ≤ z_hi.
+//   s.t. c_0 = x_0 - x_0(θ) = 0,  c_{t+1} = x_{t+1} - F_t(x_t, u_t; θ) = 0,
+//        c_T(x_T; θ) = 0 (if the problem has a terminal constraint; last rows),  z_lo ≤ z ≤ z_hi.
 //
 // The sparsity patterns of the constraint Jacobian and of the lower triangle of the exact
 // Lagrangian Hessian σ∇²f + Σ λ_i ∇²c_i are fixed at construction; values are written in the
@@ -50,7 +51,7 @@ class TranscriptionForm {
   const std::vector<int>& hessian_cols() const { return hess_cols_; }
   // Values of σ∇²f + Σ λ_i ∇²c_i at z in hessian pattern order.
   void HessianValues(const double* z, double sigma, const double* lambda, double* values) const;
-  // max |c_i(z)|.
+  // max |c_i(z)| over defects and terminal constraints.
   double MaxDefect(const double* z) const;
 
  private:
@@ -60,12 +61,14 @@ class TranscriptionForm {
   Eigen::Map<const Vector> Theta(const double* z) const { return {z + theta_offset(), np_}; }
 
   Problem problem_;
-  int nx_, nu_, np_, horizon_, n_, m_;
+  int nx_, nu_, np_, horizon_, n_, nc_, m_;
   std::vector<int> jac_rows_, jac_cols_, hess_rows_, hess_cols_;
   // Scratch (sized once).
   mutable Vector f_, g_, lambda_;
   mutable Matrix J_, H_, H_cost_, X0_jac_, X0_hess_;
   mutable Vector theta_hessian_;  // accumulated θθ lower triangle
+  mutable Vector constraint_value_, constraint_lambda_;
+  mutable Matrix constraint_jacobian_;
 };
 
 }  // namespace ocp

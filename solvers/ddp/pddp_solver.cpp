@@ -72,6 +72,11 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
     return report;
   }
 
+  if (p.has_terminal_constraint()) {
+    report.status = SolveStatus::kInvalidProblem;
+    report.reason = "terminal equality constraints need the augmented-Lagrangian outer loop, not available yet";
+    return report;
+  }
   const bool full = options_.second_order == PddpOptions::SecondOrder::kFull;
   bool use_dynamics_hessian = full;  // black-box models without second derivatives fall back to Gauss-Newton
   for (int t = 0; t < p.horizon(); ++t) use_dynamics_hessian = use_dynamics_hessian && p.dynamics(t).HasSecondDerivatives();

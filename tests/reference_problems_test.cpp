@@ -1,0 +1,71 @@
+// Published references with terminal constraints and state bounds, reproduced by Ipopt and the
+// SQP through the transcription form: Bryson–Denham (J* = 4) and linear-tangent steering
+// (t_f* = 0.5545708783). Both must approach the continuous optimum as T grows and agree with
+// each other at each T. PDDP must refuse them until it has the augmented-Lagrangian loop.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ddp/pddp_solver.h"
+#include "ipopt/ipopt_solver.h"
+#include "problems/bryson_denham.h"
+#include "problems/steering.h"
+#include "sqp/sqp_solver.h"
+
+namespace ocp {
+namespace {
+
+IpoptOptions TightIpopt() {
+  IpoptOptions o;
+  o.tolerance = 1e-10;
+  return o;
+}
+
+TEST(ReferenceProblems, BrysonDenhamApproachesFourWithIpoptAndSqp) {
+  const double reference = tasks::BrysonDenhamConstants::OptimalCost();
+  double previous_error = INFINITY;
+  for (int T : {50, 100, 200}) {
+    const Problem p = tasks::MakeBrysonDenham({T});
+    const SolveReport ipopt = IpoptSolver(p, TightIpopt()).Solve();
+    const SolveReport sqp = SqpSolver(p).Solve();
+    ASSERT_EQ(ipopt.status, SolveStatus::kConverged) << ipopt.reason;
+    ASSERT_EQ(sqp.status, SolveStatus::kConverged) << sqp.reason;
+    const double error = std::abs(ipopt.cost - reference);
+    std::printf("bryson_denham T=%d: Ipopt J = %.9f, SQP J = %.9f (J* = 4)\n", T, ipopt.cost, sqp.cost);
+    EXPECT_NEAR(sqp.cost, ipopt.cost, 1e-6 * reference);
+    EXPECT_LT(error, previous_error);
+    EXPECT_LT(ipopt.max_defect, 1e-7);  // Ipopt's constr_viol_tol is 1e-8 on its scaled problem
+    EXPECT_LE(ipopt.states.row(0).maxCoeff(), tasks::BrysonDenhamConstants{}.bound + 1e-8);
+    previous_error = error;
+  }
+  EXPECT_LT(previous_error, 1e-3);
+}
+
+TEST(ReferenceProblems, SteeringFinalTimeApproachesTheCopsOptimum) {
+  const double reference = tasks::SteeringConstants{}.reference_final_time;
+  double previous_error = INFINITY;
+  for (int T : {25, 50, 100}) {
+    const Problem p = tasks::MakeSteering({T});
+    const SolveReport ipopt = IpoptSolver(p, TightIpopt()).Solve();
+    const SolveReport sqp = SqpSolver(p).Solve();
+    ASSERT_EQ(ipopt.status, SolveStatus::kConverged) << ipopt.reason;
+    ASSERT_EQ(sqp.status, SolveStatus::kConverged) << sqp.reason;
+    const double error = std::abs(ipopt.theta[0] - reference);
+    std::printf("steering T=%d: Ipopt t_f = %.10f, SQP t_f = %.10f (continuous %.10f)\n", T, ipopt.theta[0],
+                sqp.theta[0], reference);
+    EXPECT_NEAR(sqp.theta[0], ipopt.theta[0], 1e-6);
+    EXPECT_LT(error, previous_error);
+    EXPECT_LT(ipopt.max_defect, 1e-8);
+    previous_error = error;
+  }
+  EXPECT_LT(previous_error, 1e-5);
+}
+
+TEST(ReferenceProblems, PddpRefusesTerminalConstraintsForNow) {
+  const SolveReport r = PddpSolver(tasks::MakeSteering()).Solve();
+  EXPECT_EQ(r.status, SolveStatus::kInvalidProblem);
+  EXPECT_NE(r.reason.find("terminal"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ocp
