@@ -3,17 +3,10 @@
 #include <cmath>
 
 #include "ocp/autodiff.h"
+#include "problems/quadratic_costs.h"
 
 namespace ocp::tasks {
 namespace {
-
-struct NoStageCost {
-  static constexpr int kNx = 3, kNu = 1, kNp = 1;
-  template <class T>
-  T operator()(const T*, const T*, const T*) const {
-    return T(0.0);
-  }
-};
 
 // Φ = t_f + ½ w (x - x_f)².
 struct FinalTimeWithTargetPenalty {
@@ -39,7 +32,7 @@ Problem MakeBrachistochrone(const TaskOptions& options) {
   ProblemDefinition def;
   def.name = "brachistochrone";
   def.stages = RepeatStage({MakeDiscretizedDynamics(BrachistochroneDynamics{}, options.integrator, grid.time_step),
-                            MakeAutoDiffStageCost(NoStageCost{})},
+                            MakeAutoDiffStageCost(ZeroStageCost<3, 1, 1>{})},
                            grid.horizon);
   def.terminal_cost = MakeAutoDiffTerminalCost(FinalTimeWithTargetPenalty{c.target_x, c.penalty});
   def.x0 = Vector::Zero(3);

@@ -49,4 +49,14 @@ struct DiagonalQuadraticTerminalCost {
   }
 };
 
+// ℓ = 0: for tasks whose whole cost is terminal (minimum time, running cost as a state).
+template <int NX, int NU, int NP>
+struct ZeroStageCost {
+  static constexpr int kNx = NX, kNu = NU, kNp = NP;
+  template <class T>
+  T operator()(const T*, const T*, const T*) const {
+    return T(0.0);
+  }
+};
+
 }  // namespace ocp::tasks

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "ocp/autodiff.h"
+#include "problems/quadratic_costs.h"
 
 namespace ocp::tasks {
 namespace {
@@ -18,13 +19,6 @@ struct SteeringDynamics {
     xdot[1] = p[0] * x[3];
     xdot[2] = p[0] * (a * cos(u[0]));
     xdot[3] = p[0] * (a * sin(u[0]));
-  }
-};
-struct NoStageCost {
-  static constexpr int kNx = 4, kNu = 1, kNp = 1;
-  template <class T>
-  T operator()(const T*, const T*, const T*) const {
-    return T(0.0);
   }
 };
 struct FinalTime {
@@ -53,7 +47,7 @@ Problem MakeSteering(const TaskOptions& options) {
   ProblemDefinition def;
   def.name = "steering";
   def.stages = RepeatStage({MakeDiscretizedDynamics(SteeringDynamics{c.acceleration}, options.integrator, grid.time_step),
-                            MakeAutoDiffStageCost(NoStageCost{})},
+                            MakeAutoDiffStageCost(ZeroStageCost<4, 1, 1>{})},
                            grid.horizon);
   def.terminal_cost = MakeAutoDiffTerminalCost(FinalTime{});
   def.terminal_constraint = MakeAutoDiffTerminalConstraint(FinalConditions{});

@@ -3,17 +3,10 @@
 #include <string>
 
 #include "ocp/autodiff.h"
+#include "problems/quadratic_costs.h"
 
 namespace ocp::tasks {
 namespace {
-
-struct NoStageCost {
-  static constexpr int kNx = 3, kNu = 1, kNp = 1;
-  template <class T>
-  T operator()(const T*, const T*, const T*) const {
-    return T(0.0);
-  }
-};
 
 // Φ = q + ½(x1 - 4)² + ½(x2 - 2)².
 struct SwitchedLqTerminal {
@@ -36,7 +29,7 @@ Problem MakeSwitchedLq(const TaskOptions& options) {
                                              1.0 / first_stages);
   const auto mode2 = MakeDiscretizedDynamics(SwitchedLqMode{4.0, 3.0, -1.0, 0.0, 2.0, -1.0, false}, options.integrator,
                                              1.0 / second_stages);
-  const auto no_cost = MakeAutoDiffStageCost(NoStageCost{});
+  const auto no_cost = MakeAutoDiffStageCost(ZeroStageCost<3, 1, 1>{});
 
   ProblemDefinition def;
   def.name = "switched_lq";

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "ocp/autodiff.h"
+#include "estimation_fixtures.h"
 #include "ocp/shooting_form.h"
 #include "problems/brachistochrone.h"
 #include "problems/cartpole.h"
@@ -147,37 +148,8 @@ TEST(Pddp, FullSecondOrderAndGaussNewtonReachTheSameOptimum) {
   }
 }
 
-// Estimation as PDDP: noiseless pendulum states from θ_true under known torques; cost tracks
-// the measured states and the known torques, so (U, θ) = (u_meas, θ_true) is the exact optimum.
-Problem PendulumEstimation(const Vector& theta_true, const Vector& theta_guess, int T, double dt) {
-  const auto dynamics = MakeDiscretizedDynamics(tasks::PendulumDynamics{}, Integrator::kRK4, dt);
-  Matrix X(2, T + 1), U(1, T);
-  X.col(0) << 0.3, 0.0;
-  for (int t = 0; t < T; ++t) {
-    U(0, t) = 2.0 * std::sin(0.15 * t) + 0.5 * std::cos(0.41 * t);
-    dynamics->Evaluate(X.col(t), U.col(t), theta_true, X.col(t + 1));
-  }
-  ProblemDefinition def;
-  def.name = "pendulum_estimation";
-  for (int t = 0; t < T; ++t) {
-    tasks::DiagonalQuadraticStageCost<2, 1, 3> cost;
-    cost.q = {100.0, 10.0};
-    cost.r = {10.0};
-    cost.x_ref = {X(0, t), X(1, t)};
-    cost.u_ref = {U(0, t)};
-    def.stages.push_back({dynamics, MakeAutoDiffStageCost(cost)});
-  }
-  tasks::DiagonalQuadraticTerminalCost<2, 3> terminal;
-  terminal.q = {100.0, 10.0};
-  terminal.x_ref = {X(0, T), X(1, T)};
-  def.terminal_cost = MakeAutoDiffTerminalCost(terminal);
-  def.x0 = X.col(0);
-  def.theta = theta_guess;
-  def.theta_bounds = Bounds::Box((Vector(3) << 0.1, 0.2, 0.0).finished(), (Vector(3) << 10.0, 5.0, 2.0).finished());
-  def.initial_controls = U;
-  def.time_step = dt;
-  return Problem(def);
-}
+// Estimation as PDDP (tests/estimation_fixtures.h): (U, θ) = (u_meas, θ_true) is the exact optimum.
+using testing_fixtures::PendulumEstimation;
 
 TEST(Pddp, RecoversPendulumParametersFromNoiselessStates) {
   const Vector theta_true = (Vector(3) << 1.0, 1.0, 0.1).finished();

@@ -8,6 +8,7 @@
 
 #include "ddp/pddp_solver.h"
 #include "ipopt/ipopt_solver.h"
+#include "estimation_fixtures.h"
 #include "ocp/autodiff.h"
 #include "problems/lqr.h"
 #include "problems/pendulum.h"
@@ -64,36 +65,11 @@ TEST(Sqp, SwingUpsAgreeWithDdpAndIpoptFromTheSameStart) {
 }
 
 TEST(Sqp, RecoversPendulumParametersFromNoiselessStates) {
-  const int T = 80;
-  const double dt = 0.05;
   const Vector theta_true = (Vector(3) << 1.0, 1.0, 0.1).finished();
-  const auto dynamics = MakeDiscretizedDynamics(tasks::PendulumDynamics{}, Integrator::kRK4, dt);
-  Matrix X(2, T + 1), U(1, T);
-  X.col(0) << 0.3, 0.0;
-  for (int t = 0; t < T; ++t) {
-    U(0, t) = 2.0 * std::sin(0.15 * t) + 0.5 * std::cos(0.41 * t);
-    dynamics->Evaluate(X.col(t), U.col(t), theta_true, X.col(t + 1));
-  }
-  ProblemDefinition def;
-  for (int t = 0; t < T; ++t) {
-    tasks::DiagonalQuadraticStageCost<2, 1, 3> cost;
-    cost.q = {100.0, 10.0};
-    cost.r = {10.0};
-    cost.x_ref = {X(0, t), X(1, t)};
-    cost.u_ref = {U(0, t)};
-    def.stages.push_back({dynamics, MakeAutoDiffStageCost(cost)});
-  }
-  tasks::DiagonalQuadraticTerminalCost<2, 3> terminal;
-  terminal.q = {100.0, 10.0};
-  terminal.x_ref = {X(0, T), X(1, T)};
-  def.terminal_cost = MakeAutoDiffTerminalCost(terminal);
-  def.x0 = X.col(0);
-  def.theta = (Vector(3) << 1.4, 0.8, 0.3).finished();
-  def.theta_bounds = Bounds::Box((Vector(3) << 0.1, 0.2, 0.0).finished(), (Vector(3) << 10.0, 5.0, 2.0).finished());
-  def.initial_controls = U;
+  const Problem problem = testing_fixtures::PendulumEstimation(theta_true, (Vector(3) << 1.4, 0.8, 0.3).finished());
   SqpOptions o;
   o.tolerance = 1e-12;
-  const SolveReport r = SqpSolver(Problem(def), o).Solve();
+  const SolveReport r = SqpSolver(problem, o).Solve();
   ASSERT_EQ(r.status, SolveStatus::kConverged) << r.FullReport();
   EXPECT_LT(((r.theta - theta_true).array() / theta_true.array()).abs().maxCoeff(), 1e-6) << r.theta.transpose();
 }

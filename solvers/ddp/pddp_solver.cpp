@@ -1,18 +1,17 @@
 #include "pddp_solver.h"
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 
 #include "pddp_workspace.h"
+#include "ocp/initial_guess.h"
 #include "ocp/shooting_form.h"
+#include "ocp/timing.h"
 
 namespace ocp {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double Seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
 // A number for a reason string (%g: keeps tiny values readable).
 std::string Num(double v) {
   char buf[32];
@@ -65,10 +64,9 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
     return report;
   }
   const Problem& p = problem_;
-  if (initial_controls.rows() != p.nu() || initial_controls.cols() != p.horizon() ||
-      initial_theta.size() != p.np() || !initial_controls.allFinite() || !initial_theta.allFinite()) {
+  if (const std::string error = InitialGuessError(p, initial_controls, initial_theta); !error.empty()) {
     report.status = SolveStatus::kInvalidProblem;
-    report.reason = "initial guess: U must be a finite nu x T matrix and theta a finite np vector";
+    report.reason = error;
     return report;
   }
 
@@ -102,7 +100,7 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
     report.states = w.X;
     report.controls = w.U;
     report.max_bound_violation = shooting.BoundViolation(w.X, w.U, w.theta);
-    report.timing.total_s = Seconds(start);
+    report.timing.total_s = SecondsSince(start);
     return report;
   };
   if (!shooting.Rollout(w.U, w.theta, w.X)) return finish(SolveStatus::kDiverged, "initial rollout is not finite");
@@ -117,12 +115,12 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
     Clock::time_point phase = Clock::now();
     pddp::EvaluateDerivatives(p, w);
     pddp::ReducedGradient(p, w);
-    report.timing.derivatives_s += Seconds(phase);
+    report.timing.derivatives_s += SecondsSince(phase);
     const double stationarity = shooting.ProjectedGradientNorm(w.U, w.theta, w.grad_U, w.grad_theta, npo > 0);
     report.stationarity = stationarity;
     const double scale = std::max(1.0, std::abs(cost));
     if (report.history.empty()) {
-      report.history.push_back({0, Seconds(start), cost, 0.0, stationarity, 0.0, mu});
+      report.history.push_back({0, SecondsSince(start), cost, 0.0, stationarity, 0.0, mu});
     } else {
       report.history.back().stationarity = stationarity;
     }
@@ -139,12 +137,12 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
       mu = std::max(mu * options_.regularization_factor, options_.min_regularization);
       for (int t = 0; t < T; ++t) w.k[t].setZero();
       if (mu > options_.max_regularization) {
-        report.timing.backward_s += Seconds(phase);
+        report.timing.backward_s += SecondsSince(phase);
         return finish(SolveStatus::kNumericalFailure,
                       "Q_uu or W_theta_theta not positive definite even with regularization " + Num(mu));
       }
     }
-    report.timing.backward_s += Seconds(phase);
+    report.timing.backward_s += SecondsSince(phase);
 
     // Near the optimum the predicted decrease can fall below the round-off of J while the
     // Newton step still reduces the gradient: such steps are taken if they do not raise J by
@@ -170,7 +168,7 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
       }
     }
     roundoff_steps = below_roundoff && accepted ? roundoff_steps + 1 : 0;
-    report.timing.forward_s += Seconds(phase);
+    report.timing.forward_s += SecondsSince(phase);
 
     if (accepted) {
       const double change = cost - new_cost;
@@ -180,7 +178,7 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
       cost = new_cost;
       mu /= options_.regularization_factor;
       if (mu < options_.min_regularization) mu = 0.0;
-      report.history.push_back({iteration, Seconds(start), cost, 0.0, 0.0, step, mu});
+      report.history.push_back({iteration, SecondsSince(start), cost, 0.0, 0.0, step, mu});
       if (options_.verbose) {
         std::fprintf(stderr, "%s it %4d cost %.10e step %.3g reg %.1e\n", report.solver.c_str(), iteration, cost, step,
                      mu);
@@ -190,7 +188,7 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
         return finish(SolveStatus::kConverged, "relative cost change below cost_tolerance after a full step");
       }
     } else {
-      report.history.push_back({iteration, Seconds(start), cost, 0.0, 0.0, 0.0, mu});
+      report.history.push_back({iteration, SecondsSince(start), cost, 0.0, 0.0, 0.0, mu});
       if (below_roundoff) {
         const std::string detail = "no decrease above round-off of J is possible (predicted " + Num(predicted) +
                                    "); projected gradient " + Num(stationarity);

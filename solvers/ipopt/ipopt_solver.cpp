@@ -4,18 +4,17 @@
 #include <IpIpoptCalculatedQuantities.hpp>
 #include <IpTNLP.hpp>
 
-#include <chrono>
 #include <cmath>
 #include <limits>
 
+#include "ocp/initial_guess.h"
 #include "ocp/shooting_form.h"
+#include "ocp/timing.h"
 #include "ocp/transcription_form.h"
 
 namespace ocp {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double Seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
 
 // The TNLP adapter: forwards every callback to the TranscriptionForm, times them, and keeps
 // the iteration log and the final point.
@@ -59,19 +58,19 @@ class TranscriptionTnlp final : public Ipopt::TNLP {
   bool eval_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number& f) override {
     const auto t = Clock::now();
     f = form_.Objective(x);
-    eval_seconds_ += Seconds(t);
+    eval_seconds_ += SecondsSince(t);
     return std::isfinite(f);
   }
   bool eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number* g) override {
     const auto t = Clock::now();
     form_.ObjectiveGradient(x, g);
-    eval_seconds_ += Seconds(t);
+    eval_seconds_ += SecondsSince(t);
     return true;
   }
   bool eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Number* g) override {
     const auto t = Clock::now();
     form_.Constraints(x, g);
-    eval_seconds_ += Seconds(t);
+    eval_seconds_ += SecondsSince(t);
     return true;
   }
   bool eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Index nele, Ipopt::Index* rows,
@@ -85,7 +84,7 @@ class TranscriptionTnlp final : public Ipopt::TNLP {
     }
     const auto t = Clock::now();
     form_.JacobianValues(x, values);
-    eval_seconds_ += Seconds(t);
+    eval_seconds_ += SecondsSince(t);
     return true;
   }
   bool eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number sigma, Ipopt::Index, const Ipopt::Number* lambda,
@@ -99,14 +98,14 @@ class TranscriptionTnlp final : public Ipopt::TNLP {
     }
     const auto t = Clock::now();
     form_.HessianValues(x, sigma, lambda, values);
-    eval_seconds_ += Seconds(t);
+    eval_seconds_ += SecondsSince(t);
     return true;
   }
   bool intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number obj, Ipopt::Number inf_pr,
                              Ipopt::Number inf_du, Ipopt::Number, Ipopt::Number, Ipopt::Number regularization,
                              Ipopt::Number, Ipopt::Number alpha_pr, Ipopt::Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
-    report_.history.push_back({iter, Seconds(t0_), obj, inf_pr, inf_du, alpha_pr, regularization});
+    report_.history.push_back({iter, SecondsSince(t0_), obj, inf_pr, inf_du, alpha_pr, regularization});
     return true;
   }
   void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number*,
@@ -202,10 +201,9 @@ SolveReport IpoptSolver::Solve(const Matrix& initial_controls, const Vector& ini
     report.reason = why;
     return report;
   }
-  if (initial_controls.rows() != problem_.nu() || initial_controls.cols() != problem_.horizon() ||
-      initial_theta.size() != problem_.np() || !initial_controls.allFinite() || !initial_theta.allFinite()) {
+  if (const std::string error = InitialGuessError(problem_, initial_controls, initial_theta); !error.empty()) {
     report.status = SolveStatus::kInvalidProblem;
-    report.reason = "initial guess: U must be a finite nu x T matrix and theta a finite np vector";
+    report.reason = error;
     return report;
   }
   const TranscriptionForm form(problem_);
@@ -241,7 +239,7 @@ SolveReport IpoptSolver::Solve(const Matrix& initial_controls, const Vector& ini
   Ipopt::SmartPtr<TranscriptionTnlp> nlp = new TranscriptionTnlp(form, z0, !options_.optimize_parameters, report, start);
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
   report.status = MapStatus(status, &report.reason);
-  report.timing.total_s = Seconds(start);
+  report.timing.total_s = SecondsSince(start);
   report.timing.derivatives_s = nlp->eval_seconds();
   report.timing.backward_s = report.timing.total_s - report.timing.derivatives_s;  // KKT factorisation and the rest
   report.iterations = report.history.empty() ? 0 : report.history.back().iteration;

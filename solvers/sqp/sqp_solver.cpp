@@ -1,22 +1,21 @@
 #include "sqp_solver.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <numeric>
 #include <tuple>
 
+#include "ocp/initial_guess.h"
 #include "ocp/shooting_form.h"
+#include "ocp/timing.h"
 #include "ocp/transcription_form.h"
 #include "sparse_ldl.h"
 
 namespace ocp {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double Seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // The KKT matrix [W + D, Jᵀ; J, -εI] of a TranscriptionForm as a full symmetric CSC pattern,
@@ -148,10 +147,9 @@ SolveReport SqpSolver::Solve(const Matrix& initial_controls, const Vector& initi
     report.reason = why;
     return report;
   }
-  if (initial_controls.rows() != problem_.nu() || initial_controls.cols() != problem_.horizon() ||
-      initial_theta.size() != problem_.np() || !initial_controls.allFinite() || !initial_theta.allFinite()) {
+  if (const std::string error = InitialGuessError(problem_, initial_controls, initial_theta); !error.empty()) {
     report.status = SolveStatus::kInvalidProblem;
-    report.reason = "initial guess: U must be a finite nu x T matrix and theta a finite np vector";
+    report.reason = error;
     return report;
   }
   const TranscriptionForm form(problem_);
@@ -215,7 +213,7 @@ SolveReport SqpSolver::Solve(const Matrix& initial_controls, const Vector& initi
     form.Constraints(at.data(), c.data());
     form.JacobianValues(at.data(), jac.data());
     if (with_hessian) form.HessianValues(at.data(), 1.0, lambda.data(), hess.data());
-    eval_s += Seconds(t);
+    eval_s += SecondsSince(t);
   };
   // Ipopt's KKT error (unscaled quantities, s_max = 100) at (z, λ, ζ) with current f, g, c, J.
   auto kkt_error = [&](double* stationarity) {
@@ -240,7 +238,7 @@ SolveReport SqpSolver::Solve(const Matrix& initial_controls, const Vector& initi
     report.cost = form.Objective(z.data());
     report.max_defect = form.MaxDefect(z.data());
     report.max_bound_violation = ShootingForm(problem_).BoundViolation(report.states, report.controls, report.theta);
-    report.timing = {eval_s, factor_s, line_s, Seconds(start)};
+    report.timing = {eval_s, factor_s, line_s, SecondsSince(start)};
     return report;
   };
 
@@ -249,7 +247,7 @@ SolveReport SqpSolver::Solve(const Matrix& initial_controls, const Vector& initi
     double stationarity = 0.0;
     const double error = kkt_error(&stationarity);
     report.stationarity = stationarity;
-    report.history.push_back({iteration, Seconds(start), f, c.lpNorm<Eigen::Infinity>(), stationarity,
+    report.history.push_back({iteration, SecondsSince(start), f, c.lpNorm<Eigen::Infinity>(), stationarity,
                               iteration == 0 ? 0.0 : report.history.back().step, delta});
     if (options_.verbose)
       std::fprintf(stderr, "sqp it %3d f %.10e inf_pr %.2e inf_du %.2e delta %.1e step %.3g\n", iteration, f,
@@ -315,11 +313,11 @@ SolveReport SqpSolver::Solve(const Matrix& initial_controls, const Vector& initi
         const bool factored = kkt.Factor(hess_free, jac_free, diag, options_.kkt_regularization);
         if (!factored || !kkt.HasCorrectInertia()) {
           inertia_ok = false;
-          factor_s += Seconds(t);
+          factor_s += SecondsSince(t);
           break;
         }
         kkt.Solve(rhs);
-        factor_s += Seconds(t);
+        factor_s += SecondsSince(t);
         dd = rhs.head(n);
         for (int i = 0; i < n; ++i) {
           if (fixed[i]) dd[i] = 0.0;
@@ -360,7 +358,7 @@ SolveReport SqpSolver::Solve(const Matrix& initial_controls, const Vector& initi
       const auto te = Clock::now();
       const double f_trial = form.Objective(z.data());
       form.Constraints(z.data(), c.data());
-      eval_s += Seconds(te);
+      eval_s += SecondsSince(te);
       const double theta_trial = c.lpNorm<1>();
       if (std::isfinite(f_trial) && c.allFinite() && theta_trial <= theta_max) {
         bool dominated = false;
@@ -384,7 +382,7 @@ SolveReport SqpSolver::Solve(const Matrix& initial_controls, const Vector& initi
       zl = zl_old + alpha * (ql - zl_old);
       zu = zu_old + alpha * (qu - zu_old);
     }
-    line_s += Seconds(ls);
+    line_s += SecondsSince(ls);
     if (!accepted) {
       z = z_old;
       lambda = lambda_old;
