@@ -4,6 +4,7 @@
 #include <string>
 
 #include "ocp/problem.h"
+#include "ocp/solve_report.h"
 
 namespace ocp {
 
@@ -18,6 +19,26 @@ inline std::string InitialGuessError(const Problem& problem, const Matrix& contr
   if (!controls.allFinite()) return "initial guess: U has non-finite entries";
   if (!theta.allFinite()) return "initial guess: theta has non-finite entries";
   return "";
+}
+
+// The "could not start" checks every Solve makes first: the options' IsValid(&why), then the
+// guess. On failure fills report.status (invalid options / invalid problem) and report.reason.
+template <class Options>
+bool ValidateSolveInputs(const Options& options, const Problem& problem, const Matrix& controls, const Vector& theta,
+                         SolveReport& report) {
+  std::string why;
+  if (!options.IsValid(&why)) {
+    report.status = SolveStatus::kInvalidOptions;
+    report.reason = why;
+    return false;
+  }
+  why = InitialGuessError(problem, controls, theta);
+  if (!why.empty()) {
+    report.status = SolveStatus::kInvalidProblem;
+    report.reason = why;
+    return false;
+  }
+  return true;
 }
 
 }  // namespace ocp

@@ -57,18 +57,8 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
   SolveReport report;
   report.solver = name();
   report.derivative_source = DerivativeSourceName(problem_.dynamics(0).derivative_source());
-  std::string why;
-  if (!options_.IsValid(&why)) {
-    report.status = SolveStatus::kInvalidOptions;
-    report.reason = why;
-    return report;
-  }
+  if (!ValidateSolveInputs(options_, problem_, initial_controls, initial_theta, report)) return report;
   const Problem& p = problem_;
-  if (const std::string error = InitialGuessError(p, initial_controls, initial_theta); !error.empty()) {
-    report.status = SolveStatus::kInvalidProblem;
-    report.reason = error;
-    return report;
-  }
 
   if (p.has_terminal_constraint()) {
     report.status = SolveStatus::kInvalidProblem;

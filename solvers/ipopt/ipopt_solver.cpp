@@ -195,17 +195,7 @@ SolveReport IpoptSolver::Solve(const Matrix& initial_controls, const Vector& ini
   report.solver = options_.exact_hessian ? "ipopt" : "ipopt-lbfgs";
   if (!options_.optimize_parameters) report.solver += "-fixed-theta";
   report.derivative_source = DerivativeSourceName(problem_.dynamics(0).derivative_source());
-  std::string why;
-  if (!options_.IsValid(&why)) {
-    report.status = SolveStatus::kInvalidOptions;
-    report.reason = why;
-    return report;
-  }
-  if (const std::string error = InitialGuessError(problem_, initial_controls, initial_theta); !error.empty()) {
-    report.status = SolveStatus::kInvalidProblem;
-    report.reason = error;
-    return report;
-  }
+  if (!ValidateSolveInputs(options_, problem_, initial_controls, initial_theta, report)) return report;
   const TranscriptionForm form(problem_);
   Vector z0;
   if (!form.InitialGuess(initial_controls, initial_theta, z0)) {

@@ -141,17 +141,7 @@ SolveReport SqpSolver::Solve(const Matrix& initial_controls, const Vector& initi
   SolveReport report;
   report.solver = options_.optimize_parameters ? "sqp" : "sqp-fixed-theta";
   report.derivative_source = DerivativeSourceName(problem_.dynamics(0).derivative_source());
-  std::string why;
-  if (!options_.IsValid(&why)) {
-    report.status = SolveStatus::kInvalidOptions;
-    report.reason = why;
-    return report;
-  }
-  if (const std::string error = InitialGuessError(problem_, initial_controls, initial_theta); !error.empty()) {
-    report.status = SolveStatus::kInvalidProblem;
-    report.reason = error;
-    return report;
-  }
+  if (!ValidateSolveInputs(options_, problem_, initial_controls, initial_theta, report)) return report;
   const TranscriptionForm form(problem_);
   const int n = form.num_variables(), m = form.num_constraints();
   Vector z;
