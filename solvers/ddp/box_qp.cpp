@@ -56,14 +56,19 @@ bool BoxQp::Solve(const Eigen::Ref<const Matrix>& H, const ConstVectorRef& g, co
   x = x.cwiseMax(lower).cwiseMin(upper);
   free_.clear();
   iterations_ = 0;
-  const bool unbounded = (lower.array() == -INFINITY).all() && (upper.array() == INFINITY).all();
-  if (unbounded) {  // one Newton step, no active set
-    for (int i = 0; i < n_; ++i) free_.push_back(i);
-    if (!FactorFree(H)) return false;
-    x = -g;
-    free_factor().solveInPlace(x);
+  // Fast path, and the whole answer when no bound binds: the unconstrained minimiser, if it is
+  // feasible, solves the QP (the usual case for most DDP stages).
+  // (If H itself is not positive definite, the active-set iteration below may still find a
+  // free set on which it is.)
+  for (int i = 0; i < n_; ++i) free_.push_back(i);
+  if (FactorFree(H)) {
+    trial_ = -g;
+    free_factor().solveInPlace(trial_);
     iterations_ = 1;
-    return true;
+    if ((trial_.array() >= lower.array()).all() && (trial_.array() <= upper.array()).all()) {
+      x = trial_;
+      return true;
+    }
   }
   for (iterations_ = 1; iterations_ <= options_.max_iterations; ++iterations_) {
     UpdateFreeSet(H, g, lower, upper, x);
