@@ -285,20 +285,14 @@ SolveReport SqpSolver::Solve(const Matrix& initial_controls, const Vector& initi
           qp_ok = true;
           break;
         }
-        // Monotone barrier (Fiacco-McCormick, as Ipopt's monotone mode): μ falls only once the
-        // barrier problem is solved to 10 μ; μ⁺ = max(tol/10, min(0.2 μ, μ^1.5)).
-        const double barrier_error = std::max({r_dual / dual_scale, r_primal, centrality});
-        if (barrier_error <= 10.0 * mu) mu = std::max(0.1 * qp_tol, std::min(0.2 * mu, std::pow(mu, 1.5)));
         if (options_.verbose)
-          std::fprintf(stderr, "   qp %3d r_dual %.2e r_primal %.2e avg %.2e mu %.2e tol %.1e\n", k, r_dual, r_primal, avg, mu, qp_tol);
-        // Newton step on the barrier KKT conditions of the QP.
-        for (int i = 0; i < n; ++i) {
+          std::fprintf(stderr, "   qp %3d r_dual %.2e r_primal %.2e avg %.2e tol %.1e\n", k, r_dual, r_primal, avg, qp_tol);
+        (void)centrality;
+        // Mehrotra predictor-corrector: one factorisation, two solves. With complementarity
+        // targets r_lo, r_hi (ζ s → r), the reduced Newton system is
+        //   (W + δI + Σ) Δd + Jᵀ Δy = -r_dual + r_lo/s_lo - r_hi/s_hi,   J Δd - εΔy = -(J d + c).
+        for (int i = 0; i < n; ++i)
           diag[i] = fixed[i] ? 1.0 : delta + (has_lo[i] ? ql[i] / sl[i] : 0.0) + (has_hi[i] ? qu[i] / su[i] : 0.0);
-          rhs[i] = fixed[i] ? 0.0
-                            : -(Wd[i] + delta * d[i] + g[i] + Jt_l[i]) + (has_lo[i] ? mu / sl[i] : 0.0) -
-                                  (has_hi[i] ? mu / su[i] : 0.0);
-        }
-        rhs.tail(m) = -(Jd + c);
         const auto t = Clock::now();
         const bool factored = kkt.Factor(hess_free, jac_free, diag, options_.kkt_regularization);
         if (!factored || !kkt.HasCorrectInertia()) {
@@ -306,14 +300,41 @@ SolveReport SqpSolver::Solve(const Matrix& initial_controls, const Vector& initi
           factor_s += SecondsSince(t);
           break;
         }
-        kkt.Solve(rhs);
-        factor_s += SecondsSince(t);
-        dd = rhs.head(n);
+        // target(i, lower) is the complementarity target r of bound i; the solve fills dd, dql, dqu.
+        auto newton = [&](const auto& target) {
+          for (int i = 0; i < n; ++i) {
+            rhs[i] = fixed[i] ? 0.0
+                              : -(Wd[i] + delta * d[i] + g[i] + Jt_l[i] - ql[i] + qu[i]) +
+                                    (has_lo[i] ? target(i, true) / sl[i] : 0.0) -
+                                    (has_hi[i] ? target(i, false) / su[i] : 0.0);
+          }
+          rhs.tail(m) = -(Jd + c);
+          kkt.Solve(rhs);
+          dd = rhs.head(n);
+          for (int i = 0; i < n; ++i) {
+            if (fixed[i]) dd[i] = 0.0;
+            dql[i] = has_lo[i] ? (target(i, true) - ql[i] * dd[i]) / sl[i] : 0.0;
+            dqu[i] = has_hi[i] ? (target(i, false) + qu[i] * dd[i]) / su[i] : 0.0;
+          }
+        };
+        // Predictor (affine scaling, target 0).
+        newton([&](int i, bool lower) { return lower ? -ql[i] * sl[i] : -qu[i] * su[i]; });
+        const double ap = std::min(FractionToBoundary(sl, dd, has_lo, 1.0), FractionToBoundary(su, -dd, has_hi, 1.0));
+        const double ad = std::min(FractionToBoundary(ql, dql, has_lo, 1.0), FractionToBoundary(qu, dqu, has_hi, 1.0));
+        double mu_affine = 0.0;
         for (int i = 0; i < n; ++i) {
-          if (fixed[i]) dd[i] = 0.0;
-          dql[i] = has_lo[i] ? mu / sl[i] - ql[i] - ql[i] / sl[i] * dd[i] : 0.0;
-          dqu[i] = has_hi[i] ? mu / su[i] - qu[i] + qu[i] / su[i] * dd[i] : 0.0;
+          if (has_lo[i]) mu_affine += (sl[i] + ap * dd[i]) * (ql[i] + ad * dql[i]);
+          if (has_hi[i]) mu_affine += (su[i] - ap * dd[i]) * (qu[i] + ad * dqu[i]);
         }
+        mu_affine = count > 0 ? mu_affine / count : 0.0;
+        const double sigma = avg > 0.0 ? std::pow(std::min(1.0, mu_affine / avg), 3) : 0.0;
+        mu = std::max(sigma * avg, 0.1 * qp_tol);
+        // Corrector: target σμ - Δs_aff Δζ_aff (Δs_lo = Δd, Δs_hi = -Δd).
+        const Vector dd_aff = dd, dql_aff = dql, dqu_aff = dqu;
+        newton([&](int i, bool lower) {
+          return lower ? mu - ql[i] * sl[i] - dd_aff[i] * dql_aff[i] : mu - qu[i] * su[i] + dd_aff[i] * dqu_aff[i];
+        });
+        factor_s += SecondsSince(t);
         const double alpha_p = std::min(FractionToBoundary(sl, dd, has_lo, 0.995), FractionToBoundary(su, -dd, has_hi, 0.995));
         const double alpha_d = std::min(FractionToBoundary(ql, dql, has_lo, 0.995), FractionToBoundary(qu, dqu, has_hi, 0.995));
         d += alpha_p * dd;
