@@ -29,3 +29,20 @@ add_test(NAME outside_project_builds_against_installed_package
                  -DSANITIZE=${OCP_SANITIZE}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/outside_project/run_outside_project.cmake)
 set_tests_properties(outside_project_builds_against_installed_package PROPERTIES TIMEOUT 600)
+
+# The command line: listing, a solve, and a bad input that must exit non-zero with a reason.
+if(TARGET ocpbench)
+  add_test(NAME cli_lists_every_task COMMAND ocpbench list)
+  set_tests_properties(cli_lists_every_task PROPERTIES PASS_REGULAR_EXPRESSION "switched_lq")
+  add_test(NAME cli_solves_lqr COMMAND ocpbench solve --task lqr --solver ddp)
+  set_tests_properties(cli_solves_lqr PROPERTIES PASS_REGULAR_EXPRESSION "ddp: converged after 1 iterations")
+  # Exit code 2 and a one-line reason naming the bad value (a crash would not pass).
+  foreach(case "unknown_task;--task;segway;unknown task 'segway'" "unknown_solver;--solver;newton;unknown solver 'newton'")
+    list(GET case 0 name)
+    list(GET case 1 flag)
+    list(GET case 2 value)
+    list(GET case 3 message)
+    add_test(NAME cli_rejects_${name}
+             COMMAND sh -c "out=$($<TARGET_FILE:ocpbench> solve ${flag} ${value} 2>&1); rc=$?; echo \"$out\"; [ $rc -eq 2 ] && echo \"$out\" | grep -q \"${message}\"")
+  endforeach()
+endif()
