@@ -192,6 +192,8 @@ SolveReport SqpSolver::Solve(const Matrix& initial_controls, const Vector& initi
     if (has_hi[i]) zu[i] = 1.0;
   }
   Vector Jt_l(n), Wd(n), Jd(m), rhs(n + m), d(n), y(m), ql(n), qu(n), dd(n), dql(n), dqu(n), sl(n), su(n), diag(n);
+  // Predictor directions and the line search's saved iterate, sized once (no allocation per iteration).
+  Vector dd_aff(n), dql_aff(n), dqu_aff(n), z_old(n), lambda_old(m), zl_old(n), zu_old(n);
   double delta = 0.0, f = 0.0, theta_max = kInf;
   std::vector<std::pair<double, double>> filter_;  // (f, θ) pairs that later iterates must not be dominated by
   double eval_s = 0.0, factor_s = 0.0, line_s = 0.0;
@@ -257,25 +259,20 @@ SolveReport SqpSolver::Solve(const Matrix& initial_controls, const Vector& initi
       y = lambda;
       ql = zl;
       qu = zu;
-      double mu = 0.0;
-      int count = 0;
-      for (int i = 0; i < n; ++i) {
-        if (has_lo[i]) mu += ql[i] * (z[i] - lo[i]), ++count;
-        if (has_hi[i]) mu += qu[i] * (hi[i] - z[i]), ++count;
-      }
-      mu = count > 0 ? std::max(0.1 * mu / count, 1e-9) : 0.0;
+      int count = 0;  // number of finite bounds (complementarity pairs)
+      for (int i = 0; i < n; ++i) count += has_lo[i] + has_hi[i];
       bool inertia_ok = true;
       for (int k = 0; k < options_.max_qp_iterations; ++k) {
         // Residuals of the QP's KKT conditions.
         HessianTimes(form, hess, d, Wd);
         JacobianTransposeTimes(form, jac, y, Jt_l);
         JacobianTimes(form, jac, d, Jd);
-        double r_dual = 0.0, r_primal = (Jd + c).lpNorm<Eigen::Infinity>(), avg = 0.0, centrality = 0.0;
+        double r_dual = 0.0, r_primal = (Jd + c).lpNorm<Eigen::Infinity>(), avg = 0.0;
         for (int i = 0; i < n; ++i) {
           sl[i] = has_lo[i] ? z[i] + d[i] - lo[i] : 1.0;
           su[i] = has_hi[i] ? hi[i] - z[i] - d[i] : 1.0;
-          if (has_lo[i]) avg += ql[i] * sl[i], centrality = std::max(centrality, std::abs(ql[i] * sl[i] - mu));
-          if (has_hi[i]) avg += qu[i] * su[i], centrality = std::max(centrality, std::abs(qu[i] * su[i] - mu));
+          if (has_lo[i]) avg += ql[i] * sl[i];
+          if (has_hi[i]) avg += qu[i] * su[i];
           if (!fixed[i]) r_dual = std::max(r_dual, std::abs(Wd[i] + delta * d[i] + g[i] + Jt_l[i] - ql[i] + qu[i]));
         }
         avg = count > 0 ? avg / count : 0.0;
@@ -287,7 +284,6 @@ SolveReport SqpSolver::Solve(const Matrix& initial_controls, const Vector& initi
         }
         if (options_.verbose)
           std::fprintf(stderr, "   qp %3d r_dual %.2e r_primal %.2e avg %.2e tol %.1e\n", k, r_dual, r_primal, avg, qp_tol);
-        (void)centrality;
         // Mehrotra predictor-corrector: one factorisation, two solves. With complementarity
         // targets r_lo, r_hi (ζ s → r), the reduced Newton system is
         //   (W + δI + Σ) Δd + Jᵀ Δy = -r_dual + r_lo/s_lo - r_hi/s_hi,   J Δd - εΔy = -(J d + c).
@@ -328,9 +324,11 @@ SolveReport SqpSolver::Solve(const Matrix& initial_controls, const Vector& initi
         }
         mu_affine = count > 0 ? mu_affine / count : 0.0;
         const double sigma = avg > 0.0 ? std::pow(std::min(1.0, mu_affine / avg), 3) : 0.0;
-        mu = std::max(sigma * avg, 0.1 * qp_tol);
+        const double mu = std::max(sigma * avg, 0.1 * qp_tol);
         // Corrector: target σμ - Δs_aff Δζ_aff (Δs_lo = Δd, Δs_hi = -Δd).
-        const Vector dd_aff = dd, dql_aff = dql, dqu_aff = dqu;
+        dd_aff = dd;
+        dql_aff = dql;
+        dqu_aff = dqu;
         newton([&](int i, bool lower) {
           return lower ? mu - ql[i] * sl[i] - dd_aff[i] * dql_aff[i] : mu - qu[i] * su[i] + dd_aff[i] * dqu_aff[i];
         });
@@ -358,7 +356,10 @@ SolveReport SqpSolver::Solve(const Matrix& initial_controls, const Vector& initi
     const auto ls = Clock::now();
     const double theta_now = c.lpNorm<1>(), slope = g.dot(d);
     if (filter_.empty()) theta_max = 1e4 * std::max(1.0, theta_now);
-    const Vector z_old = z, lambda_old = lambda, zl_old = zl, zu_old = zu;
+    z_old = z;
+    lambda_old = lambda;
+    zl_old = zl;
+    zu_old = zu;
     const double f_old = f;
     constexpr double kGammaTheta = 1e-5, kGammaPhi = 1e-5, kEta = 1e-4;
     const double alpha_min = 1e-12;
