@@ -59,6 +59,7 @@ add_library(ocp_tasks
   problems/brachistochrone.cpp
   problems/bryson_denham.cpp
   problems/cartpole.cpp
+  problems/catalyst_mixing.cpp
   problems/lqr.cpp
   problems/pendulum.cpp
   problems/quadrotor.cpp

@@ -6,6 +6,7 @@
 #include "problems/brachistochrone.h"
 #include "problems/bryson_denham.h"
 #include "problems/cartpole.h"
+#include "problems/catalyst_mixing.h"
 #include "problems/lqr.h"
 #include "problems/pendulum.h"
 #include "problems/quadrotor.h"
@@ -26,6 +27,8 @@ const std::vector<TaskInfo>& AllTasks() {
       {"brachistochrone", "minimum-time bead descent to x = 1, free final time; theta = (t_f)", MakeBrachistochrone},
       {"bryson_denham", "state-constrained double integrator x <= 1/9, terminal constraints (J* = 4); no theta",
        MakeBrysonDenham},
+      {"catalyst_mixing", "two-catalyst plug-flow reactor, bang-singular-bang control (COPS); no theta",
+       MakeCatalystMixing},
       {"steering", "linear-tangent steering to a terminal manifold, minimum time (COPS); theta = (t_f)", MakeSteering},
       {"switched_lq", "two-mode switched LQ of Xu & Antsaklis (OCS2 EXP0); theta = (switch time t1)", MakeSwitchedLq},
   };

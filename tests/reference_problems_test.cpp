@@ -1,6 +1,6 @@
-// Published references with terminal constraints and state bounds, reproduced by Ipopt and the
-// SQP through the transcription form: Bryson–Denham (J* = 4) and linear-tangent steering
-// (t_f* = 0.5545708783). Both must approach the continuous optimum as T grows and agree with
+// Published references with terminal constraints, state and control bounds, reproduced by Ipopt
+// and the SQP through the transcription form: Bryson–Denham (J* = 4), linear-tangent steering
+// (t_f* = 0.5545708783) and catalyst mixing (COPS; PDDP too, it has only control bounds). Both must approach the continuous optimum as T grows and agree with
 // each other at each T. PDDP must refuse them until it has the augmented-Lagrangian loop.
 #include <gtest/gtest.h>
 
@@ -9,6 +9,7 @@
 #include "ddp/pddp_solver.h"
 #include "ipopt/ipopt_solver.h"
 #include "problems/bryson_denham.h"
+#include "problems/catalyst_mixing.h"
 #include "problems/steering.h"
 #include "sqp/sqp_solver.h"
 
@@ -59,6 +60,33 @@ TEST(ReferenceProblems, SteeringFinalTimeApproachesTheCopsOptimum) {
     previous_error = error;
   }
   EXPECT_LT(previous_error, 1e-5);
+}
+
+// COPS publishes trapezoid optima at 100 and 200 intervals; their Richardson extrapolation is the
+// continuous optimum to ~1e-7. The RK4 grid here must approach it, and Ipopt, SQP and DDP must
+// agree at each grid (the singular arc makes this a real test of second-order information:
+// iLQR, with Q_uu = 0 from the bilinear dynamics, does not converge here).
+TEST(ReferenceProblems, CatalystMixingReachesTheCopsOptimumWithEverySolver) {
+  const double reference = tasks::CatalystMixingConstants{}.ContinuousOptimum();
+  double previous_error = INFINITY;
+  for (int T : {50, 100, 200}) {
+    const Problem p = tasks::MakeCatalystMixing({T});
+    const SolveReport ipopt = IpoptSolver(p, TightIpopt()).Solve();
+    const SolveReport sqp = SqpSolver(p).Solve();
+    const SolveReport ddp = PddpSolver(p).Solve();  // np = 0: DDP
+    ASSERT_EQ(ipopt.status, SolveStatus::kConverged) << ipopt.reason;
+    ASSERT_EQ(sqp.status, SolveStatus::kConverged) << sqp.reason;
+    ASSERT_EQ(ddp.status, SolveStatus::kConverged) << ddp.reason;
+    std::printf("catalyst_mixing T=%d: Ipopt %.10f, SQP %.10f, DDP %.10f (continuous %.8f)\n", T, ipopt.cost,
+                sqp.cost, ddp.cost, reference);
+    EXPECT_NEAR(sqp.cost, ddp.cost, 1e-6 * std::abs(reference));
+    EXPECT_NEAR(ipopt.cost, ddp.cost, 1e-6 * std::abs(reference));
+    EXPECT_LE(ipopt.max_bound_violation, 1e-12);
+    const double error = std::abs(ddp.cost - reference);
+    EXPECT_LT(error, previous_error);
+    previous_error = error;
+  }
+  EXPECT_LT(previous_error, 2e-7);  // published digits' rounding is ~1e-7
 }
 
 TEST(ReferenceProblems, PddpRefusesTerminalConstraintsForNow) {
