@@ -14,6 +14,7 @@
 #include "problems/pendulum.h"
 #include "problems/quadratic_costs.h"
 #include "problems/registry.h"
+#include "problems/switched_lq.h"
 
 namespace ocp {
 namespace {
@@ -72,6 +73,24 @@ TEST(Sqp, RecoversPendulumParametersFromNoiselessStates) {
   const SolveReport r = SqpSolver(problem, o).Solve();
   ASSERT_EQ(r.status, SolveStatus::kConverged) << r.FullReport();
   EXPECT_LT(((r.theta - theta_true).array() / theta_true.array()).abs().maxCoeff(), 1e-6) << r.theta.transpose();
+}
+
+// θ = t1 is a decision variable here and the start is far from feasible in cost (the second mode
+// is unstable): this is the test of the filter's infeasibility ceiling θ_max, which must be set once
+// at the start (it was re-set each iteration while the filter was empty, and the SQP diverged).
+TEST(Sqp, SwitchedLqReachesThePublishedSwitchTimeAndAgreesWithPddp) {
+  const tasks::SwitchedLqConstants c;
+  const Problem p = tasks::MakeSwitchedLq({200});
+  SqpOptions o;
+  o.tolerance = 1e-10;
+  const SolveReport sqp = SqpSolver(p, o).Solve();
+  const SolveReport pddp = PddpSolver(p).Solve();
+  ASSERT_EQ(sqp.status, SolveStatus::kConverged) << sqp.reason;
+  ASSERT_EQ(pddp.status, SolveStatus::kConverged) << pddp.reason;
+  EXPECT_NEAR(sqp.theta[0], c.reference_switch_time, 1e-3);
+  EXPECT_NEAR(sqp.cost, c.reference_cost, 1e-3 * c.reference_cost);
+  EXPECT_NEAR(sqp.theta[0], pddp.theta[0], 1e-6);
+  EXPECT_NEAR(sqp.cost, pddp.cost, 1e-6 * pddp.cost);
 }
 
 TEST(Sqp, BadInputBecomesAStatus) {

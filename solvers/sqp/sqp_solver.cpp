@@ -355,7 +355,7 @@ SolveReport SqpSolver::Solve(const Matrix& initial_controls, const Vector& initi
     // θ = ‖c‖₁ or f by a margin of θ (h-type step, which adds the current point to the filter).
     const auto ls = Clock::now();
     const double theta_now = c.lpNorm<1>(), slope = g.dot(d);
-    if (filter_.empty()) theta_max = 1e4 * std::max(1.0, theta_now);
+    if (iteration == 0) theta_max = 1e4 * std::max(1.0, theta_now);  // fixed once, as Ipopt's θ_max
     z_old = z;
     lambda_old = lambda;
     zl_old = zl;
