@@ -61,6 +61,7 @@ add_library(ocp_tasks
   problems/cartpole.cpp
   problems/catalyst_mixing.cpp
   problems/lqr.cpp
+  problems/min_time_double_integrator.cpp
   problems/pendulum.cpp
   problems/quadrotor.cpp
   problems/registry.cpp
@@ -76,6 +77,8 @@ target_link_libraries(ocp_tasks PUBLIC ocp PRIVATE ocp_warnings)
 
 # ---- solvers ---------------------------------------------------------------------------------
 add_library(ocp_solvers
+  solvers/ddp/augmented_costs.cpp
+  solvers/ddp/augmented_lagrangian.cpp
   solvers/ddp/box_qp.cpp
   solvers/ddp/pddp_solver.cpp
   solvers/ddp/pddp_workspace.cpp

@@ -1,7 +1,7 @@
 // ocpbench: the command-line front end.
 //   ocpbench list                       tasks with their dimensions and default horizon
 //   ocpbench check --task NAME          derivative check of the task against finite differences
-//   ocpbench solve --task NAME --solver ddp|ilqr|pddp|pddp-gn|ipopt|sqp[-fixed-theta] [--horizon T] [--full]
+//   ocpbench solve --task NAME --solver ddp|ilqr|pddp|pddp-gn[-al]|ipopt|sqp[-fixed-theta] [--horizon T] [--full]
 //                                       solve once and print the solver's report
 #include <CLI/CLI.hpp>
 
@@ -9,6 +9,7 @@
 #include <exception>
 #include <random>
 
+#include "ddp/augmented_lagrangian.h"
 #include "ddp/pddp_solver.h"
 #include "ipopt/ipopt_solver.h"
 #include "sqp/sqp_solver.h"
@@ -18,10 +19,10 @@
 namespace {
 
 int ListTasks() {
-  std::printf("%-10s %4s %4s %4s %6s %8s  %s\n", "task", "nx", "nu", "np", "T", "dt[s]", "description");
+  std::printf("%-28s %4s %4s %4s %6s %8s  %s\n", "task", "nx", "nu", "np", "T", "dt[s]", "description");
   for (const auto& task : ocp::tasks::AllTasks()) {
     const ocp::Problem p = task.make({});
-    std::printf("%-10s %4d %4d %4d %6d %8.4f  %s\n", task.name.c_str(), p.nx(), p.nu(), p.np(), p.horizon(),
+    std::printf("%-28s %4d %4d %4d %6d %8.4f  %s\n", task.name.c_str(), p.nx(), p.nu(), p.np(), p.horizon(),
                 p.time_step(), task.description.c_str());
   }
   return 0;
@@ -63,15 +64,25 @@ int SolveTask(const std::string& name, const std::string& solver, int horizon, b
     options.optimize_parameters = solver == "sqp";
     r = ocp::SqpSolver(p, options).Solve();
   } else {
+    // The DDP family; a "-al" suffix wraps it in the augmented-Lagrangian loop.
+    const bool al = solver.size() > 3 && solver.compare(solver.size() - 3, 3, "-al") == 0;
+    const std::string base = al ? solver.substr(0, solver.size() - 3) : solver;
     ocp::PddpOptions options;
-    if (solver == "ddp" || solver == "ilqr") {
+    if (base == "ddp" || base == "ilqr") {
       options.optimize_parameters = false;
-    } else if (solver != "pddp" && solver != "pddp-gn") {
+    } else if (base != "pddp" && base != "pddp-gn") {
       throw std::invalid_argument("unknown solver '" + solver +
-                                  "' (known: ddp, ilqr, pddp, pddp-gn, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta)");
+                                  "' (known: ddp, ilqr, pddp, pddp-gn, each also with -al, ipopt, ipopt-fixed-theta, "
+                                  "sqp, sqp-fixed-theta)");
     }
-    if (solver == "ilqr" || solver == "pddp-gn") options.second_order = ocp::PddpOptions::SecondOrder::kGaussNewton;
-    r = ocp::PddpSolver(p, options).Solve();
+    if (base == "ilqr" || base == "pddp-gn") options.second_order = ocp::PddpOptions::SecondOrder::kGaussNewton;
+    if (al) {
+      ocp::AugmentedLagrangianOptions al_options;
+      al_options.inner = options;
+      r = ocp::AugmentedLagrangianSolver(p, al_options).Solve();
+    } else {
+      r = ocp::PddpSolver(p, options).Solve();
+    }
   }
   std::printf("%s T=%d: %s\n", name.c_str(), p.horizon(), full_report ? r.FullReport().c_str() : r.BriefReport().c_str());
   return r.usable() ? 0 : 1;
@@ -92,7 +103,7 @@ int main(int argc, char** argv) {
   int horizon = 0;
   bool full_report = false;
   solve->add_option("--task", task, "task name (see `ocpbench list`)")->capture_default_str();
-  solve->add_option("--solver", solver, "ddp, ilqr, pddp, pddp-gn, ipopt[-fixed-theta], sqp[-fixed-theta]")->capture_default_str();
+  solve->add_option("--solver", solver, "ddp, ilqr, pddp, pddp-gn (each also -al: augmented Lagrangian), ipopt[-fixed-theta], sqp[-fixed-theta]")->capture_default_str();
   solve->add_option("--horizon", horizon, "number of stages T (0: the task's default)")->capture_default_str();
   solve->add_flag("--full", full_report, "print the full report with the iteration log");
   CLI11_PARSE(app, argc, argv);

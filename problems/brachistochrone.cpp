@@ -19,10 +19,36 @@ struct FinalTimeWithTargetPenalty {
   }
 };
 
+struct FinalTime {
+  static constexpr int kNx = 3, kNp = 1;
+  template <class T>
+  T operator()(const T*, const T* p) const {
+    return p[0];
+  }
+};
+// x(t_f) = x_f.
+struct ReachesTheLine {
+  static constexpr int kNc = 1, kNx = 3, kNp = 1;
+  double target_x;
+  template <class T>
+  void operator()(const T* x, const T*, T* c) const {
+    c[0] = x[0] - target_x;
+  }
+};
+
 }  // namespace
 
 double BrachistochroneConstants::OptimalFinalTime(double gravity, double target_x) {
   return std::sqrt(M_PI * target_x / gravity);
+}
+
+Problem MakeBrachistochroneConstrained(const TaskOptions& options) {
+  ProblemDefinition def = MakeBrachistochrone(options).definition();
+  const BrachistochroneConstants c;
+  def.name = "brachistochrone_constrained";
+  def.terminal_cost = MakeAutoDiffTerminalCost(FinalTime{});
+  def.terminal_constraint = MakeAutoDiffTerminalConstraint(ReachesTheLine{c.target_x});
+  return Problem(std::move(def));
 }
 
 Problem MakeBrachistochrone(const TaskOptions& options) {

@@ -7,8 +7,9 @@
 //   Time is normalised, τ = t / t_f ∈ [0, 1], so the stage map integrates dz/dτ = t_f f(z, γ)
 //   over Δτ = 1/T: every stage's duration is a function of θ.
 //   Cost Φ = t_f + ½ w (x_T - 1)², w = 1e6: the terminal condition x(t_f) = 1 as a stiff penalty
-//   (it moves the optimum by about 0.156·(0.078/w) ≈ 1e-8 in t_f); a later issue makes it a
-//   hard constraint. No stage cost.
+//   (it moves the optimum by about 0.156·(0.078/w) ≈ 1e-8 in t_f). No stage cost.
+//   brachistochrone_constrained: Φ = t_f and x(t_f) = 1 as a terminal equality constraint
+//   (for the augmented-Lagrangian shooting solvers and the transcription solvers).
 // Reference: the optimal path is a cycloid meeting x = 1 horizontally, t_f = √(π/g) =
 // 0.3124801307 s for g = 32.174 ft/s². Initial guess (chosen): t_f = 0.5, γ = 0.5 rad.
 // T = 40 (chosen), RK4.
@@ -46,5 +47,6 @@ struct BrachistochroneConstants {
 };
 
 Problem MakeBrachistochrone(const TaskOptions& options = {});
+Problem MakeBrachistochroneConstrained(const TaskOptions& options = {});
 
 }  // namespace ocp::tasks

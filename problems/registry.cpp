@@ -8,6 +8,7 @@
 #include "problems/cartpole.h"
 #include "problems/catalyst_mixing.h"
 #include "problems/lqr.h"
+#include "problems/min_time_double_integrator.h"
 #include "problems/pendulum.h"
 #include "problems/quadrotor.h"
 #include "problems/steering.h"
@@ -25,10 +26,14 @@ const std::vector<TaskInfo>& AllTasks() {
       {"quadrotor", "12-state quadrotor point-to-point flight (Luukkonen 2011); theta = (mass, arm, Ixx, Iyy, Izz)",
        MakeQuadrotor},
       {"brachistochrone", "minimum-time bead descent to x = 1, free final time; theta = (t_f)", MakeBrachistochrone},
+      {"brachistochrone_constrained", "brachistochrone with x(t_f) = 1 as a hard terminal constraint; theta = (t_f)",
+       MakeBrachistochroneConstrained},
       {"bryson_denham", "state-constrained double integrator x <= 1/9, terminal constraints (J* = 4); no theta",
        MakeBrysonDenham},
       {"catalyst_mixing", "two-catalyst plug-flow reactor, bang-singular-bang control (COPS); no theta",
        MakeCatalystMixing},
+      {"min_time_double_integrator", "time-optimal double integrator, |u| <= 1, to rest at the origin (t_f* = 2 sqrt 2); theta = (t_f)",
+       MakeMinTimeDoubleIntegrator},
       {"steering", "linear-tangent steering to a terminal manifold, minimum time (COPS); theta = (t_f)", MakeSteering},
       {"switched_lq", "two-mode switched LQ of Xu & Antsaklis (OCS2 EXP0); theta = (switch time t1)", MakeSwitchedLq},
   };

@@ -1,7 +1,7 @@
 // Published references with terminal constraints, state and control bounds, reproduced by Ipopt
 // and the SQP through the transcription form: Bryson–Denham (J* = 4), linear-tangent steering
 // (t_f* = 0.5545708783) and catalyst mixing (COPS; PDDP too, it has only control bounds). Both must approach the continuous optimum as T grows and agree with
-// each other at each T. PDDP must refuse them until it has the augmented-Lagrangian loop.
+// each other at each T. (PDDP-AL on the same tasks: augmented_lagrangian_test.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -87,12 +87,6 @@ TEST(ReferenceProblems, CatalystMixingReachesTheCopsOptimumWithEverySolver) {
     previous_error = error;
   }
   EXPECT_LT(previous_error, 2e-7);  // published digits' rounding is ~1e-7
-}
-
-TEST(ReferenceProblems, PddpRefusesTerminalConstraintsForNow) {
-  const SolveReport r = PddpSolver(tasks::MakeSteering()).Solve();
-  EXPECT_EQ(r.status, SolveStatus::kInvalidProblem);
-  EXPECT_NE(r.reason.find("terminal"), std::string::npos);
 }
 
 }  // namespace

@@ -60,9 +60,10 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
   if (!ValidateSolveInputs(options_, problem_, initial_controls, initial_theta, report)) return report;
   const Problem& p = problem_;
 
-  if (p.has_terminal_constraint()) {
+  if (p.has_terminal_constraint() || p.state_bounds().IsBounded()) {
     report.status = SolveStatus::kInvalidProblem;
-    report.reason = "terminal equality constraints need the augmented-Lagrangian outer loop, not available yet";
+    report.reason = std::string(p.has_terminal_constraint() ? "terminal equality constraints" : "state bounds") +
+                    " need the augmented-Lagrangian outer loop (AugmentedLagrangianSolver, solver " + name() + "-al)";
     return report;
   }
   const bool full = options_.second_order == PddpOptions::SecondOrder::kFull;
@@ -166,8 +167,16 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
       w.U.swap(w.U_trial);
       w.theta.swap(w.theta_trial);
       cost = new_cost;
-      mu /= options_.regularization_factor;
-      if (mu < options_.min_regularization) mu = 0.0;
+      // Crocoddyl's rule: a long step says the model is trusted (less μ), a very short one that
+      // it is not (more μ: shorter, better-conditioned steps, e.g. where feedback would drive
+      // many controls into their bounds).
+      if (step > 0.5) {
+        mu /= options_.regularization_factor;
+        if (mu < options_.min_regularization) mu = 0.0;
+      } else if (step <= 0.01) {
+        mu = std::min(std::max(mu * options_.regularization_factor, options_.min_regularization),
+                      options_.max_regularization);
+      }
       report.history.push_back({iteration, SecondsSince(start), cost, 0.0, 0.0, step, mu});
       if (options_.verbose) {
         std::fprintf(stderr, "%s it %4d cost %.10e step %.3g reg %.1e\n", report.solver.c_str(), iteration, cost, step,

@@ -17,8 +17,9 @@
 // dynamics; ε halves until the actual decrease is ≥ armijo × the expected one,
 // ΔJ(ε) = ε(Σ kᵀQ_u + mᵀW_θ) + ½ε²(Σ kᵀQ_uu k + mᵀW_θθ m).
 // Regularisation μ (Levenberg-Marquardt) on Q_uu: × factor after a failed factorisation
-// (the backward pass restarts) or a failed line search, ÷ factor after an accepted step (to 0
-// below min_regularization); numerical failure above max_regularization. W_θθ is regularised
+// (the backward pass restarts), a failed line search or an accepted step ε ≤ 0.01; ÷ factor
+// after an accepted step ε > 0.5 (to 0 below min_regularization) — Crocoddyl's rule; numerical
+// failure when a failure pushes it above max_regularization. W_θθ is regularised
 // by its own μ_θ ≥ μ, raised ×10 (from 1e-8 of its largest entry) until the parameter QP is
 // convex, without repeating the backward pass. Full second order stores each stage's dynamics
 // Hessians (nx·nz² doubles) once per iteration, so retries only re-contract them.

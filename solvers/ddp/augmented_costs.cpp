@@ -1,0 +1,162 @@
+#include "augmented_costs.h"
+
+#include <cmath>
+
+namespace ocp::al {
+namespace {
+
+// One PHR term (1/2ρ)(max(0, μ + ρg)² − μ²) of an inequality g ≤ 0: value and dP/dg, d²P/dg².
+struct PhrTerm {
+  double value, slope, curvature;
+};
+PhrTerm Phr(double g, double mu, double rho) {
+  const double shifted = mu + rho * g;
+  if (shifted <= 0.0) return {-mu * mu / (2.0 * rho), 0.0, 0.0};
+  return {(shifted * shifted - mu * mu) / (2.0 * rho), shifted, rho};
+}
+
+// Adds the PHR terms of the bounds on x_t (the first nx entries of z) to the value and, if given,
+// the gradient and Hessian.
+double AddStateBoundTerms(const Bounds& bounds, const MultiplierState& s, int t, const ConstVectorRef& x,
+                          double* gradient, MatrixRef* hessian) {
+  double value = 0.0;
+  for (int i = 0; i < x.size(); ++i) {
+    if (std::isfinite(bounds.upper[i])) {
+      const PhrTerm term = Phr(x[i] - bounds.upper[i], s.mu_upper(i, t), s.rho);
+      value += term.value;
+      if (gradient) gradient[i] += term.slope;
+      if (hessian) (*hessian)(i, i) += term.curvature;
+    }
+    if (std::isfinite(bounds.lower[i])) {
+      const PhrTerm term = Phr(bounds.lower[i] - x[i], s.mu_lower(i, t), s.rho);
+      value += term.value;
+      if (gradient) gradient[i] -= term.slope;
+      if (hessian) (*hessian)(i, i) += term.curvature;
+    }
+  }
+  return value;
+}
+
+// ℓ_t plus the bound terms of x_t.
+class AugmentedStageCost final : public CostModel {
+ public:
+  AugmentedStageCost(std::shared_ptr<const CostModel> base, Bounds bounds, std::shared_ptr<const MultiplierState> state,
+                     int t)
+      : CostModel(base->nx(), base->nu(), base->np()),
+        base_(std::move(base)),
+        bounds_(std::move(bounds)),
+        state_(std::move(state)),
+        t_(t) {}
+  double Evaluate(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p) const override {
+    return base_->Evaluate(x, u, p) + AddStateBoundTerms(bounds_, *state_, t_, x, nullptr, nullptr);
+  }
+  double Gradient(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
+                  VectorRef gradient) const override {
+    return base_->Gradient(x, u, p, gradient) + AddStateBoundTerms(bounds_, *state_, t_, x, gradient.data(), nullptr);
+  }
+  double GradientAndHessian(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
+                            VectorRef gradient, MatrixRef hessian) const override {
+    return base_->GradientAndHessian(x, u, p, gradient, hessian) +
+           AddStateBoundTerms(bounds_, *state_, t_, x, gradient.data(), &hessian);
+  }
+  DerivativeSource derivative_source() const override { return base_->derivative_source(); }
+
+ private:
+  std::shared_ptr<const CostModel> base_;
+  Bounds bounds_;
+  std::shared_ptr<const MultiplierState> state_;
+  int t_;
+};
+
+// Φ plus λᵀc + ½ρ‖c‖² and the bound terms of x_T. Holds scratch for c and its derivatives, so
+// one instance serves one solver at a time (the inner problem is private to one Solve).
+class AugmentedTerminalCost final : public CostModel {
+ public:
+  AugmentedTerminalCost(std::shared_ptr<const CostModel> base, std::shared_ptr<const ConstraintModel> constraint,
+                        Bounds bounds, std::shared_ptr<const MultiplierState> state, int horizon)
+      : CostModel(base->nx(), 0, base->np()),
+        base_(std::move(base)),
+        constraint_(std::move(constraint)),
+        bounds_(std::move(bounds)),
+        state_(std::move(state)),
+        horizon_(horizon) {
+    const int nc = constraint_ ? constraint_->nc() : 0;
+    c_.resize(nc);
+    weights_.resize(nc);
+    jacobian_.resize(nc, nz());
+    constraint_hessian_.resize(nz(), nz());
+  }
+  double Evaluate(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p) const override {
+    double value = base_->Evaluate(x, u, p) + AddStateBoundTerms(bounds_, *state_, horizon_, x, nullptr, nullptr);
+    if (constraint_) {
+      constraint_->Evaluate(x, p, c_);
+      value += state_->lambda.dot(c_) + 0.5 * state_->rho * c_.squaredNorm();
+    }
+    return value;
+  }
+  double Gradient(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
+                  VectorRef gradient) const override {
+    double value =
+        base_->Gradient(x, u, p, gradient) + AddStateBoundTerms(bounds_, *state_, horizon_, x, gradient.data(), nullptr);
+    if (constraint_) {
+      constraint_->Jacobian(x, p, c_, jacobian_);
+      weights_ = state_->lambda + state_->rho * c_;
+      value += state_->lambda.dot(c_) + 0.5 * state_->rho * c_.squaredNorm();
+      gradient.noalias() += jacobian_.transpose() * weights_;
+    }
+    return value;
+  }
+  double GradientAndHessian(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
+                            VectorRef gradient, MatrixRef hessian) const override {
+    double value = base_->GradientAndHessian(x, u, p, gradient, hessian) +
+                   AddStateBoundTerms(bounds_, *state_, horizon_, x, gradient.data(), &hessian);
+    if (constraint_) {
+      constraint_->Jacobian(x, p, c_, jacobian_);
+      weights_ = state_->lambda + state_->rho * c_;
+      value += state_->lambda.dot(c_) + 0.5 * state_->rho * c_.squaredNorm();
+      gradient.noalias() += jacobian_.transpose() * weights_;
+      hessian.noalias() += state_->rho * jacobian_.transpose() * jacobian_;
+      constraint_->WeightedHessian(x, p, weights_, constraint_hessian_);
+      hessian += constraint_hessian_;
+    }
+    return value;
+  }
+  DerivativeSource derivative_source() const override { return base_->derivative_source(); }
+
+ private:
+  std::shared_ptr<const CostModel> base_;
+  std::shared_ptr<const ConstraintModel> constraint_;
+  Bounds bounds_;
+  std::shared_ptr<const MultiplierState> state_;
+  int horizon_;
+  mutable Vector c_, weights_;
+  mutable Matrix jacobian_, constraint_hessian_;
+};
+
+}  // namespace
+
+MultiplierState MultiplierState::Zero(const Problem& problem, double rho) {
+  MultiplierState s;
+  s.lambda = Vector::Zero(problem.num_terminal_constraints());
+  s.mu_lower = Matrix::Zero(problem.nx(), problem.horizon() + 1);
+  s.mu_upper = Matrix::Zero(problem.nx(), problem.horizon() + 1);
+  s.rho = rho;
+  return s;
+}
+
+Problem MakeAugmentedProblem(const Problem& problem, std::shared_ptr<const MultiplierState> multipliers) {
+  const int T = problem.horizon();
+  ProblemDefinition def = problem.definition();
+  for (int t = 0; t < T; ++t) {
+    // x_0 is given (or x_0(θ)); the bounds apply to x_1..x_T.
+    const Bounds bounds = t == 0 ? Bounds::Unbounded(problem.nx()) : problem.state_bounds();
+    def.stages[t].cost = std::make_shared<AugmentedStageCost>(def.stages[t].cost, bounds, multipliers, t);
+  }
+  def.terminal_cost = std::make_shared<AugmentedTerminalCost>(def.terminal_cost, def.terminal_constraint,
+                                                              problem.state_bounds(), multipliers, T);
+  def.terminal_constraint = nullptr;
+  def.state_bounds = Bounds{};
+  return Problem(std::move(def));
+}
+
+}  // namespace ocp::al

@@ -1,0 +1,137 @@
+#include "augmented_lagrangian.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "augmented_costs.h"
+#include "ocp/initial_guess.h"
+#include "ocp/shooting_form.h"
+#include "ocp/timing.h"
+
+namespace ocp {
+namespace {
+
+std::string Scientific(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", v);
+  return text;
+}
+
+}  // namespace
+
+bool AugmentedLagrangianOptions::IsValid(std::string* why) const {
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (!inner.IsValid(why)) {
+    if (why) *why = "inner: " + *why;
+    return false;
+  }
+  if (!(constraint_tolerance > 0.0)) return fail("constraint_tolerance must be > 0");
+  if (!(initial_penalty > 0.0)) return fail("initial_penalty must be > 0");
+  if (!(penalty_factor > 1.0)) return fail("penalty_factor must be > 1");
+  if (!(max_penalty >= initial_penalty)) return fail("max_penalty must be >= initial_penalty");
+  if (max_outer_iterations < 1) return fail("max_outer_iterations must be >= 1");
+  return true;
+}
+
+AugmentedLagrangianSolver::AugmentedLagrangianSolver(Problem problem, AugmentedLagrangianOptions options)
+    : problem_(std::move(problem)), options_(std::move(options)) {}
+
+std::string AugmentedLagrangianSolver::name() const { return PddpSolver(problem_, options_.inner).name() + "-al"; }
+
+SolveReport AugmentedLagrangianSolver::Solve() { return Solve(problem_.initial_controls(), problem_.nominal_theta()); }
+
+SolveReport AugmentedLagrangianSolver::Solve(const Matrix& initial_controls, const Vector& initial_theta) {
+  const Clock::time_point start = Clock::now();
+  SolveReport report;
+  report.solver = name();
+  report.derivative_source = DerivativeSourceName(problem_.dynamics(0).derivative_source());
+  if (!ValidateSolveInputs(options_, problem_, initial_controls, initial_theta, report)) return report;
+  const Problem& p = problem_;
+  const int T = p.horizon(), nx = p.nx(), nc = p.num_terminal_constraints();
+  const Bounds& state_bounds = p.state_bounds();
+
+  // The inner problem: the costs read the multipliers, which the outer loop updates.
+  auto state = std::make_shared<al::MultiplierState>(al::MultiplierState::Zero(p, options_.initial_penalty));
+  PddpSolver inner(al::MakeAugmentedProblem(p, state), options_.inner);
+
+  const ShootingForm original(p);
+  Matrix U = initial_controls, X;
+  Vector theta = initial_theta, c(nc);
+  double previous_violation = INFINITY;
+  if (original.Rollout(U, theta, X)) report.initial_cost = original.Cost(X, U, theta);
+  TimingBreakdown& timing = report.timing;
+  auto finish = [&](SolveStatus status, std::string reason) {
+    report.status = status;
+    report.reason = std::move(reason);
+    timing.total_s = SecondsSince(start);
+    return report;
+  };
+  for (int outer = 0;; ++outer) {
+    const SolveReport r = inner.Solve(U, theta);
+    report.iterations += r.iterations;
+    timing.derivatives_s += r.timing.derivatives_s;
+    timing.backward_s += r.timing.backward_s;
+    timing.forward_s += r.timing.forward_s;
+    const double elapsed = SecondsSince(start) - r.timing.total_s;
+    for (IterationRecord record : r.history) {
+      record.iteration = static_cast<int>(report.history.size());
+      record.time_s += elapsed;
+      report.history.push_back(record);
+    }
+    if (!r.usable())
+      return finish(r.status, "inner " + inner.name() + " solve " + std::to_string(outer + 1) + ": " + r.reason);
+    U = r.controls;
+    theta = r.theta;
+    X = r.states;
+
+    // Violations of the original problem's constraints, and the report on the original cost.
+    double equality = 0.0, bounds = 0.0;
+    if (nc > 0) {
+      p.terminal_constraint().Evaluate(X.col(T), theta, c);
+      equality = c.lpNorm<Eigen::Infinity>();
+    }
+    for (int t = 1; t <= T; ++t) bounds = std::max(bounds, state_bounds.Violation(X.col(t)));
+    const double violation = std::max(equality, bounds);
+    report.states = X;
+    report.controls = U;
+    report.theta = theta;
+    report.cost = original.Cost(X, U, theta);
+    report.max_defect = equality;
+    report.max_bound_violation = original.BoundViolation(X, U, theta);
+    report.stationarity = r.stationarity;
+    if (options_.verbose)
+      std::fprintf(stderr, "al outer %2d: %s %d it, J %.10g, |c| %.2e, bound violation %.2e, rho %.1e\n", outer + 1,
+                   SolveStatusName(r.status).c_str(), r.iterations, report.cost, equality, bounds, state->rho);
+    if (r.status == SolveStatus::kConverged && violation <= options_.constraint_tolerance)
+      return finish(SolveStatus::kConverged, "inner solve converged and constraint violation " +
+                                                 Scientific(violation) + " <= constraint_tolerance = " + Scientific(options_.constraint_tolerance));
+    if (outer + 1 == options_.max_outer_iterations)
+      return finish(SolveStatus::kMaxIterations, "reached max_outer_iterations = " +
+                                                     std::to_string(options_.max_outer_iterations) +
+                                                     " with constraint violation " + Scientific(violation));
+
+    // First-order multiplier update, then the penalty if the violation stalled.
+    if (nc > 0) state->lambda += state->rho * c;
+    for (int t = 1; t <= T; ++t)
+      for (int i = 0; i < nx; ++i) {
+        if (std::isfinite(state_bounds.upper[i]))
+          state->mu_upper(i, t) = std::max(0.0, state->mu_upper(i, t) + state->rho * (X(i, t) - state_bounds.upper[i]));
+        if (std::isfinite(state_bounds.lower[i]))
+          state->mu_lower(i, t) = std::max(0.0, state->mu_lower(i, t) + state->rho * (state_bounds.lower[i] - X(i, t)));
+      }
+    if (violation > 0.25 * previous_violation) {
+      state->rho *= options_.penalty_factor;
+      if (state->rho > options_.max_penalty)
+        return finish(SolveStatus::kNumericalFailure, "penalty exceeded max_penalty with constraint violation " +
+                                                          Scientific(violation));
+    }
+    previous_violation = violation;
+  }
+}
+
+}  // namespace ocp

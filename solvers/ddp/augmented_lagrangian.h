@@ -1,0 +1,51 @@
+// Augmented-Lagrangian PDDP / DDP / iLQR for problems with a terminal equality constraint
+// c(x_T; θ) = 0 and state bounds x_lo ≤ x_t ≤ x_hi (t = 1..T), which the shooting solvers cannot
+// take directly. Control and parameter bounds stay in the inner solver's box QPs.
+//
+// The inner problem adds to the cost, with multipliers λ (equalities), μ ≥ 0 (inequalities
+// g = x − x_hi ≤ 0 and g = x_lo − x ≤ 0) and one penalty ρ,
+//   λᵀc + ½ρ‖c‖²                                 on the terminal cost, and
+//   Σ (1/2ρ)(max(0, μ + ρg)² − μ²)               on the stage (x_t) and terminal (x_T) costs
+// (the Powell–Hestenes–Rockafellar form: C¹, piecewise C²), with exact second derivatives
+// (ρ c_zᵀc_z + Σ(λ + ρc)_i ∇²c_i for the equalities). Outer loop, after each inner solve warm-
+// started from the last (U, θ):
+//   λ ← λ + ρ c,   μ ← max(0, μ + ρ g),   ρ ← min(factor · ρ, max_penalty) if the violation did
+//   not fall below ¼ of its previous value
+// (the first-order update of Bertsekas 1982 and ALTRO, Howell et al. 2019). Converged when the
+// inner solve converged and the largest violation ≤ constraint_tolerance.
+#pragma once
+
+#include <string>
+
+#include "ddp/pddp_solver.h"
+#include "ocp/problem.h"
+#include "ocp/solve_report.h"
+
+namespace ocp {
+
+struct AugmentedLagrangianOptions {
+  PddpOptions inner;                    // the inner solver (PDDP, PDDP-GN, DDP or iLQR) and its tolerances
+  double constraint_tolerance = 1e-8;   // max |c| and max state-bound violation at convergence
+  double initial_penalty = 10.0;        // ρ_0
+  double penalty_factor = 10.0;         // ρ growth when the violation stalls (> 1)
+  double max_penalty = 1e12;            // numerical failure beyond this
+  int max_outer_iterations = 50;        // multiplier updates
+  bool verbose = false;                 // one line per outer iteration on stderr
+
+  bool IsValid(std::string* why) const;
+};
+
+class AugmentedLagrangianSolver {
+ public:
+  explicit AugmentedLagrangianSolver(Problem problem, AugmentedLagrangianOptions options = {});
+  SolveReport Solve();
+  SolveReport Solve(const Matrix& initial_controls, const Vector& initial_theta);
+  // The inner solver's name with "-al": "pddp-al", "ddp-al", ...
+  std::string name() const;
+
+ private:
+  Problem problem_;
+  AugmentedLagrangianOptions options_;
+};
+
+}  // namespace ocp

@@ -1,0 +1,160 @@
+// The augmented-Lagrangian shooting solvers against published optima and against Ipopt on the
+// same discretisation: linear-tangent steering (COPS), Bryson–Denham (J = 4), the time-optimal
+// double integrator (t_f = 2√|p0|) and the brachistochrone with x(t_f) = 1 as a hard constraint
+// (t_f = √(π/g)). Also: the derivatives of the augmented costs, and bad input as statuses.
+#include "ddp/augmented_lagrangian.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ddp/augmented_costs.h"
+#include "ipopt/ipopt_solver.h"
+#include "ocp/derivative_check.h"
+#include "ocp/shooting_form.h"
+#include "problems/brachistochrone.h"
+#include "problems/bryson_denham.h"
+#include "problems/min_time_double_integrator.h"
+#include "problems/steering.h"
+
+namespace ocp {
+namespace {
+
+SolveReport TightIpopt(const Problem& p) {
+  IpoptOptions o;
+  o.tolerance = 1e-10;
+  return IpoptSolver(p, o).Solve();
+}
+
+TEST(AugmentedLagrangian, SteeringFinalTimeMatchesIpoptAndApproachesTheCopsOptimum) {
+  const double reference = tasks::SteeringConstants{}.reference_final_time;
+  for (int T : {50, 100}) {
+    const Problem p = tasks::MakeSteering({T});
+    const SolveReport al = AugmentedLagrangianSolver(p).Solve();
+    const SolveReport ipopt = TightIpopt(p);
+    ASSERT_EQ(al.status, SolveStatus::kConverged) << al.reason;
+    ASSERT_EQ(ipopt.status, SolveStatus::kConverged) << ipopt.reason;
+    std::printf("steering T=%d: PDDP-AL t_f = %.10f (%d it), Ipopt %.10f\n", T, al.theta[0], al.iterations,
+                ipopt.theta[0]);
+    EXPECT_EQ(al.solver, "pddp-al");
+    EXPECT_NEAR(al.theta[0], ipopt.theta[0], 1e-6);
+    EXPECT_LE(al.max_defect, 1e-8);
+    EXPECT_NEAR(al.theta[0], reference, T == 100 ? 1e-5 : 4e-5);  // RK4 error, O(1/T²) from the control switch
+  }
+}
+
+TEST(AugmentedLagrangian, BrysonDenhamReachesFourAndMatchesIpopt) {
+  const double reference = tasks::BrysonDenhamConstants::OptimalCost();
+  const double bound = tasks::BrysonDenhamConstants{}.bound;
+  for (int T : {100, 200}) {
+    const Problem p = tasks::MakeBrysonDenham({T});
+    const SolveReport al = AugmentedLagrangianSolver(p).Solve();
+    const SolveReport ipopt = TightIpopt(p);
+    ASSERT_EQ(al.status, SolveStatus::kConverged) << al.reason;
+    ASSERT_EQ(ipopt.status, SolveStatus::kConverged) << ipopt.reason;
+    std::printf("bryson_denham T=%d: DDP-AL J = %.9f (%d it), Ipopt %.9f\n", T, al.cost, al.iterations, ipopt.cost);
+    EXPECT_EQ(al.solver, "ddp-al");  // np = 0
+    EXPECT_NEAR(al.cost, ipopt.cost, 1e-6 * reference);
+    EXPECT_LE(al.states.row(0).maxCoeff(), bound + 1e-8);
+    EXPECT_LE(al.max_bound_violation, 1e-8);
+    EXPECT_LE(al.max_defect, 1e-8);
+    EXPECT_NEAR(al.cost, reference, T == 200 ? 3e-4 : 1e-3);  // discretisation error of the state constraint
+  }
+}
+
+// Even T puts the switch on the grid: the discrete optimum is the continuous 2√2.
+TEST(AugmentedLagrangian, TimeOptimalDoubleIntegratorReachesTwoRootTwo) {
+  const tasks::MinTimeDoubleIntegratorConstants c;
+  for (auto order : {PddpOptions::SecondOrder::kFull, PddpOptions::SecondOrder::kGaussNewton}) {
+    const Problem p = tasks::MakeMinTimeDoubleIntegrator();
+    AugmentedLagrangianOptions o;
+    o.inner.second_order = order;
+    const SolveReport al = AugmentedLagrangianSolver(p, o).Solve();
+    ASSERT_EQ(al.status, SolveStatus::kConverged) << al.solver << ": " << al.reason;
+    std::printf("%s: t_f = %.10f (%d it), 2 sqrt 2 = %.10f\n", al.solver.c_str(), al.theta[0], al.iterations,
+                c.OptimalFinalTime());
+    EXPECT_NEAR(al.theta[0], c.OptimalFinalTime(), 1e-6) << al.solver;
+    // Bang–bang: full braking, then full acceleration (x0 > 0).
+    EXPECT_LT(al.controls.leftCols(p.horizon() / 2 - 1).maxCoeff(), -1.0 + 1e-4) << al.solver;
+    EXPECT_GT(al.controls.rightCols(p.horizon() / 2 - 1).minCoeff(), 1.0 - 1e-4) << al.solver;
+  }
+  const SolveReport ipopt = TightIpopt(tasks::MakeMinTimeDoubleIntegrator());
+  ASSERT_EQ(ipopt.status, SolveStatus::kConverged);
+  EXPECT_NEAR(ipopt.theta[0], c.OptimalFinalTime(), 1e-6);
+}
+
+TEST(AugmentedLagrangian, BrachistochroneWithAHardTerminalConstraint) {
+  const double reference = tasks::BrachistochroneConstants::OptimalFinalTime();
+  double previous_error = INFINITY;
+  for (int T : {40, 80, 160}) {
+    const Problem p = tasks::MakeBrachistochroneConstrained({T});
+    const SolveReport al = AugmentedLagrangianSolver(p).Solve();
+    const SolveReport ipopt = TightIpopt(p);
+    ASSERT_EQ(al.status, SolveStatus::kConverged) << al.reason;
+    ASSERT_EQ(ipopt.status, SolveStatus::kConverged) << ipopt.reason;
+    const double error = std::abs(al.theta[0] - reference);
+    std::printf("brachistochrone_constrained T=%d: PDDP-AL t_f = %.10f, Ipopt %.10f (continuous %.10f)\n", T,
+                al.theta[0], ipopt.theta[0], reference);
+    EXPECT_NEAR(al.theta[0], ipopt.theta[0], 1e-6);
+    EXPECT_LT(error, 0.3 * previous_error);  // O(1/T²): a quarter per halving of the step
+    previous_error = error;
+  }
+  EXPECT_LT(previous_error, 2e-6);
+}
+
+// The wrapped costs at nonzero multipliers, a penalty, and points on both sides of the bounds.
+TEST(AugmentedLagrangian, AugmentedCostDerivativesMatchFiniteDifferences) {
+  for (const Problem& p : {tasks::MakeSteering({10}), tasks::MakeBrysonDenham({10})}) {
+    auto multipliers = std::make_shared<al::MultiplierState>(al::MultiplierState::Zero(p, 30.0));
+    multipliers->lambda.setLinSpaced(p.num_terminal_constraints(), -2.0, 3.0);
+    multipliers->mu_upper.setConstant(0.7);
+    multipliers->mu_lower.setConstant(0.2);
+    const Problem inner = al::MakeAugmentedProblem(p, multipliers);
+    Matrix X;
+    Matrix U = Matrix::Constant(p.nu(), p.horizon(), 0.3);
+    const Vector theta = p.nominal_theta();
+    ASSERT_TRUE(ShootingForm(p).Rollout(U, theta, X));
+    for (int t : {1, p.horizon() / 2}) {
+      const DerivativeCheckResult stage =
+          CheckCostDerivatives(inner.stage_cost(t), X.col(t), U.col(t), theta, ParameterScaledSteps(p.nx() + p.nu(), theta));
+      EXPECT_LT(stage.first_order_error, 1e-6) << p.name() << " t=" << t << " " << stage.Summary();
+      EXPECT_LT(stage.second_order_error, 1e-4) << p.name() << " t=" << t << " " << stage.Summary();
+    }
+    const DerivativeCheckResult terminal = CheckCostDerivatives(inner.terminal_cost(), X.col(p.horizon()), Vector(0),
+                                                                theta, ParameterScaledSteps(p.nx(), theta));
+    EXPECT_LT(terminal.first_order_error, 1e-6) << p.name() << " " << terminal.Summary();
+    EXPECT_LT(terminal.second_order_error, 1e-4) << p.name() << " " << terminal.Summary();
+  }
+}
+
+TEST(AugmentedLagrangian, BadInputAndInfeasibleConstraintsBecomeStatuses) {
+  const Problem p = tasks::MakeBrysonDenham({20});
+  // Plain DDP refuses what it cannot honour and names the solver that can.
+  const SolveReport plain = PddpSolver(p).Solve();
+  EXPECT_EQ(plain.status, SolveStatus::kInvalidProblem);
+  EXPECT_NE(plain.reason.find("ddp-al"), std::string::npos) << plain.reason;
+
+  AugmentedLagrangianOptions bad;
+  bad.penalty_factor = 1.0;
+  const SolveReport r = AugmentedLagrangianSolver(p, bad).Solve();
+  EXPECT_EQ(r.status, SolveStatus::kInvalidOptions);
+  EXPECT_NE(r.reason.find("penalty_factor"), std::string::npos);
+  bad = {};
+  bad.inner.armijo = 2.0;
+  EXPECT_NE(AugmentedLagrangianSolver(p, bad).Solve().reason.find("inner: armijo"), std::string::npos);
+  EXPECT_EQ(AugmentedLagrangianSolver(p).Solve(Matrix::Constant(1, 20, NAN), Vector(0)).status,
+            SolveStatus::kInvalidProblem);
+
+  // x ≤ -1 from x(0) = 0 with bounded speed: infeasible. Not converged, with a reason.
+  ProblemDefinition def = p.definition();
+  def.state_bounds.upper[0] = -1.0;
+  AugmentedLagrangianOptions quick;
+  quick.max_outer_iterations = 8;
+  const SolveReport infeasible = AugmentedLagrangianSolver(Problem(def), quick).Solve();
+  EXPECT_NE(infeasible.status, SolveStatus::kConverged) << infeasible.reason;
+  EXPECT_GT(infeasible.max_bound_violation, 0.1);
+  EXPECT_NE(infeasible.reason.find("violation"), std::string::npos) << infeasible.reason;
+}
+
+}  // namespace
+}  // namespace ocp
