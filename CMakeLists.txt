@@ -83,6 +83,9 @@ add_library(ocp_solvers
   solvers/ddp/pddp_solver.cpp
   solvers/ddp/pddp_workspace.cpp
   solvers/ipopt/ipopt_solver.cpp
+  solvers/nlopt/bilevel_solver.cpp
+  solvers/nlopt/nlopt_status.cpp
+  solvers/nlopt/reduced_space_solver.cpp
   solvers/sqp/sparse_ldl.cpp
   solvers/sqp/sqp_solver.cpp
 )
@@ -90,7 +93,7 @@ add_library(ocpbench::solvers ALIAS ocp_solvers)
 set_target_properties(ocp_solvers PROPERTIES EXPORT_NAME solvers)
 target_include_directories(ocp_solvers PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/solvers>
                                               $<INSTALL_INTERFACE:include/ocpbench/solvers>)
-target_link_libraries(ocp_solvers PUBLIC ocp PRIVATE PkgConfig::IPOPT SuiteSparse::ldl SuiteSparse::amd ocp_warnings)
+target_link_libraries(ocp_solvers PUBLIC ocp PRIVATE PkgConfig::IPOPT NLopt::nlopt SuiteSparse::ldl SuiteSparse::amd ocp_warnings)
 
 # ---- CLI and benchmarks ------------------------------------------------------------------------
 if(OCP_BUILD_BENCHMARKS)

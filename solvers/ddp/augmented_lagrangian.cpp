@@ -74,6 +74,7 @@ SolveReport AugmentedLagrangianSolver::Solve(const Matrix& initial_controls, con
   for (int outer = 0;; ++outer) {
     const SolveReport r = inner.Solve(U, theta);
     report.iterations += r.iterations;
+    report.outer_iterations = outer + 1;
     timing.derivatives_s += r.timing.derivatives_s;
     timing.backward_s += r.timing.backward_s;
     timing.forward_s += r.timing.forward_s;

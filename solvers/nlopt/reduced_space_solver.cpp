@@ -1,0 +1,143 @@
+#include "reduced_space_solver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "nlopt_status.h"
+#include "ocp/initial_guess.h"
+#include "ocp/shooting_form.h"
+#include "ocp/timing.h"
+
+namespace ocp {
+
+bool NloptReducedOptions::IsValid(std::string* why) const {
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (!(gradient_tolerance > 0.0)) return fail("gradient_tolerance must be > 0");
+  if (!(relative_cost_tolerance >= 0.0)) return fail("relative_cost_tolerance must be >= 0");
+  if (!(relative_step_tolerance >= 0.0)) return fail("relative_step_tolerance must be >= 0");
+  if (max_evaluations < 1) return fail("max_evaluations must be >= 1");
+  if (lbfgs_memory < 1) return fail("lbfgs_memory must be >= 1");
+  return true;
+}
+
+NloptReducedSolver::NloptReducedSolver(Problem problem, NloptReducedOptions options)
+    : problem_(std::move(problem)), options_(options) {}
+
+std::string NloptReducedSolver::name() const {
+  const char* base = options_.algorithm == NloptReducedOptions::Algorithm::kSlsqp   ? "slsqp"
+                     : options_.algorithm == NloptReducedOptions::Algorithm::kLbfgs ? "lbfgs"
+                                                                                     : "mma";
+  return std::string(base) + (options_.optimize_parameters || problem_.np() == 0 ? "" : "-fixed-theta");
+}
+
+SolveReport NloptReducedSolver::Solve() { return Solve(problem_.initial_controls(), problem_.nominal_theta()); }
+
+SolveReport NloptReducedSolver::Solve(const Matrix& initial_controls, const Vector& initial_theta) {
+  const Clock::time_point start = Clock::now();
+  SolveReport report;
+  report.solver = name();
+  report.derivative_source = DerivativeSourceName(problem_.dynamics(0).derivative_source());
+  if (!ValidateSolveInputs(options_, problem_, initial_controls, initial_theta, report)) return report;
+  const Problem& p = problem_;
+  if (p.has_terminal_constraint() || p.state_bounds().IsBounded()) {
+    report.status = SolveStatus::kInvalidProblem;
+    report.reason = "the reduced-space NLopt baselines take control and parameter bounds only";
+    return report;
+  }
+  const int T = p.horizon(), nu = p.nu(), np = options_.optimize_parameters ? p.np() : 0;
+  const int n = T * nu + np;
+  const ShootingForm shooting(p);
+
+  // z = (u_0, ..., u_{T-1}, θ): U is column-major nu × T, so its columns are the first T·nu entries.
+  std::vector<double> z(n), lower(n), upper(n);
+  Matrix U = initial_controls, grad_U;
+  Vector theta = initial_theta.cwiseMax(p.theta_bounds().lower).cwiseMin(p.theta_bounds().upper), grad_theta;
+  for (int t = 0; t < T; ++t) {
+    for (int i = 0; i < nu; ++i) {
+      lower[t * nu + i] = p.control_bounds(t).lower[i];
+      upper[t * nu + i] = p.control_bounds(t).upper[i];
+      z[t * nu + i] = std::clamp(U(i, t), lower[t * nu + i], upper[t * nu + i]);
+    }
+  }
+  for (int i = 0; i < np; ++i) {
+    lower[T * nu + i] = p.theta_bounds().lower[i];
+    upper[T * nu + i] = p.theta_bounds().upper[i];
+    z[T * nu + i] = theta[i];
+  }
+  auto unpack = [&](const double* x) {
+    U = Eigen::Map<const Matrix>(x, nu, T);
+    if (np > 0) theta = Eigen::Map<const Vector>(x + T * nu, np);
+  };
+  unpack(z.data());
+  {
+    Matrix X;
+    report.initial_cost = shooting.Rollout(U, theta, X) ? shooting.Cost(X, U, theta) : NAN;
+  }
+
+  double last_stationarity = NAN;
+  auto objective = [&](unsigned, const double* x, double* grad) -> double {
+    const auto t0 = Clock::now();
+    unpack(x);
+    const double J = shooting.ReducedGradient(U, theta, grad_U, grad_theta);
+    report.timing.derivatives_s += SecondsSince(t0);
+    ++report.function_evaluations;
+    if (!std::isfinite(J)) return HUGE_VAL;  // NLopt backs off from a diverged rollout
+    if (grad) {
+      Eigen::Map<Matrix>(grad, nu, T) = grad_U;
+      if (np > 0) Eigen::Map<Vector>(grad + T * nu, np) = grad_theta;
+    }
+    last_stationarity = shooting.ProjectedGradientNorm(U, theta, grad_U, grad_theta, np > 0);
+    report.history.push_back({report.function_evaluations, SecondsSince(start), J, 0.0, last_stationarity, 0.0, 0.0});
+    if (options_.verbose && report.function_evaluations % 100 == 1)
+      std::fprintf(stderr, "%s eval %6d J %.10e proj. gradient %.2e\n", report.solver.c_str(),
+                   report.function_evaluations, J, last_stationarity);
+    return J;
+  };
+  using Callback = decltype(objective);
+  auto trampoline = [](unsigned size, const double* x, double* grad, void* data) {
+    return (*static_cast<Callback*>(data))(size, x, grad);
+  };
+
+  double final_cost = NAN;
+  const nlopt_support::Outcome outcome = nlopt_support::Guarded([&] {
+    const nlopt::algorithm algorithm = options_.algorithm == NloptReducedOptions::Algorithm::kSlsqp   ? nlopt::LD_SLSQP
+                                       : options_.algorithm == NloptReducedOptions::Algorithm::kLbfgs ? nlopt::LD_LBFGS
+                                                                                                       : nlopt::LD_MMA;
+    nlopt::opt opt(algorithm, static_cast<unsigned>(n));
+    opt.set_lower_bounds(lower);
+    opt.set_upper_bounds(upper);
+    opt.set_min_objective(trampoline, &objective);
+    opt.set_ftol_rel(options_.relative_cost_tolerance);
+    opt.set_xtol_rel(options_.relative_step_tolerance);
+    opt.set_maxeval(options_.max_evaluations);
+    if (options_.algorithm == NloptReducedOptions::Algorithm::kLbfgs) opt.set_vector_storage(options_.lbfgs_memory);
+    return opt.optimize(z, final_cost);
+  });
+
+  // Report at the best point NLopt returns (z holds it also after most exceptions).
+  unpack(z.data());
+  Matrix X;
+  const bool finite = shooting.Rollout(U, theta, X);
+  report.iterations = report.function_evaluations;
+  report.controls = U;
+  report.theta = theta;
+  report.states = X;
+  report.timing.total_s = SecondsSince(start);
+  if (!finite) {
+    report.status = SolveStatus::kDiverged;
+    report.reason = "final rollout is not finite (" + outcome.message + ")";
+    return report;
+  }
+  report.cost = shooting.ReducedGradient(U, theta, grad_U, grad_theta);
+  report.stationarity = shooting.ProjectedGradientNorm(U, theta, grad_U, grad_theta, np > 0);
+  report.max_bound_violation = shooting.BoundViolation(X, U, theta);
+  nlopt_support::SetStatus(outcome, report.stationarity,
+                           options_.gradient_tolerance * std::max(1.0, std::abs(report.cost)), report);
+  return report;
+}
+
+}  // namespace ocp

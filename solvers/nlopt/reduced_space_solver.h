@@ -1,0 +1,48 @@
+// Reduced-space NLP baselines on the ShootingForm with NLopt: variables (U, θ), objective
+// J(U, θ) by a rollout, exact gradient by the adjoint recursion (ShootingForm::ReducedGradient),
+// control and parameter bounds as NLopt box bounds. Algorithms:
+//   slsqp — LD_SLSQP (Kraft 1988): a dense SQP with a BFGS Hessian; its QP is O(n³) in
+//           n = T·nu + np, which is the point of including it (see the benchmark).
+//   lbfgs — LD_LBFGS (Nocedal's limited-memory BFGS, bounds by projection in NLopt's variant).
+//   mma   — LD_MMA (Svanberg's method of moving asymptotes).
+// NLopt has no iteration count: `iterations` and `function_evaluations` are objective-and-
+// gradient evaluations. Converged only when the projected gradient ‖z − P(z − ∇J)‖∞ is at most
+// gradient_tolerance · max(1, |J|) at the end, whatever NLopt's own stop reason; otherwise
+// MAXEVAL is max_iterations and a stop on ftol/xtol is a numerical failure with both reasons.
+#pragma once
+
+#include <string>
+
+#include "ocp/problem.h"
+#include "ocp/solve_report.h"
+
+namespace ocp {
+
+struct NloptReducedOptions {
+  enum class Algorithm { kSlsqp, kLbfgs, kMma };
+  Algorithm algorithm = Algorithm::kSlsqp;
+  bool optimize_parameters = true;        // false: θ held at its initial value
+  double gradient_tolerance = 1e-7;       // relative projected gradient at convergence (see above)
+  double relative_cost_tolerance = 1e-15;  // NLopt ftol_rel (tiny: let the gradient test decide)
+  double relative_step_tolerance = 0.0;   // NLopt xtol_rel (0: off)
+  int max_evaluations = 20000;            // NLopt maxeval
+  int lbfgs_memory = 10;                  // stored corrections for lbfgs
+  bool verbose = false;                   // one line per 100 evaluations on stderr
+
+  bool IsValid(std::string* why) const;
+};
+
+class NloptReducedSolver {
+ public:
+  explicit NloptReducedSolver(Problem problem, NloptReducedOptions options = {});
+  SolveReport Solve();
+  SolveReport Solve(const Matrix& initial_controls, const Vector& initial_theta);
+  // "slsqp", "lbfgs" or "mma", with "-fixed-theta" when θ is not optimised.
+  std::string name() const;
+
+ private:
+  Problem problem_;
+  NloptReducedOptions options_;
+};
+
+}  // namespace ocp
