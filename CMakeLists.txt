@@ -59,6 +59,7 @@ add_library(ocp_tasks
   problems/brachistochrone.cpp
   problems/bryson_denham.cpp
   problems/cartpole.cpp
+  problems/cartpole_estimation.cpp
   problems/catalyst_mixing.cpp
   problems/lqr.cpp
   problems/min_time_double_integrator.cpp
@@ -88,6 +89,7 @@ add_library(ocp_solvers
   solvers/nlopt/reduced_space_solver.cpp
   solvers/sqp/sparse_ldl.cpp
   solvers/sqp/sqp_solver.cpp
+  solvers/solver_registry.cpp
 )
 add_library(ocpbench::solvers ALIAS ocp_solvers)
 set_target_properties(ocp_solvers PROPERTIES EXPORT_NAME solvers)

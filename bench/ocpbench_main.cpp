@@ -1,34 +1,51 @@
-// ocpbench: the command-line front end.
-//   ocpbench list                       tasks with their dimensions and default horizon
-//   ocpbench check --task NAME          derivative check of the task against finite differences
-//   ocpbench solve --task NAME --solver ddp|ilqr|pddp|pddp-gn[-al]|ipopt|sqp[-fixed-theta] [--horizon T] [--full]
-//                                       solve once and print the solver's report
+// ocpbench: the command-line front end. Exit codes: 0 success; 1 a `solve` whose result is not
+// usable; 2 bad input (unknown task, solver or option, bad value, malformed plan, shard out of
+// range, unwritable output), with a one-line reason on stderr. `run` and `plan` exit 0 when their
+// tables are written, whatever the solvers' statuses (those are results, in the status column).
+//
+//   ocpbench list                                  tasks (nx, nu, np, default T) and solvers (form)
+//   ocpbench check --task NAME                     derivatives of the task against finite differences
+//   ocpbench solve --task NAME --solver NAME [--horizon T] [--set solver.option=value ...] [--full]
+//   ocpbench run --task a,b --solver x,y [--horizon 50,100] [--repeats 5] --out results/x.csv
+//                [--history h.csv] [--trajectories t.csv] [--set solver.option=value ...]
+//                [--integrator rk4] [--shard K/N] [--no-warmup] [-q]
+//   ocpbench plan bench/plans/default.yaml [--shard K/N] [-q]
+//   ocpbench merge a.csv b.csv ... -o all.csv
+//
+// With --shard K/N (N > 1) the output names get ".shardKofN" before their extension, so the N
+// array jobs of a sweep write distinct files for `merge`.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <exception>
 #include <random>
 
-#include "ddp/augmented_lagrangian.h"
-#include "ddp/pddp_solver.h"
-#include "ipopt/ipopt_solver.h"
-#include "sqp/sqp_solver.h"
+#include "cli/benchmark_plan.h"
+#include "cli/plan_runner.h"
+#include "cli/results_csv.h"
 #include "ocp/derivative_check.h"
 #include "problems/registry.h"
+#include "solver_registry.h"
 
 namespace {
 
-int ListTasks() {
-  std::printf("%-28s %4s %4s %4s %6s %8s  %s\n", "task", "nx", "nu", "np", "T", "dt[s]", "description");
+using ocp::bench::BenchmarkPlan;
+using ocp::bench::PlanError;
+
+int List() {
+  std::printf("tasks:\n  %-28s %4s %4s %4s %6s  %s\n", "name", "nx", "nu", "np", "T", "description");
   for (const auto& task : ocp::tasks::AllTasks()) {
     const ocp::Problem p = task.make({});
-    std::printf("%-28s %4d %4d %4d %6d %8.4f  %s\n", task.name.c_str(), p.nx(), p.nu(), p.np(), p.horizon(),
-                p.time_step(), task.description.c_str());
+    std::printf("  %-28s %4d %4d %4d %6d  %s\n", task.name.c_str(), p.nx(), p.nu(), p.np(), p.horizon(),
+                task.description.c_str());
   }
+  std::printf("solvers:\n  %-20s %-14s %s\n", "name", "form", "description");
+  for (const auto& s : ocp::AllSolvers())
+    std::printf("  %-20s %-14s %s\n", s.name.c_str(), s.form.c_str(), s.description.c_str());
   return 0;
 }
 
-int CheckTask(const std::string& name, const std::string& integrator) {
+int Check(const std::string& name, const std::string& integrator) {
   const ocp::Problem p = ocp::tasks::FindTask(name).make({0, ocp::ParseIntegrator(integrator)});
   ocp::Vector x0(p.nx());
   p.InitialState(p.nominal_theta(), x0);
@@ -51,66 +68,177 @@ int CheckTask(const std::string& name, const std::string& integrator) {
   return ok ? 0 : 1;
 }
 
-// Returns 0 if the solve's result is usable, 1 otherwise.
-int SolveTask(const std::string& name, const std::string& solver, int horizon, bool full_report) {
-  const ocp::Problem p = ocp::tasks::FindTask(name).make({horizon});
-  ocp::SolveReport r;
-  if (solver == "ipopt" || solver == "ipopt-fixed-theta") {
-    ocp::IpoptOptions options;
-    options.optimize_parameters = solver == "ipopt";
-    r = ocp::IpoptSolver(p, options).Solve();
-  } else if (solver == "sqp" || solver == "sqp-fixed-theta") {
-    ocp::SqpOptions options;
-    options.optimize_parameters = solver == "sqp";
-    r = ocp::SqpSolver(p, options).Solve();
-  } else {
-    // The DDP family; a "-al" suffix wraps it in the augmented-Lagrangian loop.
-    const bool al = solver.size() > 3 && solver.compare(solver.size() - 3, 3, "-al") == 0;
-    const std::string base = al ? solver.substr(0, solver.size() - 3) : solver;
-    ocp::PddpOptions options;
-    if (base == "ddp" || base == "ilqr") {
-      options.optimize_parameters = false;
-    } else if (base != "pddp" && base != "pddp-gn") {
-      throw std::invalid_argument("unknown solver '" + solver +
-                                  "' (known: ddp, ilqr, pddp, pddp-gn, each also with -al, ipopt, ipopt-fixed-theta, "
-                                  "sqp, sqp-fixed-theta)");
-    }
-    if (base == "ilqr" || base == "pddp-gn") options.second_order = ocp::PddpOptions::SecondOrder::kGaussNewton;
-    if (al) {
-      ocp::AugmentedLagrangianOptions al_options;
-      al_options.inner = options;
-      r = ocp::AugmentedLagrangianSolver(p, al_options).Solve();
-    } else {
-      r = ocp::PddpSolver(p, options).Solve();
-    }
+// "solver.option=value" settings for one solver; others are an error (solve runs one solver).
+ocp::SolverSettings SettingsFor(const std::string& solver, const std::vector<std::string>& sets) {
+  ocp::SolverSettings settings;
+  for (const std::string& text : sets) {
+    const auto [name, setting] = ocp::bench::ParseSetting(text);
+    if (name != solver) throw PlanError("setting '" + text + "' names solver " + name + ", not " + solver);
+    settings[setting.first] = setting.second;
   }
-  std::printf("%s T=%d: %s\n", name.c_str(), p.horizon(), full_report ? r.FullReport().c_str() : r.BriefReport().c_str());
+  return settings;
+}
+
+int Solve(const std::string& task, const std::string& solver, int horizon, const std::vector<std::string>& sets,
+          bool full_report) {
+  const ocp::Problem p = ocp::tasks::FindTask(task).make({horizon});
+  const ocp::SolveReport r = ocp::RunSolver(solver, p, SettingsFor(solver, sets));
+  std::printf("%s T=%d: %s\n", task.c_str(), p.horizon(), full_report ? r.FullReport().c_str() : r.BriefReport().c_str());
   return r.usable() ? 0 : 1;
+}
+
+std::string ShardedName(const std::string& path, const ocp::bench::Shard& shard) {
+  if (path.empty() || shard.count == 1) return path;
+  const size_t dot = path.find_last_of('.'), slash = path.find_last_of('/');
+  const std::string tag = ".shard" + std::to_string(shard.index) + "of" + std::to_string(shard.count);
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return path + tag;
+  return path.substr(0, dot) + tag + path.substr(dot);
+}
+
+std::string StripCsv(const std::string& path) {
+  return path.size() > 4 && path.compare(path.size() - 4, 4, ".csv") == 0 ? path.substr(0, path.size() - 4) : path;
+}
+
+int RunPlan(BenchmarkPlan plan, const std::string& shard_text, bool quiet) {
+  const ocp::bench::Shard shard = ocp::bench::ParseShard(shard_text.empty() ? "0/1" : shard_text);
+  plan.output = ShardedName(plan.output, shard);
+  plan.history = ShardedName(plan.history, shard);
+  plan.trajectories = ShardedName(plan.trajectories, shard);
+  const auto all = ocp::bench::ExpandPlan(plan);
+  const auto cases = ocp::bench::SelectShard(all, shard);
+  if (!quiet)
+    std::fprintf(stderr, "plan %s: %zu of %zu cases (shard %d/%d), %d repeats%s\n", plan.name.c_str(), cases.size(),
+                 all.size(), shard.index, shard.count, plan.repeats, plan.warmup ? " after a warm-up" : "");
+  const auto output = ocp::bench::RunPlan(plan, cases, quiet);
+  const std::string base = StripCsv(plan.output);
+  ocp::bench::WriteSummary(output.rows, base + "_summary.csv", base + "_summary.md");
+  if (!quiet)
+    std::fprintf(stderr, "wrote %s (%zu rows, %d not usable) and %s_summary.{csv,md}\n", plan.output.c_str(),
+                 output.rows.size(), output.unusable, base.c_str());
+  return 0;
+}
+
+std::vector<std::string> SplitCommas(const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) items.push_back(item);
+  return items;
+}
+
+int Merge(const std::vector<std::string>& inputs, const std::string& output) {
+  std::vector<ocp::bench::ResultRow> rows;
+  for (const std::string& path : inputs) {
+    auto part = ocp::bench::ReadResultCsv(path);
+    rows.insert(rows.end(), part.begin(), part.end());
+  }
+  ocp::bench::FinalizeRows(rows);  // cost gaps across all shards, one sort order
+  ocp::bench::WriteResultCsv(output, rows);
+  const std::string base = StripCsv(output);
+  ocp::bench::WriteSummary(rows, base + "_summary.csv", base + "_summary.md");
+  std::fprintf(stderr, "merged %zu files, %zu rows into %s\n", inputs.size(), rows.size(), output.c_str());
+  return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"ocpbench: PDDP against interior-point, SQP and least-squares baselines"};
+  CLI::App app{"ocpbench: PDDP against interior-point, SQP, reduced-space and bilevel baselines"};
   app.require_subcommand(1);
-  auto* list = app.add_subcommand("list", "list the built-in tasks");
+  auto* list = app.add_subcommand("list", "list the built-in tasks and solvers");
+
   auto* check = app.add_subcommand("check", "check a task's derivatives against finite differences");
   std::string task = "cartpole", integrator = "rk4";
   check->add_option("--task", task, "task name (see `ocpbench list`)")->capture_default_str();
   check->add_option("--integrator", integrator, "euler or rk4")->capture_default_str();
+
   auto* solve = app.add_subcommand("solve", "solve a task once and print the report");
   std::string solver = "ddp";
   int horizon = 0;
   bool full_report = false;
+  std::vector<std::string> sets;
   solve->add_option("--task", task, "task name (see `ocpbench list`)")->capture_default_str();
-  solve->add_option("--solver", solver, "ddp, ilqr, pddp, pddp-gn (each also -al: augmented Lagrangian), ipopt[-fixed-theta], sqp[-fixed-theta]")->capture_default_str();
+  solve->add_option("--solver", solver, "solver name (see `ocpbench list`)")->capture_default_str();
   solve->add_option("--horizon", horizon, "number of stages T (0: the task's default)")->capture_default_str();
+  solve->add_option("--set", sets, "solver.option=value (repeatable)");
   solve->add_flag("--full", full_report, "print the full report with the iteration log");
-  CLI11_PARSE(app, argc, argv);
+
+  auto* run = app.add_subcommand("run", "run tasks x solvers x horizons with repeats into a CSV");
+  std::string tasks_text, solvers_text, horizons_text, out, history, trajectories, shard;
+  int repeats = 3;
+  bool no_warmup = false, quiet = false;
+  run->add_option("--task", tasks_text, "comma-separated task names")->required();
+  run->add_option("--solver", solvers_text, "comma-separated solver names")->required();
+  run->add_option("--horizon", horizons_text, "comma-separated horizons (default: each task's)");
+  run->add_option("--repeats", repeats, "timed runs per case")->capture_default_str()->check(CLI::PositiveNumber);
+  run->add_option("--out", out, "result CSV")->required();
+  run->add_option("--history", history, "per-iteration CSV (optional)");
+  run->add_option("--trajectories", trajectories, "states/controls CSV (optional)");
+  run->add_option("--set", sets, "solver.option=value (repeatable)");
+  run->add_option("--integrator", integrator, "euler or rk4")->capture_default_str();
+  run->add_option("--shard", shard, "K/N: run the K-th of N slices");
+  run->add_flag("--no-warmup", no_warmup, "skip the untimed warm-up solve");
+  run->add_flag("-q,--quiet", quiet, "no progress on stderr");
+
+  auto* plan_cmd = app.add_subcommand("plan", "run a benchmark plan file (bench/plans/*.yaml)");
+  std::string plan_path;
+  plan_cmd->add_option("file", plan_path, "plan file")->required();
+  plan_cmd->add_option("--shard", shard, "K/N: run the K-th of N slices");
+  plan_cmd->add_flag("-q,--quiet", quiet, "no progress on stderr");
+
+  auto* merge = app.add_subcommand("merge", "merge result CSVs (e.g. shards) into one table");
+  std::vector<std::string> inputs;
+  merge->add_option("inputs", inputs, "result CSVs")->required();
+  merge->add_option("-o,--out", out, "merged CSV")->required();
+
   try {
-    if (*list) return ListTasks();
-    if (*check) return CheckTask(task, integrator);
-    if (*solve) return SolveTask(task, solver, horizon, full_report);
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    if (*list) return List();
+    if (*check) return Check(task, integrator);
+    if (*solve) return Solve(task, solver, horizon, sets, full_report);
+    if (*run) {
+      BenchmarkPlan plan;
+      plan.name = "command-line";
+      plan.repeats = repeats;
+      plan.warmup = !no_warmup;
+      plan.output = out;
+      plan.history = history;
+      plan.trajectories = trajectories;
+      std::vector<int> horizons;
+      for (const std::string& h : SplitCommas(horizons_text)) {
+        try {
+          size_t used = 0;
+          horizons.push_back(std::stoi(h, &used));
+          if (used != h.size() || horizons.back() < 0) throw std::invalid_argument("");
+        } catch (const std::exception&) {
+          throw PlanError("--horizon: '" + h + "' is not a non-negative integer");
+        }
+      }
+      for (const std::string& t : SplitCommas(tasks_text)) {
+        ocp::bench::PlanEntry entry;
+        entry.task = t;
+        entry.horizons = horizons;
+        entry.solvers = SplitCommas(solvers_text);
+        entry.integrator = integrator;
+        for (const std::string& s : sets) {
+          const auto setting = ocp::bench::ParseSetting(s);
+          bool used = false;
+          for (const auto& name : entry.solvers) used = used || name == setting.first;
+          if (!used) throw PlanError("setting '" + s + "' names solver " + setting.first + ", which this run does not use");
+          entry.settings.push_back(setting);
+        }
+        plan.runs.push_back(entry);
+      }
+      return RunPlan(plan, shard, quiet);
+    }
+    if (*plan_cmd) return RunPlan(ocp::bench::LoadPlan(plan_path), shard, quiet);
+    if (*merge) return Merge(inputs, out);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ocpbench: %s\n", e.what());
     return 2;

@@ -6,6 +6,7 @@
 #include "problems/brachistochrone.h"
 #include "problems/bryson_denham.h"
 #include "problems/cartpole.h"
+#include "problems/cartpole_estimation.h"
 #include "problems/catalyst_mixing.h"
 #include "problems/lqr.h"
 #include "problems/min_time_double_integrator.h"
@@ -22,6 +23,8 @@ const std::vector<TaskInfo>& AllTasks() {
       {"pendulum", "torque-limited pendulum swing-up; theta = (mass, length, damping)", MakePendulum},
       {"cartpole", "force-limited cart-pole swing-up (seed 001 dynamics); theta = (cart mass, pole mass, half-length)",
        MakeCartpole},
+      {"cartpole_estimation", "cartpole parameters from noiseless states under a known force; theta = (m_c, m_p, l)",
+       [](const TaskOptions& o) { return MakeCartpoleEstimation(o); }},
       {"acrobot", "elbow-actuated acrobot swing-up (Spong/Drake); theta = (m1, m2, l1, l2)", MakeAcrobot},
       {"quadrotor", "12-state quadrotor point-to-point flight (Luukkonen 2011); theta = (mass, arm, Ixx, Iyy, Izz)",
        MakeQuadrotor},

@@ -32,19 +32,30 @@ add_test(NAME outside_project_builds_against_installed_package
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/outside_project/run_outside_project.cmake)
 set_tests_properties(outside_project_builds_against_installed_package PROPERTIES TIMEOUT 600)
 
-# The command line: listing, a solve, and a bad input that must exit non-zero with a reason.
+# The command line: listing, a solve, and bad input that must exit 2 with a one-line reason.
 if(TARGET ocpbench)
-  add_test(NAME cli_lists_every_task COMMAND ocpbench list)
-  set_tests_properties(cli_lists_every_task PROPERTIES PASS_REGULAR_EXPRESSION "switched_lq")
+  ocp_test(cli_test ocpbench_cli)
+  add_test(NAME cli_lists_every_task_and_solver COMMAND ocpbench list)
+  set_tests_properties(cli_lists_every_task_and_solver PROPERTIES PASS_REGULAR_EXPRESSION "switched_lq.*bilevel-bobyqa")
   add_test(NAME cli_solves_lqr COMMAND ocpbench solve --task lqr --solver ddp)
   set_tests_properties(cli_solves_lqr PROPERTIES PASS_REGULAR_EXPRESSION "ddp: converged after 1 iterations")
-  # Exit code 2 and a one-line reason naming the bad value (a crash would not pass).
-  foreach(case "unknown_task;--task;segway;unknown task 'segway'" "unknown_solver;--solver;newton;unknown solver 'newton'")
-    list(GET case 0 name)
-    list(GET case 1 flag)
-    list(GET case 2 value)
-    list(GET case 3 message)
+  # name | arguments | expected message. Exit code 2 and the message (a crash would not pass).
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/malformed_plan.yaml "output: x.csv\nruns:\n  - task: lqr\n    solvers: [ddp\n")
+  set(cli_bad_inputs
+      "unknown_task|solve --task segway|unknown task 'segway'"
+      "unknown_solver|solve --solver newton|unknown solver 'newton'"
+      "unknown_option|solve --task lqr --solver ddp --set ddp.tolx=1|unknown option 'tolx' for solver ddp"
+      "bad_value|solve --task lqr --solver ipopt --set ipopt.tolerance=small|'small' is not a number"
+      "malformed_plan|plan ${CMAKE_CURRENT_BINARY_DIR}/malformed_plan.yaml|malformed_plan.yaml:4:"
+      "shard_out_of_range|plan ${PROJECT_SOURCE_DIR}/bench/plans/default.yaml --shard 3/2|out of range"
+      "unwritable_output|run --task lqr --solver ddp --out /nonexistent/dir/x.csv -q|cannot write"
+      "bad_horizon|run --task lqr --solver ddp --horizon 10,x --out x.csv|'x' is not a non-negative integer")
+  foreach(case IN LISTS cli_bad_inputs)
+    string(REPLACE "|" ";" fields "${case}")
+    list(GET fields 0 name)
+    list(GET fields 1 arguments)
+    list(GET fields 2 message)
     add_test(NAME cli_rejects_${name}
-             COMMAND sh -c "out=$($<TARGET_FILE:ocpbench> solve ${flag} ${value} 2>&1); rc=$?; echo \"$out\"; [ $rc -eq 2 ] && echo \"$out\" | grep -q \"${message}\"")
+             COMMAND sh -c "out=$($<TARGET_FILE:ocpbench> ${arguments} 2>&1); rc=$?; echo \"$out\"; [ $rc -eq 2 ] && echo \"$out\" | grep -qF \"${message}\"")
   endforeach()
 endif()

@@ -7,7 +7,7 @@
 
 #include "ocp/autodiff.h"
 #include "ocp/problem.h"
-#include "problems/cartpole.h"
+#include "problems/cartpole_estimation.h"
 #include "problems/pendulum.h"
 #include "problems/quadratic_costs.h"
 
@@ -44,35 +44,9 @@ inline Problem PendulumEstimation(const Vector& theta_true, const Vector& theta_
   return Problem(def);
 }
 
-// Cartpole data over T stages of dt from x_0 = (0, 0.4, 0, 0) under a two-tone force, θ = (m_c, m_p, l).
+// Cartpole data over T stages of dt, θ = (m_c, m_p, l): the registered task's construction.
 inline Problem CartpoleEstimation(const Vector& theta_true, const Vector& theta_guess, int T = 100, double dt = 0.02) {
-  const auto dynamics = MakeDiscretizedDynamics(tasks::CartpoleDynamics{}, Integrator::kRK4, dt);
-  Matrix X(4, T + 1), U(1, T);
-  X.col(0) << 0.0, 0.4, 0.0, 0.0;
-  for (int t = 0; t < T; ++t) {
-    U(0, t) = 4.0 * std::sin(0.2 * t) + 2.0 * std::cos(0.53 * t);
-    dynamics->Evaluate(X.col(t), U.col(t), theta_true, X.col(t + 1));
-  }
-  ProblemDefinition def;
-  def.name = "cartpole_estimation";
-  for (int t = 0; t < T; ++t) {
-    tasks::DiagonalQuadraticStageCost<4, 1, 3> cost;
-    cost.q = {100.0, 100.0, 10.0, 10.0};
-    cost.r = {10.0};
-    for (int i = 0; i < 4; ++i) cost.x_ref[i] = X(i, t);
-    cost.u_ref = {U(0, t)};
-    def.stages.push_back({dynamics, MakeAutoDiffStageCost(cost)});
-  }
-  tasks::DiagonalQuadraticTerminalCost<4, 3> terminal;
-  terminal.q = {100.0, 100.0, 10.0, 10.0};
-  for (int i = 0; i < 4; ++i) terminal.x_ref[i] = X(i, T);
-  def.terminal_cost = MakeAutoDiffTerminalCost(terminal);
-  def.x0 = X.col(0);
-  def.theta = theta_guess;
-  def.theta_bounds = Bounds::Box((Vector(3) << 0.1, 0.01, 0.05).finished(), (Vector(3) << 10.0, 5.0, 2.0).finished());
-  def.initial_controls = U;
-  def.time_step = dt;
-  return Problem(def);
+  return tasks::MakeCartpoleEstimation(theta_true, theta_guess, T, dt);
 }
 
 }  // namespace ocp::testing_fixtures

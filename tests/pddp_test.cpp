@@ -255,7 +255,7 @@ struct PendulumWithDamping {
 TEST(Pddp, EstimatesAParametricInitialState) {
   const int T = 60;
   const double dt = 0.05;
-  const Vector theta_true = (Vector(2) << 0.2, 0.7).finished();
+  const Vector theta_true = Eigen::Vector2d(0.2, 0.7);
   const auto dynamics = MakeDiscretizedDynamics(PendulumWithDamping{}, Integrator::kRK4, dt);
   Matrix X(2, T + 1), U = Matrix::Zero(1, T);
   X.col(0) << theta_true[1], 0.0;

@@ -94,6 +94,11 @@ SolveReport BilevelSolver::Solve(const Matrix& initial_controls, const Vector& i
   std::vector<double> upper(p.theta_bounds().upper.data(), p.theta_bounds().upper.data() + np);
   std::string stop_reason;
   nlopt::opt* running = nullptr;
+  // The best evaluation so far (J*, θ, U*): what the report describes. Re-solving at NLopt's
+  // returned θ could land the nonconvex inner problem in another local minimum.
+  double best_cost = INFINITY;
+  Vector best_theta = theta, best_gradient = Vector::Zero(np);
+  Matrix best_controls = U;
 
   auto objective = [&](unsigned, const double* x, double* grad) -> double {
     const Vector at = Eigen::Map<const Vector>(x, np);
@@ -107,6 +112,12 @@ SolveReport BilevelSolver::Solve(const Matrix& initial_controls, const Vector& i
       return HUGE_VAL;
     }
     if (grad) Eigen::Map<Vector>(grad, np) = gradient;
+    if (J < best_cost) {
+      best_cost = J;
+      best_theta = at;
+      best_controls = U;
+      best_gradient = gradient;
+    }
     const double stationarity = ThetaProjectedGradient(at, gradient, p.theta_bounds());
     report.history.push_back({report.outer_iterations, SecondsSince(start), J, 0.0, stationarity, 0.0, 0.0});
     if (options_.verbose)
@@ -135,20 +146,19 @@ SolveReport BilevelSolver::Solve(const Matrix& initial_controls, const Vector& i
     return opt.optimize(z, final_cost);
   });
 
-  // The report at NLopt's best θ, with one more inner solve there (the last evaluation need not
-  // be the best one) from the latest controls.
-  theta = Eigen::Map<const Vector>(z.data(), np);
-  std::string final_reason;
-  const double J = OptimalCost(theta, U, &gradient, &final_reason, &report.iterations);
+  // The report at the best evaluated point.
+  theta = best_theta;
+  U = best_controls;
   Matrix X;
   shooting.Rollout(U, theta, X);
   report.controls = U;
   report.theta = theta;
   report.states = X;
   report.timing.total_s = SecondsSince(start);
+  const double J = best_cost;
   if (!std::isfinite(J)) {
     report.status = SolveStatus::kNumericalFailure;
-    report.reason = stop_reason.empty() ? final_reason : stop_reason;
+    report.reason = stop_reason;
     return report;
   }
   report.cost = J;
@@ -160,7 +170,7 @@ SolveReport BilevelSolver::Solve(const Matrix& initial_controls, const Vector& i
     report.status = SolveStatus::kNumericalFailure;
     report.reason = stop_reason;
   } else {
-    nlopt_support::SetStatus(outcome, ThetaProjectedGradient(theta, gradient, p.theta_bounds()),
+    nlopt_support::SetStatus(outcome, ThetaProjectedGradient(theta, best_gradient, p.theta_bounds()),
                              options_.gradient_tolerance * std::max(1.0, std::abs(J)), report);
   }
   return report;

@@ -1,0 +1,168 @@
+#include "plan_runner.h"
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <set>
+
+#include "ocp/integrator.h"
+#include "ocp/timing.h"
+#include "problems/registry.h"
+#include "solver_registry.h"
+
+namespace ocp::bench {
+namespace {
+
+std::string VariantName(const SolverSettings& settings) {
+  if (settings.empty()) return "default";
+  std::string text;
+  for (const auto& [key, value] : settings) text += (text.empty() ? "" : ";") + key + "=" + value;
+  return text;
+}
+
+// Whether the solver optimises θ: free, fixed, or none (np = 0).
+std::string ThetaMode(const std::string& solver, const Problem& p) {
+  if (p.np() == 0) return "none";
+  const bool fixed = solver == "ddp" || solver == "ilqr" || solver == "ddp-al" || solver == "ilqr-al" ||
+                     solver.find("-fixed-theta") != std::string::npos;
+  return fixed ? "fixed" : "free";
+}
+
+std::string Number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.12g", v);
+  return text;
+}
+
+std::ofstream OpenOrThrow(const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write '" + path + "'");
+  return out;
+}
+
+}  // namespace
+
+Shard ParseShard(const std::string& text) {
+  const size_t slash = text.find('/');
+  Shard s;
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("");
+    size_t used = 0;
+    s.index = std::stoi(text.substr(0, slash), &used);
+    if (used != slash) throw std::invalid_argument("");
+    s.count = std::stoi(text.substr(slash + 1), &used);
+    if (used != text.size() - slash - 1) throw std::invalid_argument("");
+  } catch (const std::exception&) {
+    throw PlanError("--shard '" + text + "' is not K/N");
+  }
+  if (s.count < 1 || s.index < 0 || s.index >= s.count)
+    throw PlanError("--shard " + text + " is out of range (need 0 <= K < N)");
+  return s;
+}
+
+std::vector<Case> ExpandPlan(const BenchmarkPlan& plan) {
+  std::vector<Case> cases;
+  for (size_t r = 0; r < plan.runs.size(); ++r) {
+    const PlanEntry& entry = plan.runs[r];
+    const std::string where = "run " + std::to_string(r + 1) + " (" + entry.task + "): ";
+    try {
+      tasks::FindTask(entry.task);
+      ParseIntegrator(entry.integrator);
+    } catch (const std::exception& e) {
+      throw PlanError(where + e.what());
+    }
+    const std::set<std::string> solvers(entry.solvers.begin(), entry.solvers.end());
+    for (const auto& [solver, setting] : entry.settings)
+      if (!solvers.count(solver))
+        throw PlanError(where + "setting '" + solver + "." + setting.first + "' names solver " + solver +
+                        ", which this run does not use");
+    for (int horizon : entry.horizons.empty() ? std::vector<int>{0} : entry.horizons) {
+      for (const std::string& solver : entry.solvers) {
+        Case c{entry.task, solver, entry.integrator, "", horizon, {}};
+        for (const auto& [name, setting] : entry.settings)
+          if (name == solver) c.settings[setting.first] = setting.second;
+        try {
+          ValidateSolverSettings(solver, c.settings);
+        } catch (const std::exception& e) {
+          throw PlanError(where + e.what());
+        }
+        c.variant = VariantName(c.settings);
+        cases.push_back(std::move(c));
+      }
+    }
+  }
+  return cases;
+}
+
+std::vector<Case> SelectShard(const std::vector<Case>& cases, const Shard& shard) {
+  std::vector<Case> selected;
+  for (size_t i = 0; i < cases.size(); ++i)
+    if (static_cast<int>(i % shard.count) == shard.index) selected.push_back(cases[i]);
+  return selected;
+}
+
+RunOutput RunPlan(const BenchmarkPlan& plan, const std::vector<Case>& cases, bool quiet) {
+  if (plan.output.empty()) throw PlanError("the plan has no output file");
+  // Open every output first: an unwritable path fails before hours of computing.
+  std::ofstream probe = OpenOrThrow(plan.output);
+  probe.close();
+  std::ofstream history, trajectories;
+  if (!plan.history.empty()) {
+    history = OpenOrThrow(plan.history);
+    history << "task,horizon,integrator,solver,variant,iteration,time_s,cost,infeasibility,stationarity,step,"
+               "regularization\n";
+  }
+  if (!plan.trajectories.empty()) {
+    trajectories = OpenOrThrow(plan.trajectories);
+    trajectories << "task,horizon,integrator,solver,variant,kind,stage,index,time,value\n";
+  }
+  RunOutput output;
+  const Clock::time_point start = Clock::now();
+  const int total = static_cast<int>(cases.size());
+  for (int k = 0; k < total; ++k) {
+    const Case& c = cases[k];
+    const Problem problem = tasks::FindTask(c.task).make({c.horizon, ParseIntegrator(c.integrator)});
+    RunContext context{c.task,         c.variant,         FindSolver(c.solver).form,
+                       c.solver,       c.integrator,      ThetaMode(c.solver, problem),
+                       problem.horizon(), problem.nx(),   problem.nu(),
+                       problem.np(),   0};
+    if (plan.warmup) RunSolver(c.solver, problem, c.settings);
+    for (int repeat = 0; repeat < plan.repeats; ++repeat) {
+      const SolveReport report = RunSolver(c.solver, problem, c.settings);
+      context.repeat = repeat;
+      output.rows.push_back(MakeResultRow(context, report));
+      if (!report.usable()) ++output.unusable;
+      const std::string prefix = c.task + "," + std::to_string(problem.horizon()) + "," + c.integrator + "," +
+                                 c.solver + "," + (c.variant.find(',') == std::string::npos ? c.variant : "\"" + c.variant + "\"") + ",";
+      if (repeat == 0 && history.is_open())
+        for (const IterationRecord& h : report.history)
+          history << prefix << h.iteration << "," << Number(h.time_s) << "," << Number(h.cost) << ","
+                  << Number(h.infeasibility) << "," << Number(h.stationarity) << "," << Number(h.step) << ","
+                  << Number(h.regularization) << "\n";
+      if (repeat == 0 && trajectories.is_open() && report.states.cols() == problem.horizon() + 1) {
+        for (int t = 0; t <= problem.horizon(); ++t)
+          for (int i = 0; i < problem.nx(); ++i)
+            trajectories << prefix << "x," << t << "," << i << "," << Number(t * problem.time_step()) << ","
+                         << Number(report.states(i, t)) << "\n";
+        for (int t = 0; t < report.controls.cols(); ++t)
+          for (int i = 0; i < problem.nu(); ++i)
+            trajectories << prefix << "u," << t << "," << i << "," << Number(t * problem.time_step()) << ","
+                         << Number(report.controls(i, t)) << "\n";
+      }
+      if (!quiet) {
+        const double elapsed = SecondsSince(start);
+        const double eta = elapsed / (k + (repeat + 1.0) / plan.repeats) * total - elapsed;
+        std::fprintf(stderr, "[%d/%d] %s T=%d %s%s repeat %d/%d: %s, %d it, %.3g ms (elapsed %.1f s, ETA %.0f s)\n",
+                     k + 1, total, c.task.c_str(), problem.horizon(), c.solver.c_str(),
+                     c.variant == "default" ? "" : (" [" + c.variant + "]").c_str(), repeat + 1, plan.repeats,
+                     SolveStatusName(report.status).c_str(), report.iterations, 1e3 * report.timing.total_s, elapsed,
+                     eta);
+      }
+    }
+  }
+  FinalizeRows(output.rows);
+  WriteResultCsv(plan.output, output.rows);
+  return output;
+}
+
+}  // namespace ocp::bench

@@ -1,0 +1,44 @@
+// Runs a benchmark plan (or one shard of it) and writes its tables: the plan is expanded into
+// cases (run entry × horizon × solver, in plan order), each case is one untimed warm-up solve
+// (if the plan asks) and `repeats` timed solves, one result row each. Shard K of N takes the
+// cases whose index i has i mod N == K, so N shards cover the plan exactly once and each
+// case's repeats stay together.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "benchmark_plan.h"
+#include "results_csv.h"
+#include "solver_registry.h"
+
+namespace ocp::bench {
+
+struct Shard {
+  int index = 0, count = 1;  // K and N
+};
+// "K/N" with 0 <= K < N; throws PlanError otherwise.
+Shard ParseShard(const std::string& text);
+
+struct Case {
+  std::string task, solver, integrator, variant;
+  int horizon = 0;  // 0: the task's default
+  SolverSettings settings;
+};
+
+// All cases of the plan, validated (tasks, solvers, settings, integrators exist and settings
+// name solvers of their run); throws PlanError naming the first problem.
+std::vector<Case> ExpandPlan(const BenchmarkPlan& plan);
+// The cases of one shard.
+std::vector<Case> SelectShard(const std::vector<Case>& cases, const Shard& shard);
+
+struct RunOutput {
+  std::vector<ResultRow> rows;
+  int unusable = 0;  // rows whose status is not converged / max_iterations
+};
+
+// Runs the cases, writes plan.output (and history / trajectories if set), returns the rows.
+// Progress on stderr unless quiet: case, repeat, status, elapsed and ETA.
+RunOutput RunPlan(const BenchmarkPlan& plan, const std::vector<Case>& cases, bool quiet);
+
+}  // namespace ocp::bench

@@ -1,0 +1,259 @@
+#include "results_csv.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <map>
+#include <stdexcept>
+#include <tuple>
+
+#include "build_info.h"
+
+namespace ocp::bench {
+namespace {
+
+std::string Number(double v) {
+  if (!std::isfinite(v)) return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
+  char text[32];
+  std::snprintf(text, sizeof text, "%.12g", v);
+  return text;
+}
+
+std::string Quote(const std::string& field) {
+  if (field.find_first_of(",\"\n") == std::string::npos) return field;
+  std::string quoted = "\"";
+  for (char c : field) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+// `git describe --always --dirty` of the source tree, read once; "unknown" without git.
+const std::string& GitRevision() {
+  static const std::string revision = [] {
+    std::string out;
+    if (FILE* pipe = popen("git -C \"" OCPBENCH_SOURCE_DIR "\" describe --always --dirty 2>/dev/null", "r")) {
+      char buffer[128];
+      while (std::fgets(buffer, sizeof buffer, pipe)) out += buffer;
+      pclose(pipe);
+    }
+    while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+    return out.empty() ? std::string("unknown") : out;
+  }();
+  return revision;
+}
+
+std::string UtcNow() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return text;
+}
+
+int ColumnIndex(const std::string& column) {
+  const auto& columns = ResultColumns();
+  const auto it = std::find(columns.begin(), columns.end(), column);
+  if (it == columns.end()) throw std::logic_error("no result column '" + column + "'");
+  return static_cast<int>(it - columns.begin());
+}
+
+double ToDouble(const std::string& s) {
+  if (s.empty()) return NAN;
+  return std::strtod(s.c_str(), nullptr);
+}
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+const std::vector<std::string>& ResultColumns() {
+  static const std::vector<std::string> columns = {
+      "task",          "variant",        "form",         "solver",      "horizon",
+      "integrator",    "theta_mode",     "nx",           "nu",          "np",
+      "repeat",        "status",         "iterations",   "outer_iterations",
+      "function_evaluations",            "cost",         "cost_gap",    "max_defect",
+      "max_bound_violation",             "stationarity", "wall_ms",     "ms_per_iteration",
+      "derivatives_ms", "backward_ms",   "forward_ms",   "theta",       "git_revision",
+      "compiler_flags", "date"};
+  return columns;
+}
+
+const std::string& ResultRow::at(const std::string& column) const { return fields.at(ColumnIndex(column)); }
+std::string& ResultRow::at(const std::string& column) { return fields.at(ColumnIndex(column)); }
+
+ResultRow MakeResultRow(const RunContext& c, const SolveReport& r) {
+  ResultRow row;
+  row.fields.assign(ResultColumns().size(), "");
+  std::string theta;
+  for (int i = 0; i < r.theta.size(); ++i) theta += (i ? " " : "") + Number(r.theta[i]);
+  const double wall_ms = 1e3 * r.timing.total_s;
+  row.at("task") = c.task;
+  row.at("variant") = c.variant;
+  row.at("form") = c.form;
+  row.at("solver") = c.solver;
+  row.at("horizon") = std::to_string(c.horizon);
+  row.at("integrator") = c.integrator;
+  row.at("theta_mode") = c.theta_mode;
+  row.at("nx") = std::to_string(c.nx);
+  row.at("nu") = std::to_string(c.nu);
+  row.at("np") = std::to_string(c.np);
+  row.at("repeat") = std::to_string(c.repeat);
+  row.at("status") = SolveStatusName(r.status);
+  row.at("iterations") = std::to_string(r.iterations);
+  row.at("outer_iterations") = std::to_string(r.outer_iterations);
+  row.at("function_evaluations") = std::to_string(r.function_evaluations);
+  row.at("cost") = Number(r.cost);
+  row.at("max_defect") = Number(r.max_defect);
+  row.at("max_bound_violation") = Number(r.max_bound_violation);
+  row.at("stationarity") = Number(r.stationarity);
+  row.at("wall_ms") = Number(wall_ms);
+  row.at("ms_per_iteration") = r.iterations > 0 ? Number(wall_ms / r.iterations) : "";
+  row.at("derivatives_ms") = Number(1e3 * r.timing.derivatives_s);
+  row.at("backward_ms") = Number(1e3 * r.timing.backward_s);
+  row.at("forward_ms") = Number(1e3 * r.timing.forward_s);
+  row.at("theta") = theta;
+  row.at("git_revision") = GitRevision();
+  row.at("compiler_flags") = OCPBENCH_COMPILER " " OCPBENCH_BUILD_FLAGS;
+  row.at("date") = UtcNow();
+  return row;
+}
+
+void FinalizeRows(std::vector<ResultRow>& rows) {
+  using Group = std::tuple<std::string, std::string, std::string, std::string>;
+  auto group = [](const ResultRow& r) { return Group{r.at("task"), r.at("horizon"), r.at("integrator"), r.at("theta_mode")}; };
+  std::map<Group, double> best;
+  for (const ResultRow& r : rows) {
+    const double cost = ToDouble(r.at("cost"));
+    if (r.at("status") != "converged" || !std::isfinite(cost)) continue;
+    auto [it, inserted] = best.emplace(group(r), cost);
+    if (!inserted) it->second = std::min(it->second, cost);
+  }
+  for (ResultRow& r : rows) {
+    const auto it = best.find(group(r));
+    const double cost = ToDouble(r.at("cost"));
+    r.at("cost_gap") = it == best.end() || !std::isfinite(cost)
+                           ? ""
+                           : Number((cost - it->second) / std::max(1.0, std::abs(it->second)));
+  }
+  std::stable_sort(rows.begin(), rows.end(), [](const ResultRow& a, const ResultRow& b) {
+    auto key = [](const ResultRow& r) {
+      return std::make_tuple(r.at("task"), std::stoi(r.at("horizon")), r.at("integrator"), r.at("solver"),
+                             r.at("variant"), std::stoi(r.at("repeat")));
+    };
+    return key(a) < key(b);
+  });
+}
+
+void WriteResultCsv(const std::string& path, const std::vector<ResultRow>& rows) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write '" + path + "'");
+  const auto& columns = ResultColumns();
+  for (size_t i = 0; i < columns.size(); ++i) out << (i ? "," : "") << columns[i];
+  out << "\n";
+  for (const ResultRow& r : rows) {
+    for (size_t i = 0; i < r.fields.size(); ++i) out << (i ? "," : "") << Quote(r.fields[i]);
+    out << "\n";
+  }
+  if (!out) throw std::runtime_error("error while writing '" + path + "'");
+}
+
+std::vector<std::string> SplitCsvLine(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        fields.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        fields.back() += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      fields.emplace_back();
+    } else if (c != '\r') {
+      fields.back() += c;
+    }
+  }
+  return fields;
+}
+
+std::vector<ResultRow> ReadResultCsv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read '" + path + "'");
+  std::string line;
+  if (!std::getline(in, line) || SplitCsvLine(line) != ResultColumns())
+    throw std::runtime_error(path + ":1: the header is not the ocpbench result schema");
+  std::vector<ResultRow> rows;
+  int number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    ResultRow row{SplitCsvLine(line)};
+    if (row.fields.size() != ResultColumns().size())
+      throw std::runtime_error(path + ":" + std::to_string(number) + ": " + std::to_string(row.fields.size()) +
+                               " fields, the schema has " + std::to_string(ResultColumns().size()));
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+void WriteSummary(const std::vector<ResultRow>& rows, const std::string& csv_path, const std::string& markdown_path) {
+  struct Cell {
+    const ResultRow* first = nullptr;
+    std::vector<double> wall, iterations;
+  };
+  using Key = std::tuple<std::string, int, std::string, std::string, std::string>;
+  std::map<Key, Cell> cells;
+  std::vector<Key> order;
+  for (const ResultRow& r : rows) {
+    const Key key{r.at("task"), std::stoi(r.at("horizon")), r.at("integrator"), r.at("solver"), r.at("variant")};
+    auto [it, inserted] = cells.emplace(key, Cell{});
+    if (inserted) {
+      order.push_back(key);
+      it->second.first = &r;
+    }
+    it->second.wall.push_back(ToDouble(r.at("wall_ms")));
+    it->second.iterations.push_back(ToDouble(r.at("iterations")));
+  }
+  std::ofstream csv(csv_path), md(markdown_path);
+  if (!csv) throw std::runtime_error("cannot write '" + csv_path + "'");
+  if (!md) throw std::runtime_error("cannot write '" + markdown_path + "'");
+  csv << "task,horizon,integrator,solver,variant,status,iterations_median,cost,cost_gap,wall_ms_median,wall_ms_min,"
+         "wall_ms_max,repeats\n";
+  md << "| task | T | solver | status | iterations | cost | cost gap | wall ms (median) | min–max |\n"
+     << "|---|---|---|---|---|---|---|---|---|\n";
+  for (const Key& key : order) {
+    const Cell& c = cells.at(key);
+    const ResultRow& r = *c.first;
+    const double wall = Median(c.wall), lo = *std::min_element(c.wall.begin(), c.wall.end()),
+                 hi = *std::max_element(c.wall.begin(), c.wall.end());
+    csv << Quote(r.at("task")) << "," << r.at("horizon") << "," << r.at("integrator") << "," << r.at("solver") << ","
+        << Quote(r.at("variant")) << "," << r.at("status") << "," << Number(Median(c.iterations)) << "," << r.at("cost")
+        << "," << r.at("cost_gap") << "," << Number(wall) << "," << Number(lo) << "," << Number(hi) << ","
+        << c.wall.size() << "\n";
+    char line[512];
+    const double gap = ToDouble(r.at("cost_gap"));
+    char gap_text[32] = "–";
+    if (std::isfinite(gap)) std::snprintf(gap_text, sizeof gap_text, "%.2g", gap);
+    std::snprintf(line, sizeof line, "| %s | %s | %s%s | %s | %.0f | %.8g | %s | %.3g | %.3g–%.3g |\n",
+                  r.at("task").c_str(), r.at("horizon").c_str(), r.at("solver").c_str(),
+                  r.at("variant") == "default" ? "" : (" (" + r.at("variant") + ")").c_str(), r.at("status").c_str(),
+                  Median(c.iterations), ToDouble(r.at("cost")), gap_text, wall,
+                  lo, hi);
+    md << line;
+  }
+}
+
+}  // namespace ocp::bench

@@ -1,0 +1,56 @@
+// The benchmark tables. One row per task × solver × horizon × repeat, in this fixed schema
+// (header line first; the order of columns is part of the schema):
+//
+//   task, variant (the solver settings, "default" if none), form, solver, horizon, integrator,
+//   theta_mode (free / fixed / none: whether the solver optimises θ; cost_gap compares within it),
+//   nx, nu, np, repeat (0-based, after the warm-up), status, iterations, outer_iterations,
+//   function_evaluations, cost, cost_gap ((cost − best) / max(1, |best|), best = lowest cost of a
+//   converged row with the same task, horizon, integrator and theta_mode; empty if none),
+//   max_defect, max_bound_violation, stationarity, wall_ms, ms_per_iteration,
+//   derivatives_ms, backward_ms (backward pass / KKT factorisation), forward_ms (forward pass /
+//   line search), theta (space-separated), git_revision, compiler_flags, date (UTC, ISO 8601).
+//
+// Rows are written sorted by (task, horizon, integrator, solver, variant, repeat), so that the
+// merge of shards equals the unsharded run row for row.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "ocp/solve_report.h"
+
+namespace ocp::bench {
+
+// The column names, in order.
+const std::vector<std::string>& ResultColumns();
+
+struct ResultRow {
+  std::vector<std::string> fields;  // one per column, as text
+  const std::string& at(const std::string& column) const;
+  std::string& at(const std::string& column);
+};
+
+// What a row records besides the report.
+struct RunContext {
+  std::string task, variant, form, solver, integrator, theta_mode;
+  int horizon = 0, nx = 0, nu = 0, np = 0, repeat = 0;
+};
+ResultRow MakeResultRow(const RunContext& context, const SolveReport& report);
+
+// Fills cost_gap of every row (see the schema) and sorts the rows.
+void FinalizeRows(std::vector<ResultRow>& rows);
+
+// CSV text with a header; fields quoted when they hold a comma, quote or newline.
+void WriteResultCsv(const std::string& path, const std::vector<ResultRow>& rows);
+// Reads a file written by WriteResultCsv; throws std::runtime_error if the header differs from
+// the schema or a row has the wrong number of fields (naming the file and line).
+std::vector<ResultRow> ReadResultCsv(const std::string& path);
+
+// Per (task, horizon, integrator, solver, variant): median / min / max wall time, median
+// iterations, status and cost of the first repeat; as CSV and as a Markdown table.
+void WriteSummary(const std::vector<ResultRow>& rows, const std::string& csv_path, const std::string& markdown_path);
+
+// Splits one CSV line (RFC 4180 quoting); exposed for the tests.
+std::vector<std::string> SplitCsvLine(const std::string& line);
+
+}  // namespace ocp::bench

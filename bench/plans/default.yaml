@@ -1,0 +1,43 @@
+# The README's main benchmark (bash scripts/run.sh runs it): every solver family on the tasks it
+# can take, one warm-up and three timed runs per case. A few minutes on 2 cores.
+name: default
+repeats: 3
+warmup: true
+output: results/default.csv
+history: results/default_history.csv
+trajectories: results/default_trajectories.csv
+runs:
+  # Swing-ups and flight with theta fixed: the DDP family against the transcription solvers.
+  - task: pendulum
+    solvers: [ddp, ilqr, ipopt-fixed-theta, sqp-fixed-theta, lbfgs-fixed-theta]
+  - task: cartpole
+    solvers: [ddp, ilqr, ipopt-fixed-theta, sqp-fixed-theta]
+  - task: acrobot
+    solvers: [ddp, ilqr, ipopt-fixed-theta, sqp-fixed-theta]
+  - task: quadrotor
+    solvers: [ddp, ilqr, ipopt-fixed-theta, sqp-fixed-theta]
+  # Time to solution against the horizon (scaling plot with fitted exponents).
+  - task: cartpole
+    horizons: [50, 100, 200, 400, 800]
+    solvers: [ddp, ilqr, ipopt-fixed-theta, sqp-fixed-theta]
+  # Parameters as decision variables: PDDP against the one-NLP and the bilevel alternatives.
+  - task: cartpole_estimation
+    solvers: [pddp, pddp-gn, ipopt, sqp, slsqp, lbfgs, bilevel-lbfgs, bilevel-bobyqa]
+  - task: switched_lq
+    solvers: [pddp, pddp-gn, ipopt, sqp, bilevel-lbfgs, bilevel-bobyqa]
+  - task: brachistochrone
+    solvers: [pddp, pddp-gn, ipopt, sqp]
+  - task: lqr
+    solvers: [ddp, ilqr, pddp, ipopt, sqp, slsqp, lbfgs, bilevel-lbfgs]
+  # Hard constraints: the augmented-Lagrangian shooting solvers against Ipopt and the SQP.
+  - task: steering
+    solvers: [pddp-al, pddp-gn-al, ipopt, sqp]
+  - task: bryson_denham
+    solvers: [ddp-al, ilqr-al, ipopt, sqp]
+  - task: min_time_double_integrator
+    solvers: [pddp-al, pddp-gn-al, ipopt, sqp]
+  - task: brachistochrone_constrained
+    solvers: [pddp-al, pddp-gn-al, ipopt, sqp]
+  # Control bounds and a singular arc.
+  - task: catalyst_mixing
+    solvers: [ddp, ilqr, ipopt, sqp]

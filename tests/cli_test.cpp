@@ -1,0 +1,193 @@
+// The CLI's pieces: plan parsing (and its errors with line numbers), settings and shards, plan
+// validation, a tiny plan end to end (CSV header = schema, rows parse), and the merge of shards
+// equal to the unsharded run.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <set>
+
+#include "cli/benchmark_plan.h"
+#include "cli/plan_runner.h"
+#include "cli/results_csv.h"
+
+namespace ocp::bench {
+namespace {
+
+std::string ErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Cli, ParsesAPlan) {
+  const BenchmarkPlan plan = ParsePlan(R"(# a comment
+name: tiny
+repeats: 2
+warmup: false
+output: out.csv   # trailing comment
+runs:
+  - task: lqr
+    horizons: [10, 20]
+    solvers: [ddp, ipopt]
+    set: [ipopt.tolerance=1e-10, ddp.max_iterations=50]
+  - task: pendulum
+    solver: ilqr
+)",
+                                       "test.yaml");
+  EXPECT_EQ(plan.name, "tiny");
+  EXPECT_EQ(plan.repeats, 2);
+  EXPECT_FALSE(plan.warmup);
+  EXPECT_EQ(plan.output, "out.csv");
+  ASSERT_EQ(plan.runs.size(), 2u);
+  EXPECT_EQ(plan.runs[0].horizons, (std::vector<int>{10, 20}));
+  EXPECT_EQ(plan.runs[0].solvers, (std::vector<std::string>{"ddp", "ipopt"}));
+  ASSERT_EQ(plan.runs[0].settings.size(), 2u);
+  EXPECT_EQ(plan.runs[0].settings[0].first, "ipopt");
+  EXPECT_EQ(plan.runs[0].settings[0].second.first, "tolerance");
+  EXPECT_EQ(plan.runs[0].settings[0].second.second, "1e-10");
+  EXPECT_EQ(plan.runs[1].solvers, (std::vector<std::string>{"ilqr"}));
+  EXPECT_TRUE(plan.runs[1].horizons.empty());
+}
+
+TEST(Cli, MalformedPlansNameTheLine) {
+  EXPECT_NE(ErrorOf([] { ParsePlan("output: x.csv\nrepeat: 3\nruns:\n  - task: lqr\n    solvers: [ddp]\n", "p"); })
+                .find("p:2: unknown key 'repeat'"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([] { ParsePlan("runs:\n  - task: lqr\n    horizons: [10, x]\n    solvers: [ddp]\n", "p"); })
+                .find("p:3: horizons: 'x' is not a non-negative integer"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([] { ParsePlan("runs:\n  - task: lqr\n    solvers: [ddp\n", "p"); }).find("p:3:"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([] { ParsePlan("name: x\n", "p"); }).find("no runs"), std::string::npos);
+  EXPECT_NE(ErrorOf([] { ParsePlan("runs:\n  - task: lqr\n", "p"); }).find("no solvers"), std::string::npos);
+  EXPECT_NE(ErrorOf([] { ParsePlan("runs:\n  - task: lqr\n    solvers: [ddp]\n    set: [ddp]\n", "p"); })
+                .find("not solver.option=value"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([] { LoadPlan("/nonexistent/plan.yaml"); }).find("cannot read"), std::string::npos);
+}
+
+TEST(Cli, ShardsAndSettings) {
+  EXPECT_EQ(ParseShard("2/5").index, 2);
+  EXPECT_EQ(ParseShard("2/5").count, 5);
+  EXPECT_NE(ErrorOf([] { ParseShard("5/5"); }).find("out of range"), std::string::npos);
+  EXPECT_NE(ErrorOf([] { ParseShard("-1/5"); }).find("out of range"), std::string::npos);
+  EXPECT_NE(ErrorOf([] { ParseShard("2of5"); }).find("is not K/N"), std::string::npos);
+  EXPECT_NE(ErrorOf([] { ParseShard("1/2x"); }).find("is not K/N"), std::string::npos);
+  const auto s = ParseSetting("ddp-al.inner.max_iterations=7");
+  EXPECT_EQ(s.first, "ddp-al");
+  EXPECT_EQ(s.second.first, "inner.max_iterations");
+  EXPECT_EQ(s.second.second, "7");
+}
+
+BenchmarkPlan PlanWith(const std::string& runs) {
+  return ParsePlan("output: x.csv\nruns:\n" + runs, "p");
+}
+
+TEST(Cli, ExpansionValidatesTasksSolversAndOptions) {
+  EXPECT_NE(ErrorOf([] { ExpandPlan(PlanWith("  - task: segway\n    solvers: [ddp]\n")); }).find("unknown task 'segway'"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([] { ExpandPlan(PlanWith("  - task: lqr\n    solvers: [newton]\n")); }).find("unknown solver 'newton'"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([] { ExpandPlan(PlanWith("  - task: lqr\n    solvers: [ddp]\n    set: [ddp.tolx=1]\n")); })
+                .find("unknown option 'tolx' for solver ddp"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([] { ExpandPlan(PlanWith("  - task: lqr\n    solvers: [ddp]\n    set: [ddp.max_iterations=many]\n")); })
+                .find("'many' is not an integer"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([] { ExpandPlan(PlanWith("  - task: lqr\n    solvers: [ddp]\n    set: [ipopt.tolerance=1]\n")); })
+                .find("which this run does not use"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([] { ExpandPlan(PlanWith("  - task: lqr\n    solvers: [ddp]\n    integrator: rk5\n")); })
+                .find("rk5"),
+            std::string::npos);
+  const auto cases = ExpandPlan(PlanWith("  - task: lqr\n    horizons: [10, 20, 30]\n    solvers: [ddp, ilqr, sqp]\n"));
+  ASSERT_EQ(cases.size(), 9u);
+  // Shards partition the cases.
+  std::multiset<std::string> seen;
+  for (int k = 0; k < 4; ++k)
+    for (const Case& c : SelectShard(cases, {k, 4})) seen.insert(c.solver + std::to_string(c.horizon));
+  EXPECT_EQ(seen.size(), 9u);
+  EXPECT_EQ(std::set<std::string>(seen.begin(), seen.end()).size(), 9u);
+}
+
+std::string TempPath(const std::string& name) {
+  const char* dir = std::getenv("TMPDIR");
+  return std::string(dir ? dir : "/tmp") + "/ocpbench_cli_test_" + std::to_string(::getpid()) + "_" + name;
+}
+
+bool IsNumberOrEmpty(const std::string& s) {
+  if (s.empty() || s == "nan" || s == "inf" || s == "-inf") return true;
+  char* end = nullptr;
+  std::strtod(s.c_str(), &end);
+  return *end == '\0';
+}
+
+TEST(Cli, TinyPlanEndToEndAndShardMerge) {
+  BenchmarkPlan plan = PlanWith(
+      "  - task: lqr\n    horizons: [10, 20]\n    solvers: [ddp, ilqr, sqp]\n"
+      "  - task: pendulum\n    horizon: 20\n    solvers: [ilqr, ipopt-fixed-theta]\n    set: [ipopt-fixed-theta.tolerance=1e-9]\n");
+  plan.repeats = 2;
+  plan.warmup = false;
+  plan.output = TempPath("all.csv");
+  plan.history = TempPath("history.csv");
+  const auto cases = ExpandPlan(plan);
+  const RunOutput all = RunPlan(plan, cases, true);
+  ASSERT_EQ(all.rows.size(), 2u * cases.size());
+
+  const auto rows = ReadResultCsv(plan.output);
+  ASSERT_EQ(rows.size(), all.rows.size());
+  for (const ResultRow& r : rows) {
+    for (const char* column : {"horizon", "nx", "nu", "np", "repeat", "iterations", "cost", "cost_gap", "max_defect",
+                               "stationarity", "wall_ms", "derivatives_ms"})
+      EXPECT_TRUE(IsNumberOrEmpty(r.at(column))) << column << " = '" << r.at(column) << "'";
+    EXPECT_EQ(r.at("status"), "converged") << r.at("task") << " " << r.at("solver");
+    EXPECT_FALSE(r.at("git_revision").empty());
+  }
+  // The best cost of each group has gap 0; the pendulum's Ipopt row carries its setting.
+  bool zero_gap = false, variant = false;
+  for (const ResultRow& r : rows) {
+    zero_gap = zero_gap || r.at("cost_gap") == "0";
+    variant = variant || r.at("variant") == "tolerance=1e-9";
+  }
+  EXPECT_TRUE(zero_gap);
+  EXPECT_TRUE(variant);
+
+  // Two shards, merged, give the same rows (time columns aside).
+  std::vector<ResultRow> merged;
+  for (int k = 0; k < 2; ++k) {
+    BenchmarkPlan part = plan;
+    part.output = TempPath("shard" + std::to_string(k) + ".csv");
+    part.history.clear();
+    RunPlan(part, SelectShard(cases, {k, 2}), true);
+    const auto rows_k = ReadResultCsv(part.output);
+    merged.insert(merged.end(), rows_k.begin(), rows_k.end());
+    std::remove(part.output.c_str());
+  }
+  FinalizeRows(merged);
+  ASSERT_EQ(merged.size(), rows.size());
+  const std::set<std::string> timing = {"wall_ms", "ms_per_iteration", "derivatives_ms", "backward_ms", "forward_ms",
+                                        "date"};
+  for (size_t i = 0; i < rows.size(); ++i) {
+    for (size_t j = 0; j < ResultColumns().size(); ++j) {
+      if (timing.count(ResultColumns()[j])) continue;
+      EXPECT_EQ(merged[i].fields[j], rows[i].fields[j]) << "row " << i << " column " << ResultColumns()[j];
+    }
+  }
+  std::remove(plan.output.c_str());
+  std::remove(plan.history.c_str());
+}
+
+TEST(Cli, CsvRoundTripsQuotedFields) {
+  EXPECT_EQ(SplitCsvLine("a,\"b,c\",\"d\"\"e\",,f"), (std::vector<std::string>{"a", "b,c", "d\"e", "", "f"}));
+  EXPECT_NE(ErrorOf([] { ReadResultCsv("/nonexistent/x.csv"); }).find("cannot read"), std::string::npos);
+  BenchmarkPlan plan = PlanWith("  - task: lqr\n    solvers: [ddp]\n");
+  plan.output = "/nonexistent/dir/x.csv";
+  EXPECT_NE(ErrorOf([&] { RunPlan(plan, ExpandPlan(plan), true); }).find("cannot write"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ocp::bench
