@@ -6,8 +6,9 @@ Writes into DIR (default results/plots/):
   time_to_solution.png     median wall time per task and solver, min-max whiskers (each task's
                            smallest horizon in the run), failures hatched
   scaling_<task>.png       wall time against T, log-log, with fitted exponents (tasks run at >= 3 horizons)
-  performance_profile.png  Dolan-More profile: fraction of (task, T) problems a solver solved
-                           (status converged) within tau x the best time
+  performance_profile.png  Dolan-More profile over (task, T, theta_mode) problems: the fraction of
+                           the problems a solver ran on that it solved (converged) within tau x
+                           the best time
   convergence_<task>.png   cost gap to the best final cost against iteration and wall time
                            (from the history table)
   trajectory_<task>.png    states and controls of every solver overlaid (from the trajectories table)
@@ -125,35 +126,38 @@ def scaling(rows, directory):
 
 
 def performance_profile(rows, directory):
-    grouped = cases(rows)
-    problems = collections.defaultdict(dict)  # (task, T) -> solver -> median time or inf
-    for (task, T, solver), runs in grouped.items():
+    """Problems are (task, T, theta_mode): solvers that fix theta and solvers that optimise it
+    solve different problems. Each solver's curve is over the problems it was run on (a plan
+    need not run every solver everywhere); a failed run counts as not solved at any tau."""
+    problems = collections.defaultdict(dict)  # problem -> solver -> median time or inf
+    for (task, T, solver), runs in cases(rows).items():
+        key = (task, T, runs[0]["theta_mode"])
         solved = runs[0]["status"] == "converged"
-        problems[(task, T)][solver] = statistics.median(float(r["wall_ms"]) for r in runs) if solved else math.inf
-    solvers = list(dict.fromkeys(s for per in problems.values() for s in per))
+        problems[key][solver] = statistics.median(float(r["wall_ms"]) for r in runs) if solved else math.inf
     ratios = collections.defaultdict(list)
     for per in problems.values():
-        best = min(per.values())
-        if not math.isfinite(best):
+        if len(per) < 2:
             continue
-        for s in solvers:
-            # A solver not run on a problem counts as not solving it.
-            ratios[s].append(per.get(s, math.inf) / best)
+        best = min(per.values())
+        for s, t in per.items():
+            ratios[s].append(t / best if math.isfinite(best) else math.inf)
     if not ratios:
         return
-    n = max(len(v) for v in ratios.values())
-    taus = [1.0 * (1.05 ** k) for k in range(0, 200)]
-    fig, ax = plt.subplots(figsize=(6.4, 4.4))
-    for s in solvers:
+    taus = [1.05 ** k for k in range(0, 260)]
+    fig, ax = plt.subplots(figsize=(7.5, 4.8))
+    cmap = plt.get_cmap("tab20")
+    styles = ["-", "--", ":", "-."]
+    for i, s in enumerate(sorted(ratios, key=lambda s: -sum(r < math.inf for r in ratios[s]) / len(ratios[s]))):
         rs = ratios[s]
-        ax.step(taus, [sum(r <= tau for r in rs) / n for tau in taus], where="post", label=s)
+        ax.step(taus, [sum(r <= tau for r in rs) / len(rs) for tau in taus], where="post",
+                label=f"{s} ({len(rs)})", color=cmap(i % 20), linestyle=styles[(i // 10) % 4])
     ax.set_xscale("log")
     ax.set_xlabel("tau (time / best time on the problem)")
-    ax.set_ylabel("fraction of problems solved within tau")
+    ax.set_ylabel("fraction of its problems solved within tau")
     ax.set_ylim(0, 1.02)
-    ax.set_title(f"Performance profile over {n} (task, T) problems")
+    ax.set_title(f"Performance profile over {len(problems)} (task, T, theta mode) problems")
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=7, ncol=2)
+    ax.legend(fontsize=7, ncol=2, title="solver (problems run)", title_fontsize=7)
     save(fig, directory, "performance_profile.png")
 
 
