@@ -46,6 +46,7 @@ add_library(ocp
   src/problem.cpp
   src/shooting_form.cpp
   src/solve_report.cpp
+  src/switching_time.cpp
   src/transcription_form.cpp
 )
 add_library(ocpbench::ocp ALIAS ocp)
@@ -60,14 +61,18 @@ add_library(ocp_tasks
   problems/bryson_denham.cpp
   problems/cartpole.cpp
   problems/cartpole_estimation.cpp
+  problems/cartpole_sto.cpp
   problems/catalyst_mixing.cpp
+  problems/lift_cruise.cpp
   problems/lqr.cpp
   problems/min_time_double_integrator.cpp
   problems/pendulum.cpp
   problems/quadrotor.cpp
+  problems/quadrotor_sto.cpp
   problems/registry.cpp
   problems/steering.cpp
   problems/switched_lq.cpp
+  problems/switched_lq_sto.cpp
   problems/task_options.cpp
 )
 add_library(ocpbench::tasks ALIAS ocp_tasks)

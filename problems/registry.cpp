@@ -7,13 +7,17 @@
 #include "problems/bryson_denham.h"
 #include "problems/cartpole.h"
 #include "problems/cartpole_estimation.h"
+#include "problems/cartpole_sto.h"
 #include "problems/catalyst_mixing.h"
+#include "problems/lift_cruise.h"
 #include "problems/lqr.h"
 #include "problems/min_time_double_integrator.h"
 #include "problems/pendulum.h"
 #include "problems/quadrotor.h"
+#include "problems/quadrotor_sto.h"
 #include "problems/steering.h"
 #include "problems/switched_lq.h"
+#include "problems/switched_lq_sto.h"
 
 namespace ocp::tasks {
 
@@ -25,9 +29,15 @@ const std::vector<TaskInfo>& AllTasks() {
        MakeCartpole},
       {"cartpole_estimation", "cartpole parameters from noiseless states under a known force; theta = (m_c, m_p, l)",
        [](const TaskOptions& o) { return MakeCartpoleEstimation(o); }},
+      {"cartpole_sto", "cart-pole swing-up then balance, mode durations theta = (d1, d2), d1 + d2 = 4 s",
+       MakeCartpoleSto},
       {"acrobot", "elbow-actuated acrobot swing-up (Spong/Drake); theta = (m1, m2, l1, l2)", MakeAcrobot},
       {"quadrotor", "12-state quadrotor point-to-point flight (Luukkonen 2011); theta = (mass, arm, Ixx, Iyy, Izz)",
        MakeQuadrotor},
+      {"quadrotor_sto", "quadrotor take-off, transit, hover; mode durations theta = (d1, d2, d3), sum 3 s",
+       MakeQuadrotorSto},
+      {"lift_cruise", "Lift+Cruise vehicle: vertical take-off, transition, wing-borne cruise; mode durations theta",
+       MakeLiftCruise},
       {"brachistochrone", "minimum-time bead descent to x = 1, free final time; theta = (t_f)", MakeBrachistochrone},
       {"brachistochrone_constrained", "brachistochrone with x(t_f) = 1 as a hard terminal constraint; theta = (t_f)",
        MakeBrachistochroneConstrained},
@@ -39,6 +49,8 @@ const std::vector<TaskInfo>& AllTasks() {
        MakeMinTimeDoubleIntegrator},
       {"steering", "linear-tangent steering to a terminal manifold, minimum time (COPS); theta = (t_f)", MakeSteering},
       {"switched_lq", "two-mode switched LQ of Xu & Antsaklis (OCS2 EXP0); theta = (switch time t1)", MakeSwitchedLq},
+      {"switched_lq_sto", "the same as a multi-mode problem: theta = (d1, d2), d1 + d2 = 2 as a constraint",
+       MakeSwitchedLqSto},
   };
   return tasks;
 }

@@ -82,7 +82,8 @@ const Setters<PddpOptions>& PddpSetters() {
 }
 const Setters<AugmentedLagrangianOptions>& AlSetters() {
   static const Setters<AugmentedLagrangianOptions> s = [] {
-    Setters<AugmentedLagrangianOptions> s = {OCP_DOUBLE(constraint_tolerance), OCP_DOUBLE(initial_penalty),
+    Setters<AugmentedLagrangianOptions> s = {OCP_DOUBLE(constraint_tolerance), OCP_DOUBLE(initial_inner_tolerance),
+                                             OCP_DOUBLE(initial_penalty),
                                              OCP_DOUBLE(penalty_factor),       OCP_DOUBLE(max_penalty),
                                              OCP_INT(max_outer_iterations),    OCP_BOOL(verbose)};
     AddPddpSetters<AugmentedLagrangianOptions>(

@@ -35,6 +35,7 @@ bool AugmentedLagrangianOptions::IsValid(std::string* why) const {
   if (!(penalty_factor > 1.0)) return fail("penalty_factor must be > 1");
   if (!(max_penalty >= initial_penalty)) return fail("max_penalty must be >= initial_penalty");
   if (max_outer_iterations < 1) return fail("max_outer_iterations must be >= 1");
+  if (!(initial_inner_tolerance > 0.0)) return fail("initial_inner_tolerance must be > 0");
   return true;
 }
 
@@ -57,7 +58,10 @@ SolveReport AugmentedLagrangianSolver::Solve(const Matrix& initial_controls, con
 
   // The inner problem: the costs read the multipliers, which the outer loop updates.
   auto state = std::make_shared<al::MultiplierState>(al::MultiplierState::Zero(p, options_.initial_penalty));
-  PddpSolver inner(al::MakeAugmentedProblem(p, state), options_.inner);
+  const Problem inner_problem = al::MakeAugmentedProblem(p, state);
+  // Inexact early solves: the inner gradient tolerance starts loose and tightens ×0.1 per outer
+  // iteration down to the final one (Conn, Gould & Toint's schedule, simplified).
+  double inner_tolerance = std::max(options_.inner.gradient_tolerance, options_.initial_inner_tolerance);
 
   const ShootingForm original(p);
   Matrix U = initial_controls, X;
@@ -72,7 +76,12 @@ SolveReport AugmentedLagrangianSolver::Solve(const Matrix& initial_controls, con
     return report;
   };
   for (int outer = 0;; ++outer) {
+    PddpOptions inner_options = options_.inner;
+    inner_options.gradient_tolerance = inner_tolerance;
+    const bool final_tolerance = inner_tolerance <= options_.inner.gradient_tolerance;
+    PddpSolver inner(inner_problem, inner_options);
     const SolveReport r = inner.Solve(U, theta);
+    inner_tolerance = std::max(options_.inner.gradient_tolerance, 0.1 * inner_tolerance);
     report.iterations += r.iterations;
     report.outer_iterations = outer + 1;
     timing.derivatives_s += r.timing.derivatives_s;
@@ -108,7 +117,7 @@ SolveReport AugmentedLagrangianSolver::Solve(const Matrix& initial_controls, con
     if (options_.verbose)
       std::fprintf(stderr, "al outer %2d: %s %d it, J %.10g, |c| %.2e, bound violation %.2e, rho %.1e\n", outer + 1,
                    SolveStatusName(r.status).c_str(), r.iterations, report.cost, equality, bounds, state->rho);
-    if (r.status == SolveStatus::kConverged && violation <= options_.constraint_tolerance)
+    if (r.status == SolveStatus::kConverged && final_tolerance && violation <= options_.constraint_tolerance)
       return finish(SolveStatus::kConverged, "inner solve converged and constraint violation " +
                                                  Scientific(violation) + " <= constraint_tolerance = " + Scientific(options_.constraint_tolerance));
     if (outer + 1 == options_.max_outer_iterations)

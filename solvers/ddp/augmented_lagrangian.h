@@ -12,7 +12,8 @@
 //   λ ← λ + ρ c,   μ ← max(0, μ + ρ g),   ρ ← min(factor · ρ, max_penalty) if the violation did
 //   not fall below ¼ of its previous value
 // (the first-order update of Bertsekas 1982 and ALTRO, Howell et al. 2019). Converged when the
-// inner solve converged and the largest violation ≤ constraint_tolerance.
+// inner solve converged at the final inner tolerance and the largest violation ≤
+// constraint_tolerance. Early inner solves are inexact (see initial_inner_tolerance).
 #pragma once
 
 #include <string>
@@ -26,6 +27,9 @@ namespace ocp {
 struct AugmentedLagrangianOptions {
   PddpOptions inner;                    // the inner solver (PDDP, PDDP-GN, DDP or iLQR) and its tolerances
   double constraint_tolerance = 1e-8;   // max |c| and max state-bound violation at convergence
+  // Gradient tolerance of the first inner solve (relative, as PddpOptions'); ×0.1 per outer
+  // iteration down to inner.gradient_tolerance, which the last solve must meet.
+  double initial_inner_tolerance = 1e-4;
   double initial_penalty = 10.0;        // ρ_0
   double penalty_factor = 10.0;         // ρ growth when the violation stalls (> 1)
   double max_penalty = 1e12;            // numerical failure beyond this

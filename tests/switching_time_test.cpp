@@ -1,0 +1,188 @@
+// Switching-time optimisation: the multi-mode transformation (ocp/switching_time.h) against the
+// published EXP0 optimum and against the single-parameter switched_lq, derivatives of every STO
+// task with respect to the mode durations against finite differences, PDDP-AL against Ipopt on
+// every STO task, and the Lift+Cruise transition's end conditions and angle of attack.
+#include "ocp/switching_time.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ddp/augmented_lagrangian.h"
+#include "ddp/pddp_solver.h"
+#include "ipopt/ipopt_solver.h"
+#include "ocp/derivative_check.h"
+#include "ocp/shooting_form.h"
+#include "problems/cartpole_sto.h"
+#include "problems/lift_cruise.h"
+#include "problems/quadrotor_sto.h"
+#include "problems/switched_lq.h"
+#include "problems/switched_lq_sto.h"
+
+namespace ocp {
+namespace {
+
+SolveReport TightIpopt(const Problem& p) {
+  IpoptOptions o;
+  o.tolerance = 1e-10;
+  return IpoptSolver(p, o).Solve();
+}
+
+TEST(SwitchingTime, Exp0DurationsReachThePublishedOptimumAndMatchTheSwitchTimeForm) {
+  const tasks::SwitchedLqConstants c;
+  const int T = 400;
+  const Problem sto = tasks::MakeSwitchedLqSto({T});
+  const SolveReport al = AugmentedLagrangianSolver(sto).Solve();
+  const SolveReport ipopt = TightIpopt(sto);
+  ASSERT_EQ(al.status, SolveStatus::kConverged) << al.reason;
+  ASSERT_EQ(ipopt.status, SolveStatus::kConverged) << ipopt.reason;
+  std::printf("EXP0 T=%d: PDDP-AL d = (%.8f, %.8f) J = %.9f; Ipopt d1 = %.8f J = %.9f\n", T, al.theta[0],
+              al.theta[1], al.cost, ipopt.theta[0], ipopt.cost);
+  EXPECT_NEAR(al.theta[0], c.reference_switch_time, 1e-3);
+  EXPECT_NEAR(al.cost, c.reference_cost, 1e-3 * c.reference_cost);
+  EXPECT_NEAR(al.theta[0] + al.theta[1], 2.0, 1e-8);
+  EXPECT_NEAR(al.theta[0], ipopt.theta[0], 1e-6);
+  EXPECT_NEAR(al.cost, ipopt.cost, 1e-6 * ipopt.cost);
+  // The same discretisation as switched_lq (θ = t1, cost as a state): the same optimum.
+  const SolveReport single = PddpSolver(tasks::MakeSwitchedLq({T})).Solve();
+  ASSERT_EQ(single.status, SolveStatus::kConverged) << single.reason;
+  EXPECT_NEAR(al.theta[0], single.theta[0], 1e-6);
+  EXPECT_NEAR(al.cost, single.cost, 1e-7 * single.cost);
+  // The total time as a penalty instead: plain PDDP, within O(1/w) of the constrained optimum.
+  SwitchingTimeDefinition soft = tasks::MakeSwitchedLqStoDefinition({T});
+  soft.total_time_rule = TotalTimeRule::kPenalty;
+  soft.total_time_penalty = 1e8;
+  const SolveReport penalty = PddpSolver(MakeSwitchingTimeProblem(soft)).Solve();
+  ASSERT_EQ(penalty.status, SolveStatus::kConverged) << penalty.reason;
+  EXPECT_NEAR(penalty.theta[0], al.theta[0], 1e-6);
+  EXPECT_NEAR(penalty.theta[0] + penalty.theta[1], 2.0, 1e-6);
+}
+
+std::vector<SwitchingTimeDefinition> AllStoDefinitions() {
+  return {tasks::MakeSwitchedLqStoDefinition(), tasks::MakeCartpoleStoDefinition(),
+          tasks::MakeQuadrotorStoDefinition(), tasks::MakeLiftCruiseDefinition()};
+}
+
+// Every mode's first stage (which, after the first mode, carries the previous mode's end cost),
+// a stage inside a mode, the terminal cost and the total-time constraint.
+TEST(SwitchingTime, DerivativesWithRespectToDurationsMatchFiniteDifferences) {
+  for (const SwitchingTimeDefinition& d : AllStoDefinitions()) {
+    const Problem p = MakeSwitchingTimeProblem(d);
+    // Away from equilibria (hover thrust keeps the quadrotor at rest, where ∂x⁺/∂d = d f = 0).
+    Matrix X, U = p.initial_controls();
+    for (int t = 0; t < U.cols(); ++t) U.col(t).array() += 0.05 * std::sin(0.3 * t + 1.0);
+    const Vector theta = p.nominal_theta();
+    ASSERT_TRUE(ShootingForm(p).Rollout(U, theta, X)) << d.name;
+    const std::vector<int> starts = ModeStartStages(d);
+    const auto steps = ParameterScaledSteps(p.nx() + p.nu(), theta);
+    for (size_t i = 0; i < d.modes.size(); ++i) {
+      for (int t : {starts[i], starts[i] + 1}) {
+        const Vector lambda = Vector::LinSpaced(p.nx(), -1.0, 1.0);
+        const auto dyn = CheckDynamicsDerivatives(p.dynamics(t), X.col(t), U.col(t), theta, lambda, steps);
+        const auto cost = CheckCostDerivatives(p.stage_cost(t), X.col(t), U.col(t), theta, steps);
+        EXPECT_LT(dyn.first_order_error, 1e-6) << d.name << " t=" << t << " " << dyn.Summary();
+        EXPECT_LT(dyn.second_order_error, 1e-4) << d.name << " t=" << t << " " << dyn.Summary();
+        EXPECT_LT(cost.first_order_error, 1e-6) << d.name << " t=" << t << " " << cost.Summary();
+        EXPECT_LT(cost.second_order_error, 1e-4) << d.name << " t=" << t << " " << cost.Summary();
+        // The durations really enter: ∂x⁺/∂d_i ≠ 0 for the stage's own mode.
+        EXPECT_GT(dyn.model_first.col(p.nx() + p.nu() + static_cast<int>(i)).norm(), 0.0) << d.name << " t=" << t;
+      }
+    }
+    const auto terminal = CheckCostDerivatives(p.terminal_cost(), X.col(p.horizon()), Vector(), theta,
+                                               ParameterScaledSteps(p.nx(), theta));
+    EXPECT_LT(terminal.first_order_error, 1e-6) << d.name << " " << terminal.Summary();
+    EXPECT_LT(terminal.second_order_error, 1e-4) << d.name << " " << terminal.Summary();
+    ASSERT_TRUE(p.has_terminal_constraint());
+    Vector c(1);
+    Matrix J(1, p.nx() + p.np());
+    p.terminal_constraint().Jacobian(X.col(p.horizon()), theta, c, J);
+    EXPECT_NEAR(c[0], theta.head(d.modes.size()).sum() - d.total_time, 1e-12);
+    EXPECT_EQ(J.rightCols(p.np()).sum(), static_cast<double>(d.modes.size()));
+  }
+}
+
+// PDDP-AL and Ipopt from the same guess: the same cost and durations.
+TEST(SwitchingTime, PddpAndIpoptAgreeOnEveryStoTask) {
+  for (const SwitchingTimeDefinition& d : {tasks::MakeCartpoleStoDefinition(), tasks::MakeQuadrotorStoDefinition(),
+                                           tasks::MakeLiftCruiseDefinition()}) {
+    const Problem p = MakeSwitchingTimeProblem(d);
+    const SolveReport al = AugmentedLagrangianSolver(p).Solve();
+    const SolveReport ipopt = TightIpopt(p);
+    ASSERT_EQ(al.status, SolveStatus::kConverged) << d.name << ": " << al.reason;
+    ASSERT_EQ(ipopt.status, SolveStatus::kConverged) << d.name << ": " << ipopt.reason;
+    std::printf("%s: PDDP-AL J = %.9f (%d it), Ipopt J = %.9f; d1 = %.6f / %.6f\n", d.name.c_str(), al.cost,
+                al.iterations, ipopt.cost, al.theta[0], ipopt.theta[0]);
+    EXPECT_NEAR(al.cost, ipopt.cost, 1e-6 * std::abs(ipopt.cost)) << d.name;
+    for (size_t i = 0; i < d.modes.size(); ++i) EXPECT_NEAR(al.theta[i], ipopt.theta[i], 1e-4) << d.name << " d" << i;
+    EXPECT_NEAR(al.theta.head(d.modes.size()).sum(), d.total_time, 1e-7) << d.name;
+  }
+}
+
+TEST(SwitchingTime, LiftCruiseTransitionMeetsItsEndConditionsWithinTheLiftModel) {
+  const tasks::LiftCruiseConstants c;
+  const SwitchingTimeDefinition d = tasks::MakeLiftCruiseDefinition();
+  const SolveReport r = TightIpopt(MakeSwitchingTimeProblem(d));
+  ASSERT_EQ(r.status, SolveStatus::kConverged) << r.reason;
+  const std::vector<int> starts = ModeStartStages(d);
+  // End of take-off: at altitude, hardly moving sideways. End of transition: cruise.
+  const Vector takeoff_end = r.states.col(starts[1]), transition_end = r.states.col(starts[2]);
+  std::printf("lift_cruise: d = (%.3f, %.3f, %.3f) s; end of take-off z = %.3f, vx = %.3f; end of transition z = %.3f, "
+              "vx = %.3f, vz = %.4f\n",
+              r.theta[0], r.theta[1], r.theta[2], takeoff_end[1], takeoff_end[2], transition_end[1], transition_end[2],
+              transition_end[3]);
+  EXPECT_NEAR(takeoff_end[1], c.cruise_altitude, 1.0);
+  EXPECT_LT(std::abs(takeoff_end[2]), 0.5);
+  EXPECT_NEAR(transition_end[1], c.cruise_altitude, 1.0);
+  EXPECT_NEAR(transition_end[2], c.cruise_speed, 0.5);
+  EXPECT_LT(std::abs(transition_end[3]), 0.1);
+  // The wing is inside its linear range wherever it carries load; the ground is respected.
+  double worst_alpha = 0.0;
+  for (int t = 0; t <= r.states.cols() - 1; ++t) {
+    EXPECT_GE(r.states(1, t), -1e-6) << "t=" << t;
+    if (tasks::LiftCruiseAirspeed(r.states.col(t)) >= 20.0)
+      worst_alpha = std::max(worst_alpha, std::abs(std::asin(tasks::LiftCruiseSinAngleOfAttack(r.states.col(t)))));
+  }
+  std::printf("lift_cruise: largest |alpha| above 20 m/s = %.2f deg\n", worst_alpha * 180.0 / M_PI);
+  EXPECT_LE(worst_alpha, c.max_angle_of_attack + 0.5 * M_PI / 180.0);  // a soft limit (see lift_cruise.h)
+  // Cruise is wing-borne: the lift rotors are off (their bound is zero) and the vehicle holds
+  // altitude at cruise speed.
+  EXPECT_LE(r.controls.row(0).segment(starts[2], d.modes[2].stages).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_NEAR(r.states(2, starts[3]), c.cruise_speed, 0.5);
+}
+
+TEST(SwitchingTime, StageTimesAndBadDefinitions) {
+  const SwitchingTimeDefinition d = tasks::MakeQuadrotorStoDefinition({30});
+  const Vector durations = (Vector(3) << 0.5, 1.0, 1.5).finished();
+  const Vector times = StageTimes(d, durations);
+  const std::vector<int> starts = ModeStartStages(d);
+  EXPECT_EQ(times.size(), 31);
+  EXPECT_DOUBLE_EQ(times[starts[1]], 0.5);
+  EXPECT_DOUBLE_EQ(times[starts[2]], 1.5);
+  EXPECT_DOUBLE_EQ(times[30], 3.0);
+  auto field_of = [](SwitchingTimeDefinition bad) {
+    try {
+      MakeSwitchingTimeProblem(bad);
+    } catch (const InvalidProblemError& e) {
+      return e.field();
+    }
+    return std::string();
+  };
+  SwitchingTimeDefinition bad = d;
+  bad.durations = Vector::Ones(2);
+  EXPECT_EQ(field_of(bad), "durations");
+  bad = d;
+  bad.durations[1] = 0.0;
+  EXPECT_EQ(field_of(bad), "durations[1]");
+  bad = d;
+  bad.total_time = 0.1;
+  EXPECT_EQ(field_of(bad), "total_time");
+  bad = d;
+  bad.modes.clear();
+  EXPECT_EQ(field_of(bad), "modes");
+  bad = d;
+  bad.physical_parameters = Vector::Ones(1);
+  EXPECT_EQ(field_of(bad), "physical_parameters");
+}
+
+}  // namespace
+}  // namespace ocp
