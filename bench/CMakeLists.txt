@@ -21,3 +21,6 @@ target_link_libraries(pddp_backward_benchmark PRIVATE ocp_tasks ocp_solvers benc
 add_executable(pddp_scaling pddp_scaling.cpp)
 target_link_libraries(pddp_scaling PRIVATE ocp_tasks ocp_solvers ocp_warnings)
 
+
+add_executable(sto_report sto_report.cpp)
+target_link_libraries(sto_report PRIVATE ocp_tasks ocp_solvers ocp_warnings)

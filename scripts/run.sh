@@ -11,6 +11,9 @@ mkdir -p results/plots
 ./build/bench/ocpbench plan bench/plans/default.yaml
 /usr/bin/python3 bench/plot.py results/default.csv --history results/default_history.csv \
   --trajectories results/default_trajectories.csv --out results/plots
+# Switching-time tasks in physical time, with the durations over the iterations.
+./build/bench/sto_report results
+/usr/bin/python3 bench/plot_sto.py results results/plots
 # PDDP time per iteration against the horizon (results/pddp_scaling.csv) and one iteration's
 # parts against a fixed-size Riccati floor (results/pddp_backward_benchmark.csv).
 ./build/bench/pddp_scaling results/pddp_scaling.csv

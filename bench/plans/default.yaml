@@ -29,6 +29,15 @@ runs:
     solvers: [pddp, pddp-gn, ipopt, sqp]
   - task: lqr
     solvers: [ddp, ilqr, pddp, ipopt, sqp, slsqp, lbfgs, bilevel-lbfgs]
+  # Switching-time optimisation: mode durations as parameters, total time as a constraint.
+  - task: switched_lq_sto
+    solvers: [pddp-al, pddp-gn-al, ipopt, sqp]
+  - task: cartpole_sto
+    solvers: [pddp-al, ipopt, sqp]
+  - task: quadrotor_sto
+    solvers: [pddp-al, ipopt, sqp]
+  - task: lift_cruise
+    solvers: [pddp-al, ipopt, sqp]
   # Hard constraints: the augmented-Lagrangian shooting solvers against Ipopt and the SQP.
   - task: steering
     solvers: [pddp-al, pddp-gn-al, ipopt, sqp]

@@ -178,6 +178,7 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
                       options_.max_regularization);
       }
       report.history.push_back({iteration, SecondsSince(start), cost, 0.0, 0.0, step, mu});
+      if (options_.iteration_callback) options_.iteration_callback(iteration, cost, w.theta);
       if (options_.verbose) {
         std::fprintf(stderr, "%s it %4d cost %.10e step %.3g reg %.1e\n", report.solver.c_str(), iteration, cost, step,
                      mu);

@@ -28,6 +28,7 @@
 // else numerical failure); cost change below cost_tolerance after a full step; max_iterations.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "ocp/problem.h"
@@ -54,6 +55,9 @@ struct PddpOptions {
   double armijo = 1e-4;                  // accept ε if actual/expected decrease ≥ this (in (0, 1))
   int max_line_search_steps = 30;        // ε = 1, ½, ¼, ... at most this many trials
   bool verbose = false;                  // one line per iteration on stderr
+  // Called after every accepted iteration with (iteration, cost, θ) — e.g. to record the mode
+  // durations of a switching-time problem. Empty: not called. It must not throw.
+  std::function<void(int iteration, double cost, const Vector& theta)> iteration_callback;
 
   // Names the first field that breaks a rule and the rule; true if none does.
   bool IsValid(std::string* why) const;
