@@ -42,6 +42,7 @@ add_library(ocp
   src/derivative_check.cpp
   src/finite_difference.cpp
   src/integrator.cpp
+  src/least_squares_form.cpp
   src/models.cpp
   src/problem.cpp
   src/shooting_form.cpp
@@ -57,6 +58,7 @@ target_link_libraries(ocp PUBLIC Eigen3::Eigen Ceres::ceres PRIVATE ocp_warnings
 # ---- built-in tasks ----------------------------------------------------------------------------
 add_library(ocp_tasks
   problems/acrobot.cpp
+  problems/alpha_pinene.cpp
   problems/brachistochrone.cpp
   problems/bryson_denham.cpp
   problems/cartpole.cpp
@@ -80,9 +82,12 @@ set_target_properties(ocp_tasks PROPERTIES EXPORT_NAME tasks)
 target_include_directories(ocp_tasks PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                                             $<INSTALL_INTERFACE:include/ocpbench>)
 target_link_libraries(ocp_tasks PUBLIC ocp PRIVATE ocp_warnings)
+# Where the tasks find their data tables (data/alpha_pinene.csv); a path argument overrides it.
+target_compile_definitions(ocp_tasks PRIVATE OCPBENCH_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # ---- solvers ---------------------------------------------------------------------------------
 add_library(ocp_solvers
+  solvers/ceres/ceres_estimator.cpp
   solvers/ddp/augmented_costs.cpp
   solvers/ddp/augmented_lagrangian.cpp
   solvers/ddp/box_qp.cpp

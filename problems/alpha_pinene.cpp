@@ -1,0 +1,90 @@
+#include "problems/alpha_pinene.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "ocp/autodiff.h"
+
+#ifndef OCPBENCH_DATA_DIR
+#define OCPBENCH_DATA_DIR "data"
+#endif
+
+namespace ocp::tasks {
+namespace {
+
+struct PineneKinetics {
+  static constexpr int kNx = 5, kNu = 1, kNp = 5;
+  template <class T>
+  void operator()(const T* y, const T*, const T* p, T* ydot) const {
+    T k[5];
+    for (int i = 0; i < 5; ++i) k[i] = 1e-5 * p[i];  // θ in units of 1e-5 per minute
+    ydot[0] = -(k[0] + k[1]) * y[0];
+    ydot[1] = k[0] * y[0];
+    ydot[2] = k[1] * y[0] - (k[2] + k[3]) * y[2] + k[4] * y[4];
+    ydot[3] = k[2] * y[2];
+    ydot[4] = k[3] * y[2] - k[4] * y[4];
+  }
+};
+
+}  // namespace
+
+EstimationWindow MakeAlphaPineneWindow(const std::string& csv_path) {
+  const std::string path = csv_path.empty() ? std::string(OCPBENCH_DATA_DIR) + "/alpha_pinene.csv" : csv_path;
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read the alpha-pinene data '" + path + "'");
+  std::vector<double> times;
+  std::vector<Vector> samples;
+  std::string line;
+  int number = 0;
+  bool header = false;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty() || line[0] == '#') continue;
+    if (!header) {
+      header = true;  // time,y1..y5
+      continue;
+    }
+    std::stringstream fields(line);
+    std::string field;
+    std::vector<double> values;
+    while (std::getline(fields, field, ',')) values.push_back(std::stod(field));
+    if (values.size() != 6) throw std::runtime_error(path + ":" + std::to_string(number) + ": expected 6 fields");
+    times.push_back(values[0]);
+    samples.push_back(Eigen::Map<const Vector>(values.data() + 1, 5));
+  }
+  if (times.empty()) throw std::runtime_error(path + ": no data rows");
+
+  const AlphaPineneConstants c;
+  EstimationWindow w;
+  w.name = "alpha_pinene";
+  std::vector<int> sample_stage;
+  double previous = 0.0;
+  for (double t : times) {
+    const int n = std::max(1, static_cast<int>(std::ceil((t - previous) / c.grid)));
+    const auto f = MakeDiscretizedDynamics(PineneKinetics{}, Integrator::kRK4, (t - previous) / n);
+    for (int k = 0; k < n; ++k) w.dynamics.push_back(f);
+    sample_stage.push_back(static_cast<int>(w.dynamics.size()));
+    previous = t;
+  }
+  const int H = static_cast<int>(w.dynamics.size());
+  w.controls = Matrix::Zero(1, H);
+  w.measurements = Matrix::Zero(5, H + 1);
+  w.measured.assign(H + 1, false);
+  for (size_t k = 0; k < times.size(); ++k) {
+    w.measurements.col(sample_stage[k]) = samples[k];
+    w.measured[sample_stage[k]] = true;
+  }
+  w.measurement_weight = Vector::Ones(5);
+  w.process_weight = Vector::Constant(5, 1e4);
+  w.arrival_state = (Vector(5) << 100.0, 0.0, 0.0, 0.0, 0.0).finished();
+  w.arrival_weight = Vector::Constant(5, 1e4);
+  w.theta_prior = Vector::Zero(5);
+  w.theta_prior_weight = Vector::Zero(5);
+  w.theta_bounds = Bounds::Box(Vector::Zero(5), Vector::Constant(5, INFINITY));
+  w.theta_guess = Vector::Ones(5);
+  return w;
+}
+
+}  // namespace ocp::tasks

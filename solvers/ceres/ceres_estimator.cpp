@@ -1,0 +1,265 @@
+#include "ceres_estimator.h"
+
+#include <ceres/ceres.h>
+
+#include <memory>
+
+#include "ocp/timing.h"
+
+namespace ocp {
+namespace {
+
+// W_w (x_{t+1} − F(x_t, u_t; θ)) on (x_t, x_{t+1}[, θ]).
+class ProcessResidual final : public ceres::CostFunction {
+ public:
+  ProcessResidual(const DynamicsModel& f, Vector u, Vector weight)
+      : f_(f), u_(std::move(u)), weight_(std::move(weight)), next_(f.nx()), jacobian_(f.nx(), f.nz()) {
+    set_num_residuals(f.nx());
+    mutable_parameter_block_sizes()->push_back(f.nx());
+    mutable_parameter_block_sizes()->push_back(f.nx());
+    if (f.np() > 0) mutable_parameter_block_sizes()->push_back(f.np());
+  }
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    const int n = f_.nx(), m = f_.nu(), q = f_.np();
+    const Eigen::Map<const Vector> x(parameters[0], n), x_next(parameters[1], n);
+    const Vector theta = q > 0 ? Vector(Eigen::Map<const Vector>(parameters[2], q)) : Vector(0);
+    Eigen::Map<Vector> r(residuals, n);
+    if (!jacobians) {
+      f_.Evaluate(x, u_, theta, next_);
+    } else {
+      f_.Jacobian(x, u_, theta, next_, jacobian_);
+    }
+    r = weight_.asDiagonal() * (x_next - next_);
+    if (!r.allFinite()) return false;  // Ceres shortens the step
+    if (!jacobians) return true;
+    using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+    if (jacobians[0]) Eigen::Map<RowMajor>(jacobians[0], n, n) = -(weight_.asDiagonal() * jacobian_.leftCols(n));
+    if (jacobians[1]) Eigen::Map<RowMajor>(jacobians[1], n, n) = weight_.asDiagonal();
+    if (q > 0 && jacobians[2])
+      Eigen::Map<RowMajor>(jacobians[2], n, q) = -(weight_.asDiagonal() * jacobian_.middleCols(n + m, q));
+    return true;
+  }
+
+ private:
+  const DynamicsModel& f_;
+  Vector u_, weight_;
+  mutable Vector next_;    // scratch: each block has its own instance, evaluated by one thread at a time
+  mutable Matrix jacobian_;
+};
+
+// W (target − E v) for a selection E of v's entries: measurements (E = S) and priors (E = I).
+class LinearResidual final : public ceres::CostFunction {
+ public:
+  LinearResidual(int size, std::vector<int> selection, Vector target, Vector weight)
+      : size_(size), S_(std::move(selection)), target_(std::move(target)), weight_(std::move(weight)) {
+    set_num_residuals(static_cast<int>(S_.size()));
+    mutable_parameter_block_sizes()->push_back(size);
+  }
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    const int k = static_cast<int>(S_.size());
+    for (int i = 0; i < k; ++i) residuals[i] = weight_[i] * (target_[i] - parameters[0][S_[i]]);
+    if (jacobians && jacobians[0]) {
+      std::fill(jacobians[0], jacobians[0] + k * size_, 0.0);
+      for (int i = 0; i < k; ++i) jacobians[0][i * size_ + S_[i]] = -weight_[i];
+    }
+    return true;
+  }
+
+ private:
+  int size_;
+  std::vector<int> S_;
+  Vector target_, weight_;
+};
+
+// Every measurement residual W_y (y_t − S x_t) of the rollout x_{t+1} = F_t(x_t, u_t; θ) from x_0,
+// on (x_0, θ); Jacobian by forward sensitivities.
+class ShootingResidual final : public ceres::CostFunction {
+ public:
+  explicit ShootingResidual(const LeastSquaresForm& form) : form_(form) {
+    int measured = 0;
+    for (int t = 0; t <= form.horizon(); ++t) measured += form.measured(t);
+    set_num_residuals(measured * form.ny());
+    mutable_parameter_block_sizes()->push_back(form.nx());
+    if (form.np() > 0) mutable_parameter_block_sizes()->push_back(form.np());
+  }
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    const EstimationWindow& w = form_.window();
+    const int n = form_.nx(), m = form_.nu(), q = form_.np(), H = form_.horizon(), ny = form_.ny();
+    Vector x = Eigen::Map<const Vector>(parameters[0], n), next(n);
+    const Vector theta = q > 0 ? Vector(Eigen::Map<const Vector>(parameters[1], q)) : Vector(0);
+    const bool want = jacobians != nullptr;
+    Matrix Sx = Matrix::Identity(n, n), Sp = Matrix::Zero(n, q), J(n, n + m + q);
+    using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+    int row = 0;
+    for (int t = 0;; ++t) {
+      if (form_.measured(t)) {
+        for (int k = 0; k < ny; ++k) {
+          const int i = form_.selection()[k];
+          const double wk = w.measurement_weight[k];
+          residuals[row + k] = wk * (w.measurements(k, t) - x[i]);
+          if (want && jacobians[0]) Eigen::Map<RowMajor>(jacobians[0], num_residuals(), n).row(row + k) = -wk * Sx.row(i);
+          if (want && q > 0 && jacobians[1])
+            Eigen::Map<RowMajor>(jacobians[1], num_residuals(), q).row(row + k) = -wk * Sp.row(i);
+        }
+        row += ny;
+      }
+      if (t == H) break;
+      if (want) {
+        w.dynamics[t]->Jacobian(x, w.controls.col(t), theta, next, J);
+        Sp = J.leftCols(n) * Sp + J.middleCols(n + m, q);
+        Sx = J.leftCols(n) * Sx;
+      } else {
+        w.dynamics[t]->Evaluate(x, w.controls.col(t), theta, next);
+      }
+      x = next;
+      if (!x.allFinite()) return false;
+    }
+    return true;
+  }
+
+ private:
+  const LeastSquaresForm& form_;
+};
+
+std::vector<int> Iota(int n) {
+  std::vector<int> v(n);
+  for (int i = 0; i < n; ++i) v[i] = i;
+  return v;
+}
+
+}  // namespace
+
+bool CeresEstimatorOptions::IsValid(std::string* why) const {
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (max_iterations < 1) return fail("max_iterations must be >= 1");
+  if (!(function_tolerance >= 0.0 && gradient_tolerance >= 0.0 && parameter_tolerance >= 0.0))
+    return fail("tolerances must be >= 0");
+  ceres::LinearSolverType type;
+  std::string upper = linear_solver;
+  for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  if (!ceres::StringToLinearSolverType(upper, &type)) return fail("unknown linear_solver '" + linear_solver + "'");
+  if (threads < 1) return fail("threads must be >= 1");
+  return true;
+}
+
+CeresEstimator::CeresEstimator(LeastSquaresForm form, CeresEstimatorOptions options)
+    : form_(std::move(form)), options_(std::move(options)) {}
+
+SolveReport CeresEstimator::Solve() const {
+  const EstimationWindow& w = form_.window();
+  const Vector x0 = w.x0_guess.size() ? w.x0_guess : w.arrival_state;
+  return Solve(form_.Rollout(x0, w.theta_guess), w.theta_guess);
+}
+
+SolveReport CeresEstimator::Solve(const Matrix& states, const Vector& theta_start) const {
+  const Clock::time_point start = Clock::now();
+  SolveReport report;
+  report.solver = options_.formulation == CeresEstimatorOptions::Formulation::kSingleShooting ? "ceres-shooting" : "ceres";
+  report.derivative_source = DerivativeSourceName(form_.window().dynamics[0]->derivative_source());
+  std::string why;
+  if (!options_.IsValid(&why)) {
+    report.status = SolveStatus::kInvalidOptions;
+    report.reason = why;
+    return report;
+  }
+  const EstimationWindow& w = form_.window();
+  const int H = form_.horizon(), nx = form_.nx(), np = form_.np();
+  if (states.rows() != nx || states.cols() != H + 1 || theta_start.size() != np || !states.allFinite() ||
+      !theta_start.allFinite()) {
+    report.status = SolveStatus::kInvalidProblem;
+    report.reason = "initial guess: states must be finite nx x (H + 1), theta finite of size np";
+    return report;
+  }
+  Matrix X = states;
+  Vector theta = theta_start;
+  if (w.theta_bounds.size()) theta = theta.cwiseMax(w.theta_bounds.lower).cwiseMin(w.theta_bounds.upper);
+  report.initial_cost = form_.Objective(X, theta);
+
+  ceres::Problem::Options problem_options;
+  problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
+  ceres::Problem problem(problem_options);
+  const bool shooting = options_.formulation == CeresEstimatorOptions::Formulation::kSingleShooting;
+  for (int t = 0; t <= (shooting ? 0 : H); ++t) problem.AddParameterBlock(X.col(t).data(), nx);
+  if (np > 0) {
+    problem.AddParameterBlock(theta.data(), np);
+    if (w.theta_bounds.size())
+      for (int i = 0; i < np; ++i) {
+        if (std::isfinite(w.theta_bounds.lower[i])) problem.SetParameterLowerBound(theta.data(), i, w.theta_bounds.lower[i]);
+        if (std::isfinite(w.theta_bounds.upper[i])) problem.SetParameterUpperBound(theta.data(), i, w.theta_bounds.upper[i]);
+      }
+  }
+  if (shooting) {
+    // Only x_0 and θ are unknown: the other states follow the rollout (set after the solve).
+    if (np > 0)
+      problem.AddResidualBlock(new ShootingResidual(form_), nullptr, X.col(0).data(), theta.data());
+    else
+      problem.AddResidualBlock(new ShootingResidual(form_), nullptr, X.col(0).data());
+  } else {
+    for (int t = 0; t <= H; ++t) {
+      if (form_.measured(t))
+        problem.AddResidualBlock(new LinearResidual(nx, form_.selection(), w.measurements.col(t), w.measurement_weight),
+                                 nullptr, X.col(t).data());
+      if (t < H) {
+        auto* process = new ProcessResidual(*w.dynamics[t], w.controls.col(t), w.process_weight);
+        if (np > 0)
+          problem.AddResidualBlock(process, nullptr, X.col(t).data(), X.col(t + 1).data(), theta.data());
+        else
+          problem.AddResidualBlock(process, nullptr, X.col(t).data(), X.col(t + 1).data());
+      }
+    }
+  }
+  if ((w.arrival_weight.array() > 0.0).any())
+    problem.AddResidualBlock(new LinearResidual(nx, Iota(nx), w.arrival_state, w.arrival_weight), nullptr, X.col(0).data());
+  if (np > 0 && (w.theta_prior_weight.array() > 0.0).any())
+    problem.AddResidualBlock(new LinearResidual(np, Iota(np), w.theta_prior, w.theta_prior_weight), nullptr, theta.data());
+
+  ceres::Solver::Options o;
+  std::string upper = options_.linear_solver;
+  for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  ceres::StringToLinearSolverType(upper, &o.linear_solver_type);
+  o.max_num_iterations = options_.max_iterations;
+  o.function_tolerance = options_.function_tolerance;
+  o.gradient_tolerance = options_.gradient_tolerance;
+  o.parameter_tolerance = options_.parameter_tolerance;
+  o.num_threads = options_.threads;
+  o.minimizer_progress_to_stdout = options_.verbose;
+  o.logging_type = options_.verbose ? ceres::PER_MINIMIZER_ITERATION : ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(o, &problem, &summary);
+
+  for (const auto& it : summary.iterations)
+    report.history.push_back({it.iteration, it.cumulative_time_in_seconds, it.cost, 0.0, it.gradient_max_norm,
+                              it.step_is_successful ? 1.0 : 0.0, 1.0 / std::max(it.trust_region_radius, 1e-300)});
+  report.iterations = summary.iterations.empty() ? 0 : static_cast<int>(summary.iterations.size()) - 1;
+  report.function_evaluations = summary.num_residual_evaluations;
+  switch (summary.termination_type) {
+    case ceres::CONVERGENCE: report.status = SolveStatus::kConverged; break;
+    case ceres::NO_CONVERGENCE: report.status = SolveStatus::kMaxIterations; break;
+    case ceres::USER_SUCCESS: report.status = SolveStatus::kConverged; break;
+    default: report.status = SolveStatus::kNumericalFailure; break;
+  }
+  report.reason = "Ceres: " + summary.message;
+  report.cost = summary.final_cost;
+  if (shooting) X = form_.Rollout(X.col(0), theta);
+  report.states = X;
+  report.theta.resize(np + nx);
+  report.theta << theta, X.col(0);
+  report.controls.resize(nx, H);
+  Vector next(nx);
+  for (int t = 0; t < H; ++t) {
+    w.dynamics[t]->Evaluate(X.col(t), w.controls.col(t), theta, next);
+    report.controls.col(t) = X.col(t + 1) - next;
+  }
+  report.stationarity = summary.iterations.empty() ? NAN : summary.iterations.back().gradient_max_norm;
+  if (w.theta_bounds.size())
+    report.max_bound_violation = w.theta_bounds.Violation(theta);
+  report.timing.derivatives_s = summary.residual_evaluation_time_in_seconds + summary.jacobian_evaluation_time_in_seconds;
+  report.timing.backward_s = summary.linear_solver_time_in_seconds;
+  report.timing.total_s = SecondsSince(start);
+  return report;
+}
+
+}  // namespace ocp

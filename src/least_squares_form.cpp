@@ -1,0 +1,261 @@
+#include "ocp/least_squares_form.h"
+
+#include <cmath>
+
+#include "ocp/constraint_model.h"
+#include "ocp/cost_model.h"
+#include "ocp/initial_state_model.h"
+
+namespace ocp {
+namespace {
+
+void Require(bool ok, const std::string& field, const std::string& why) {
+  if (!ok) throw InvalidProblemError(field, why);
+}
+
+// x⁺ = F(x, u_t; θ) + w over z = (x, w, θ, x̂_0): the window's stage with w as the control.
+class WindowDynamics final : public DynamicsModel {
+ public:
+  WindowDynamics(std::shared_ptr<const DynamicsModel> base, Vector u)
+      : DynamicsModel(base->nx(), base->nx(), base->np() + base->nx()), base_(std::move(base)), u_(std::move(u)) {}
+  void Evaluate(const ConstVectorRef& x, const ConstVectorRef& w, const ConstVectorRef& p,
+                VectorRef x_next) const override {
+    base_->Evaluate(x, u_, p.head(base_->np()), x_next);
+    x_next += w;
+  }
+  void Jacobian(const ConstVectorRef& x, const ConstVectorRef& w, const ConstVectorRef& p, VectorRef x_next,
+                MatrixRef jacobian) const override {
+    const int n = nx(), m = base_->nu(), q = base_->np();
+    Matrix& Jb = Scratch(n, base_->nz());
+    base_->Jacobian(x, u_, p.head(q), x_next, Jb);
+    x_next += w;
+    jacobian.setZero();
+    jacobian.leftCols(n) = Jb.leftCols(n);
+    jacobian.middleCols(n, n).setIdentity();
+    jacobian.middleCols(2 * n, q) = Jb.middleCols(n + m, q);
+  }
+  void WeightedHessian(const ConstVectorRef& x, const ConstVectorRef&, const ConstVectorRef& p,
+                       const ConstVectorRef& lambda, MatrixRef hessian) const override {
+    const int n = nx(), m = base_->nu(), q = base_->np();
+    Matrix& Hb = Scratch(base_->nz(), base_->nz());
+    base_->WeightedHessian(x, u_, p.head(q), lambda, Hb);
+    // (x, θ) blocks of the base's z = (x, u, θ) into z = (x, w, θ, x̂_0); w enters linearly.
+    hessian.setZero();
+    hessian.topLeftCorner(n, n) = Hb.topLeftCorner(n, n);
+    hessian.block(0, 2 * n, n, q) = Hb.block(0, n + m, n, q);
+    hessian.block(2 * n, 0, q, n) = Hb.block(n + m, 0, q, n);
+    hessian.block(2 * n, 2 * n, q, q) = Hb.block(n + m, n + m, q, q);
+  }
+  bool HasSecondDerivatives() const override { return base_->HasSecondDerivatives(); }
+  DerivativeSource derivative_source() const override { return base_->derivative_source(); }
+
+ private:
+  static Matrix& Scratch(int rows, int cols) {
+    thread_local Matrix m;
+    m.resize(rows, cols);
+    return m;
+  }
+  std::shared_ptr<const DynamicsModel> base_;
+  Vector u_;
+};
+
+// ½‖W_y (y − S x)‖² (if measured) + ½‖W_w w‖² over z = (x, w, θ').
+class WindowStageCost final : public CostModel {
+ public:
+  WindowStageCost(int nx, int np, std::vector<int> selection, Vector y, Vector wy, Vector ww, bool measured)
+      : CostModel(nx, nx, np), S_(std::move(selection)), y_(std::move(y)), wy_(std::move(wy)), ww_(std::move(ww)),
+        measured_(measured) {}
+  double Evaluate(const ConstVectorRef& x, const ConstVectorRef& w, const ConstVectorRef&) const override {
+    double v = 0.5 * (ww_.array() * w.array()).square().sum();
+    if (measured_)
+      for (size_t k = 0; k < S_.size(); ++k) v += 0.5 * std::pow(wy_[k] * (y_[k] - x[S_[k]]), 2);
+    return v;
+  }
+  double Gradient(const ConstVectorRef& x, const ConstVectorRef& w, const ConstVectorRef& p,
+                  VectorRef g) const override {
+    g.setZero();
+    g.segment(nx(), nx()) = ww_.array().square() * w.array();
+    if (measured_)
+      for (size_t k = 0; k < S_.size(); ++k) g[S_[k]] -= wy_[k] * wy_[k] * (y_[k] - x[S_[k]]);
+    return Evaluate(x, w, p);
+  }
+  double GradientAndHessian(const ConstVectorRef& x, const ConstVectorRef& w, const ConstVectorRef& p, VectorRef g,
+                            MatrixRef h) const override {
+    h.setZero();
+    for (int i = 0; i < nx(); ++i) h(nx() + i, nx() + i) = ww_[i] * ww_[i];
+    if (measured_)
+      for (size_t k = 0; k < S_.size(); ++k) h(S_[k], S_[k]) += wy_[k] * wy_[k];
+    return Gradient(x, w, p, g);
+  }
+  DerivativeSource derivative_source() const override { return DerivativeSource::kAnalytic; }
+
+ private:
+  std::vector<int> S_;
+  Vector y_, wy_, ww_;
+  bool measured_;
+};
+
+// ½‖W_y (y_H − S x)‖² + ½‖W_0 (x̂_0 − x̄_0)‖² + ½‖W_θ (θ − θ̄)‖² over z = (x, θ'), θ' = (θ, x̂_0).
+class WindowTerminalCost final : public CostModel {
+ public:
+  WindowTerminalCost(int nx, int np_theta, std::vector<int> selection, Vector y, Vector wy, bool measured,
+                     Vector arrival, Vector w0, Vector prior, Vector wtheta)
+      : CostModel(nx, 0, np_theta + nx), q_(np_theta), S_(std::move(selection)), y_(std::move(y)), wy_(std::move(wy)),
+        measured_(measured), arrival_(std::move(arrival)), w0_(std::move(w0)), prior_(std::move(prior)),
+        wtheta_(std::move(wtheta)) {}
+  double Evaluate(const ConstVectorRef& x, const ConstVectorRef&, const ConstVectorRef& p) const override {
+    double v = 0.5 * (w0_.array() * (p.tail(nx()) - arrival_).array()).square().sum() +
+               0.5 * (wtheta_.array() * (p.head(q_) - prior_).array()).square().sum();
+    if (measured_)
+      for (size_t k = 0; k < S_.size(); ++k) v += 0.5 * std::pow(wy_[k] * (y_[k] - x[S_[k]]), 2);
+    return v;
+  }
+  double Gradient(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
+                  VectorRef g) const override {
+    g.setZero();
+    if (measured_)
+      for (size_t k = 0; k < S_.size(); ++k) g[S_[k]] -= wy_[k] * wy_[k] * (y_[k] - x[S_[k]]);
+    g.segment(nx(), q_) = wtheta_.array().square() * (p.head(q_) - prior_).array();
+    g.tail(nx()) = w0_.array().square() * (p.tail(nx()) - arrival_).array();
+    return Evaluate(x, u, p);
+  }
+  double GradientAndHessian(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p, VectorRef g,
+                            MatrixRef h) const override {
+    h.setZero();
+    if (measured_)
+      for (size_t k = 0; k < S_.size(); ++k) h(S_[k], S_[k]) += wy_[k] * wy_[k];
+    for (int i = 0; i < q_; ++i) h(nx() + i, nx() + i) = wtheta_[i] * wtheta_[i];
+    for (int i = 0; i < nx(); ++i) h(nx() + q_ + i, nx() + q_ + i) = w0_[i] * w0_[i];
+    return Gradient(x, u, p, g);
+  }
+  DerivativeSource derivative_source() const override { return DerivativeSource::kAnalytic; }
+
+ private:
+  int q_;
+  std::vector<int> S_;
+  Vector y_, wy_;
+  bool measured_;
+  Vector arrival_, w0_, prior_, wtheta_;
+};
+
+// x_0(θ') = the last nx entries of θ'.
+class TrailingInitialState final : public InitialStateModel {
+ public:
+  TrailingInitialState(int nx, int np) : InitialStateModel(nx, np) {}
+  void Evaluate(const ConstVectorRef& p, VectorRef x0) const override { x0 = p.tail(nx()); }
+  void Jacobian(const ConstVectorRef& p, VectorRef x0, MatrixRef jacobian) const override {
+    x0 = p.tail(nx());
+    jacobian.setZero();
+    jacobian.rightCols(nx()).setIdentity();
+  }
+  void WeightedHessian(const ConstVectorRef&, const ConstVectorRef&, MatrixRef hessian) const override {
+    hessian.setZero();
+  }
+  DerivativeSource derivative_source() const override { return DerivativeSource::kAnalytic; }
+};
+
+}  // namespace
+
+void ValidateEstimationWindow(const EstimationWindow& w) {
+  const int H = static_cast<int>(w.dynamics.size());
+  Require(H >= 1, "dynamics", "the window needs at least one stage");
+  for (int t = 0; t < H; ++t) Require(w.dynamics[t] != nullptr, "dynamics[" + std::to_string(t) + "]", "null model");
+  const int nx = w.dynamics[0]->nx(), nu = w.dynamics[0]->nu(), np = w.dynamics[0]->np();
+  for (int t = 0; t < H; ++t) {
+    const auto& f = *w.dynamics[t];
+    Require(f.nx() == nx && f.nu() == nu && f.np() == np, "dynamics[" + std::to_string(t) + "]",
+            "sizes differ from dynamics[0]");
+  }
+  Require(w.controls.rows() == nu && w.controls.cols() == H, "controls",
+          "must be nu x H = " + std::to_string(nu) + " x " + std::to_string(H));
+  Require(w.controls.allFinite(), "controls", "non-finite entries");
+  for (int i : w.measured_states) Require(i >= 0 && i < nx, "measured_states", "index " + std::to_string(i) + " out of range");
+  const int ny = w.measured_states.empty() ? nx : static_cast<int>(w.measured_states.size());
+  Require(w.measurements.rows() == ny && w.measurements.cols() == H + 1, "measurements",
+          "must be ny x (H + 1) = " + std::to_string(ny) + " x " + std::to_string(H + 1) + ", got " +
+              std::to_string(w.measurements.rows()) + " x " + std::to_string(w.measurements.cols()));
+  Require(w.measured.empty() || static_cast<int>(w.measured.size()) == H + 1, "measured", "size must be H + 1");
+  for (int t = 0; t <= H; ++t) {
+    if (!w.measured.empty() && !w.measured[t]) continue;
+    for (int k = 0; k < ny; ++k)
+      Require(std::isfinite(w.measurements(k, t)),
+              "measurements[" + std::to_string(k) + "][" + std::to_string(t) + "]", "non-finite measurement");
+  }
+  auto weight = [&](const Vector& v, int n, const std::string& field) {
+    Require(v.size() == n, field, "size must be " + std::to_string(n));
+    Require(v.allFinite() && (v.array() >= 0.0).all(), field, "weights must be finite and >= 0");
+  };
+  weight(w.measurement_weight, ny, "measurement_weight");
+  weight(w.process_weight, nx, "process_weight");
+  Require((w.process_weight.array() > 0.0).all(), "process_weight", "must be > 0 (use a large weight for an exact model)");
+  weight(w.arrival_weight, nx, "arrival_weight");
+  weight(w.theta_prior_weight, np, "theta_prior_weight");
+  Require(w.arrival_state.size() == nx && w.arrival_state.allFinite(), "arrival_state", "size nx, finite");
+  Require(w.theta_prior.size() == np && w.theta_prior.allFinite(), "theta_prior", "size np, finite");
+  Require(w.theta_guess.size() == np && w.theta_guess.allFinite(), "theta_guess", "size np, finite");
+  Require(w.x0_guess.size() == 0 || (w.x0_guess.size() == nx && w.x0_guess.allFinite()), "x0_guess",
+          "empty or size nx, finite");
+  Require(w.theta_bounds.size() == 0 || w.theta_bounds.size() == np, "theta_bounds", "empty or size np");
+}
+
+LeastSquaresForm::LeastSquaresForm(EstimationWindow window) : window_(std::move(window)) {
+  ValidateEstimationWindow(window_);
+  nx_ = window_.dynamics[0]->nx();
+  nu_ = window_.dynamics[0]->nu();
+  np_ = window_.dynamics[0]->np();
+  selection_ = window_.measured_states;
+  if (selection_.empty())
+    for (int i = 0; i < nx_; ++i) selection_.push_back(i);
+}
+
+Matrix LeastSquaresForm::Rollout(const ConstVectorRef& x0, const ConstVectorRef& theta) const {
+  Matrix X(nx_, horizon() + 1);
+  X.col(0) = x0;
+  for (int t = 0; t < horizon(); ++t) window_.dynamics[t]->Evaluate(X.col(t), window_.controls.col(t), theta, X.col(t + 1));
+  return X;
+}
+
+double LeastSquaresForm::Objective(const Matrix& X, const ConstVectorRef& theta) const {
+  const EstimationWindow& w = window_;
+  double sum = 0.0;
+  Vector next(nx_);
+  for (int t = 0; t <= horizon(); ++t) {
+    if (measured(t))
+      for (int k = 0; k < ny(); ++k) sum += std::pow(w.measurement_weight[k] * (w.measurements(k, t) - X(selection_[k], t)), 2);
+    if (t < horizon()) {
+      w.dynamics[t]->Evaluate(X.col(t), w.controls.col(t), theta, next);
+      sum += (w.process_weight.array() * (X.col(t + 1) - next).array()).square().sum();
+    }
+  }
+  sum += (w.arrival_weight.array() * (X.col(0) - w.arrival_state).array()).square().sum();
+  sum += (w.theta_prior_weight.array() * (theta - w.theta_prior).array()).square().sum();
+  return 0.5 * sum;
+}
+
+Problem LeastSquaresForm::ShootingProblem() const {
+  const EstimationWindow& w = window_;
+  const int H = horizon(), np_prime = np_ + nx_;
+  ProblemDefinition def;
+  def.name = w.name;
+  for (int t = 0; t < H; ++t) {
+    def.stages.push_back({std::make_shared<const WindowDynamics>(w.dynamics[t], w.controls.col(t)),
+                          std::make_shared<const WindowStageCost>(nx_, np_prime, selection_, w.measurements.col(t),
+                                                                  w.measurement_weight, w.process_weight, measured(t))});
+  }
+  def.terminal_cost = std::make_shared<const WindowTerminalCost>(
+      nx_, np_, selection_, w.measurements.col(H), w.measurement_weight, measured(H), w.arrival_state,
+      w.arrival_weight, w.theta_prior, w.theta_prior_weight);
+  def.initial_state = std::make_shared<const TrailingInitialState>(nx_, np_prime);
+  def.theta.resize(np_prime);
+  def.theta << w.theta_guess, (w.x0_guess.size() ? w.x0_guess : w.arrival_state);
+  Vector lower = Vector::Constant(np_prime, -INFINITY), upper = Vector::Constant(np_prime, INFINITY);
+  if (w.theta_bounds.size()) {
+    lower.head(np_) = w.theta_bounds.lower;
+    upper.head(np_) = w.theta_bounds.upper;
+  }
+  def.theta_bounds = Bounds::Box(lower, upper);
+  def.initial_controls = Matrix::Zero(nx_, H);
+  return Problem(std::move(def));
+}
+
+}  // namespace ocp

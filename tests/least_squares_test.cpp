@@ -1,0 +1,141 @@
+// The least-squares form: Ceres, PDDP (shooting form of the same window) and Ipopt (its
+// transcription) estimate θ and x_0 — on noiseless data to θ_true, on noisy data (fixed seed)
+// to each other — and the COPS α-pinene fit reaches the published sum of squares.
+#include "ocp/least_squares_form.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "ceres/ceres_estimator.h"
+#include "ddp/pddp_solver.h"
+#include "ipopt/ipopt_solver.h"
+#include "ocp/autodiff.h"
+#include "problems/alpha_pinene.h"
+#include "problems/pendulum.h"
+
+namespace ocp {
+namespace {
+
+// A pendulum window: both states measured every step, known two-tone torque, θ = (m, l, b).
+EstimationWindow PendulumWindow(double noise, unsigned seed) {
+  const int H = 50;
+  const double dt = 0.05;
+  const Vector theta_true = (Vector(3) << 1.0, 1.0, 0.1).finished();
+  const auto f = MakeDiscretizedDynamics(tasks::PendulumDynamics{}, Integrator::kRK4, dt);
+  EstimationWindow w;
+  w.name = "pendulum_window";
+  w.dynamics.assign(H, f);
+  w.controls.resize(1, H);
+  Matrix X(2, H + 1);
+  X.col(0) << 0.4, -0.2;
+  for (int t = 0; t < H; ++t) {
+    w.controls(0, t) = 2.0 * std::sin(0.3 * t) + std::cos(0.7 * t);
+    f->Evaluate(X.col(t), w.controls.col(t), theta_true, X.col(t + 1));
+  }
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  w.measurements = X + noise * Matrix::NullaryExpr(2, H + 1, [&] { return gauss(rng); });
+  w.measurement_weight = Vector::Constant(2, 10.0);
+  w.process_weight = Vector::Constant(2, 100.0);
+  w.arrival_state = w.measurements.col(0);
+  w.arrival_weight = Vector::Zero(2);
+  w.theta_prior = Vector::Zero(3);
+  w.theta_prior_weight = Vector::Zero(3);
+  w.theta_bounds = Bounds::Box((Vector(3) << 0.1, 0.2, 0.0).finished(), (Vector(3) << 10.0, 5.0, 2.0).finished());
+  w.theta_guess = (Vector(3) << 1.3, 0.8, 0.3).finished();
+  w.x0_guess = w.measurements.col(0) + Vector::Constant(2, 0.05);
+  return w;
+}
+
+struct Estimates {
+  SolveReport ceres, pddp, ipopt;
+};
+Estimates SolveAllThree(const EstimationWindow& window) {
+  const LeastSquaresForm form(window);
+  const Problem shooting = form.ShootingProblem();
+  IpoptOptions io;
+  io.tolerance = 1e-12;
+  PddpOptions po;
+  po.gradient_tolerance = 1e-12;
+  return {CeresEstimator(form).Solve(), PddpSolver(shooting, po).Solve(), IpoptSolver(shooting, io).Solve()};
+}
+
+TEST(LeastSquares, NoiselessWindowRecoversThetaAndFirstStateWithCeresPddpAndIpopt) {
+  const Vector truth = (Vector(5) << 1.0, 1.0, 0.1, 0.4, -0.2).finished();  // (θ, x_0)
+  const Estimates e = SolveAllThree(PendulumWindow(0.0, 1));
+  for (const SolveReport* r : {&e.ceres, &e.pddp, &e.ipopt}) {
+    ASSERT_EQ(r->status, SolveStatus::kConverged) << r->solver << ": " << r->reason;
+    std::printf("%-6s theta' = (%.9f %.9f %.9f %.9f %.9f), cost %.3g, %d it\n", r->solver.c_str(), r->theta[0],
+                r->theta[1], r->theta[2], r->theta[3], r->theta[4], r->cost, r->iterations);
+    for (int i = 0; i < 5; ++i) EXPECT_NEAR(r->theta[i], truth[i], 1e-6 * std::abs(truth[i])) << r->solver << " " << i;
+  }
+}
+
+TEST(LeastSquares, NoisyWindowGivesTheSameEstimateInEveryForm) {
+  const Estimates e = SolveAllThree(PendulumWindow(0.01, 7));
+  for (const SolveReport* r : {&e.ceres, &e.pddp, &e.ipopt})
+    ASSERT_EQ(r->status, SolveStatus::kConverged) << r->solver << ": " << r->reason;
+  std::printf("noisy: Ceres m = %.9f, PDDP m = %.9f, Ipopt m = %.9f; costs %.12g %.12g %.12g\n", e.ceres.theta[0],
+              e.pddp.theta[0], e.ipopt.theta[0], e.ceres.cost, e.pddp.cost, e.ipopt.cost);
+  EXPECT_GT(std::abs(e.ceres.theta[0] - 1.0), 1e-6);  // the noise moves the estimate...
+  for (int i = 0; i < 5; ++i) {                       // ...the same way in every form
+    EXPECT_NEAR(e.pddp.theta[i], e.ceres.theta[i], 1e-5 * std::max(1e-2, std::abs(e.ceres.theta[i]))) << i;
+    EXPECT_NEAR(e.ipopt.theta[i], e.ceres.theta[i], 1e-5 * std::max(1e-2, std::abs(e.ceres.theta[i]))) << i;
+  }
+  EXPECT_NEAR(e.pddp.cost, e.ceres.cost, 1e-8 * e.ceres.cost);
+}
+
+TEST(LeastSquares, AlphaPineneReachesThePublishedSumOfSquares) {
+  const tasks::AlphaPineneConstants c;
+  const LeastSquaresForm form(tasks::MakeAlphaPineneWindow());
+  CeresEstimatorOptions o;
+  o.formulation = CeresEstimatorOptions::Formulation::kSingleShooting;
+  const SolveReport ceres = CeresEstimator(form, o).Solve();
+  ASSERT_EQ(ceres.status, SolveStatus::kConverged) << ceres.reason;
+  const double ssq = 2.0 * ceres.cost;
+  std::printf("alpha_pinene: Ceres SSQ = %.8f (published %.3f, reference fit %.8f)\n", ssq, c.published_sum_of_squares,
+              c.reference_sum_of_squares);
+  EXPECT_NEAR(ssq, c.published_sum_of_squares, 5e-4);
+  EXPECT_NEAR(ssq, c.reference_sum_of_squares, 1e-5 * c.reference_sum_of_squares);
+  for (int i = 0; i < 5; ++i) EXPECT_NEAR(ceres.theta[i], c.reference_theta[i], 1e-4 * c.reference_theta[i]) << i;
+  // PDDP on the shooting form of the same window (the model exact up to W_w = 1e4).
+  const SolveReport pddp = PddpSolver(form.ShootingProblem()).Solve();
+  ASSERT_EQ(pddp.status, SolveStatus::kConverged) << pddp.reason;
+  std::printf("alpha_pinene: PDDP SSQ = %.8f\n", 2.0 * pddp.cost);
+  EXPECT_NEAR(2.0 * pddp.cost, ssq, 1e-6 * ssq);
+  for (int i = 0; i < 5; ++i) EXPECT_NEAR(pddp.theta[i], ceres.theta[i], 1e-5 * c.reference_theta[i]) << i;
+}
+
+TEST(LeastSquares, BadWindowsNameTheField) {
+  auto field_of = [](const EstimationWindow& w) {
+    try {
+      LeastSquaresForm form(w);
+    } catch (const InvalidProblemError& e) {
+      return e.field();
+    }
+    return std::string();
+  };
+  EstimationWindow w = PendulumWindow(0.0, 1);
+  w.measurements = Matrix::Zero(3, w.measurements.cols());
+  EXPECT_EQ(field_of(w), "measurements");
+  w = PendulumWindow(0.0, 1);
+  w.measurements(1, 12) = NAN;
+  EXPECT_EQ(field_of(w), "measurements[1][12]");
+  w = PendulumWindow(0.0, 1);
+  w.controls.conservativeResize(1, 10);
+  EXPECT_EQ(field_of(w), "controls");
+  w = PendulumWindow(0.0, 1);
+  w.measured_states = {0, 5};
+  EXPECT_EQ(field_of(w), "measured_states");
+  w = PendulumWindow(0.0, 1);
+  w.process_weight.setZero();
+  EXPECT_EQ(field_of(w), "process_weight");
+  CeresEstimatorOptions bad;
+  bad.linear_solver = "magic";
+  EXPECT_EQ(CeresEstimator(LeastSquaresForm(PendulumWindow(0.0, 1)), bad).Solve().status, SolveStatus::kInvalidOptions);
+}
+
+}  // namespace
+}  // namespace ocp
