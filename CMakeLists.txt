@@ -107,6 +107,12 @@ target_include_directories(ocp_solvers PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_
                                               $<INSTALL_INTERFACE:include/ocpbench/solvers>)
 target_link_libraries(ocp_solvers PUBLIC ocp PRIVATE PkgConfig::IPOPT NLopt::nlopt SuiteSparse::ldl SuiteSparse::amd ocp_warnings)
 
+# ---- closed-loop adaptive MPC (needs the solvers and the built-in tasks) ------------------------
+add_library(ocp_mpc solvers/mpc/adaptive_mpc.cpp solvers/mpc/cartpole_scenario.cpp)
+add_library(ocpbench::mpc ALIAS ocp_mpc)
+set_target_properties(ocp_mpc PROPERTIES EXPORT_NAME mpc)
+target_link_libraries(ocp_mpc PUBLIC ocp_solvers ocp_tasks PRIVATE ocp_warnings)
+
 # ---- CLI and benchmarks ------------------------------------------------------------------------
 if(OCP_BUILD_BENCHMARKS)
   add_subdirectory(bench)
@@ -121,7 +127,7 @@ endif()
 # ---- install and the exported package ocpbench::ocp, ocpbench::tasks ---------------------------
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS ocp ocp_tasks ocp_solvers ocp_warnings EXPORT ocpbenchTargets
+install(TARGETS ocp ocp_tasks ocp_solvers ocp_mpc ocp_warnings EXPORT ocpbenchTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ocp DESTINATION include)
 install(DIRECTORY problems DESTINATION include/ocpbench FILES_MATCHING PATTERN "*.h")

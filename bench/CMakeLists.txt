@@ -24,3 +24,6 @@ target_link_libraries(pddp_scaling PRIVATE ocp_tasks ocp_solvers ocp_warnings)
 
 add_executable(sto_report sto_report.cpp)
 target_link_libraries(sto_report PRIVATE ocp_tasks ocp_solvers ocp_warnings)
+
+add_executable(adaptive_mpc_benchmark adaptive_mpc_benchmark.cpp)
+target_link_libraries(adaptive_mpc_benchmark PRIVATE ocp_mpc ocp_warnings)

@@ -14,6 +14,9 @@ mkdir -p results/plots
 # Switching-time tasks in physical time, with the durations over the iterations.
 ./build/bench/sto_report results
 /usr/bin/python3 bench/plot_sto.py results results/plots
+# Closed-loop adaptive MPC on the cartpole (four controllers, three runs), with plots.
+./build/bench/adaptive_mpc_benchmark results
+/usr/bin/python3 bench/plot_adaptive.py results/adaptive_mpc_trace.csv results/plots
 # PDDP time per iteration against the horizon (results/pddp_scaling.csv) and one iteration's
 # parts against a fixed-size Riccati floor (results/pddp_backward_benchmark.csv).
 ./build/bench/pddp_scaling results/pddp_scaling.csv

@@ -156,6 +156,10 @@ class TrailingInitialState final : public InitialStateModel {
 
 }  // namespace
 
+std::shared_ptr<const InitialStateModel> MakeTrailingInitialState(int nx, int np) {
+  return std::make_shared<const TrailingInitialState>(nx, np);
+}
+
 void ValidateEstimationWindow(const EstimationWindow& w) {
   const int H = static_cast<int>(w.dynamics.size());
   Require(H >= 1, "dynamics", "the window needs at least one stage");

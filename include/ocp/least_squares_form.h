@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "ocp/initial_state_model.h"
 #include "ocp/problem.h"
 
 namespace ocp {
@@ -46,6 +47,10 @@ struct EstimationWindow {
 // Checks sizes and finiteness; throws InvalidProblemError naming the field (e.g.
 // "measurements[3][12]" for a non-finite value, "measurement_weight" for a size mismatch).
 void ValidateEstimationWindow(const EstimationWindow& window);
+
+// x_0(θ') = the last nx entries of θ' (np' entries): the first state of an estimation window
+// carried as a parameter (used by ShootingProblem and by joint estimation-and-planning problems).
+std::shared_ptr<const InitialStateModel> MakeTrailingInitialState(int nx, int np);
 
 class LeastSquaresForm {
  public:

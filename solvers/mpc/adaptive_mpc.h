@@ -1,0 +1,80 @@
+// Adaptive MPC in closed loop (the PDDP talk's headline application, seed 000: "DDP planning on
+// a model with incorrect parameters → failure; PDDP with adaptive control → success").
+//
+// A plant x_{k+1} = F(x_k, u_k; θ_true) + process noise is measured, y_k = x_k + noise (seeded),
+// and driven by one of four controllers that re-plan at every step over N stages, apply the
+// first control, shift and warm-start:
+//   kFixedWrong  DDP-MPC on the controller's initial (wrong) θ, never updated;
+//   kTwoStage    Ceres moving-horizon estimation of (θ, x) over the last H steps (full-state
+//                least squares with process noise), then DDP-MPC on the estimate from x̂_k;
+//   kJoint       one PDDP problem per step: H estimation stages (past controls fixed by equal
+//                bounds, measurement residuals ½‖W_y (y − x)‖² as their cost) followed by the N
+//                planning stages, parameters θ' = (θ, x_{k−H}) — estimation and planning in one
+//                second-order sweep;
+//   kOracle      DDP-MPC on θ_true.
+// Until H steps of history exist, the window is what there is (at least min_window steps; before
+// that the estimators keep the initial θ). An estimator whose solve fails keeps its last good
+// estimate (the step is logged). A lost (non-finite) measurement is left out of the estimation
+// windows, and the controller starts its plan from the model's prediction of that state.
+// Success is the scenario's test on the executed trajectory.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "ddp/pddp_solver.h"
+#include "ocp/problem.h"
+
+namespace ocp {
+
+struct AdaptiveMpcScenario {
+  std::string name;
+  std::shared_ptr<const DynamicsModel> model;  // one control step, parameterized by θ
+  std::shared_ptr<const CostModel> stage_cost, terminal_cost;  // planning costs (same θ layout)
+  Bounds control_bounds;
+  Bounds theta_bounds;
+  Vector theta_true, theta_initial;  // the plant's; the controllers' belief at the start
+  Vector x0;
+  int steps = 100;             // closed-loop steps
+  int plan_horizon = 40;       // N
+  int estimation_window = 20;  // H
+  int min_window = 5;          // estimate only from this many steps of history on
+  double time_step = 0.05;     // seconds per step, for traces
+  double measurement_noise = 0.0, process_noise = 0.0;  // standard deviations (per state)
+  unsigned seed = 1;
+  Vector measurement_weight;   // W_y for both estimators, size nx
+  Vector process_weight;       // W_w of the two-stage MHE, size nx
+  Vector theta_prior_weight;   // pull towards the previous estimate (both estimators), size np
+  std::vector<int> measurement_dropouts;  // steps whose measurement is lost (NaN): a sensor fault
+  int change_step = -1;        // optional: θ_true becomes theta_after at this step (payload drop)
+  Vector theta_after;
+  PddpOptions planner;         // per-step DDP (θ fixed) and joint PDDP options (iteration budget)
+  std::function<bool(const Matrix& states)> success;  // on the executed states x_0..x_steps
+};
+
+enum class AdaptiveController { kFixedWrong, kTwoStage, kJoint, kOracle };
+std::string ControllerName(AdaptiveController controller);
+
+struct ClosedLoopStep {
+  int step;
+  double time;
+  Vector x, y, u, theta_estimate;
+  double solve_ms;
+  std::string status;  // the planner's (or estimator's, if it failed) status at this step
+};
+
+struct ClosedLoopResult {
+  std::string scenario, controller;
+  bool success = false;
+  double cost = 0.0;            // Σ stage cost of the executed trajectory + terminal cost (θ_true)
+  double final_theta_error = 0.0;  // ‖θ̂ − θ_true‖∞ / ‖θ_true‖∞ at the end
+  double solve_ms_median = 0.0, solve_ms_max = 0.0;
+  int estimator_failures = 0;   // steps that kept the previous estimate
+  std::vector<ClosedLoopStep> trace;
+};
+
+// Throws InvalidProblemError naming the field for an inconsistent scenario.
+ClosedLoopResult RunClosedLoop(const AdaptiveMpcScenario& scenario, AdaptiveController controller);
+
+}  // namespace ocp
