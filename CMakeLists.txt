@@ -36,6 +36,20 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(NLopt REQUIRED CONFIG)
 find_package(SuiteSparse REQUIRED COMPONENTS cholmod umfpack ldl klu amd)
 find_package(CLI11 REQUIRED CONFIG)
+# MuJoCo (Debian libmujoco-dev) is optional: without it the ant task is absent and its tests skip.
+# Found by library and header, not its CMake config: Debian 12's mujocoConfig.cmake names
+# /usr/include/libqhull_r/, which libmujoco-dev does not install.
+find_library(MUJOCO_LIBRARY mujoco)
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+if(MUJOCO_LIBRARY AND MUJOCO_INCLUDE_DIR)
+  set(mujoco_FOUND TRUE)
+  add_library(ocp_mujoco INTERFACE)
+  target_link_libraries(ocp_mujoco INTERFACE ${MUJOCO_LIBRARY})
+  target_include_directories(ocp_mujoco INTERFACE ${MUJOCO_INCLUDE_DIR})
+  message(STATUS "MuJoCo found (${MUJOCO_LIBRARY}): the ant task is built")
+else()
+  message(STATUS "MuJoCo not found: the ant task is not built and its tests are skipped")
+endif()
 
 # ---- the library: problem description and derivative engine ------------------------------------
 add_library(ocp
@@ -58,6 +72,7 @@ target_link_libraries(ocp PUBLIC Eigen3::Eigen Ceres::ceres PRIVATE ocp_warnings
 # ---- built-in tasks ----------------------------------------------------------------------------
 add_library(ocp_tasks
   problems/acrobot.cpp
+  problems/ant.cpp
   problems/alpha_pinene.cpp
   problems/brachistochrone.cpp
   problems/bryson_denham.cpp
@@ -84,6 +99,10 @@ target_include_directories(ocp_tasks PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SO
 target_link_libraries(ocp_tasks PUBLIC ocp PRIVATE ocp_warnings)
 # Where the tasks find their data tables (data/alpha_pinene.csv); a path argument overrides it.
 target_compile_definitions(ocp_tasks PRIVATE OCPBENCH_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+if(mujoco_FOUND)
+  target_compile_definitions(ocp_tasks PRIVATE OCP_HAVE_MUJOCO)
+  target_link_libraries(ocp_tasks PRIVATE $<BUILD_INTERFACE:ocp_mujoco> ${MUJOCO_LIBRARY})
+endif()
 
 # ---- solvers ---------------------------------------------------------------------------------
 add_library(ocp_solvers

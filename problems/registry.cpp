@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "problems/acrobot.h"
+#include "problems/ant.h"
 #include "problems/brachistochrone.h"
 #include "problems/bryson_denham.h"
 #include "problems/cartpole.h"
@@ -22,7 +23,8 @@
 namespace ocp::tasks {
 
 const std::vector<TaskInfo>& AllTasks() {
-  static const std::vector<TaskInfo> tasks = {
+  static const std::vector<TaskInfo> tasks = [] {
+    std::vector<TaskInfo> all = {
       {"lqr", "planar double integrator to the origin; linear-quadratic (Riccati reference); theta = mass", MakeLqr},
       {"pendulum", "torque-limited pendulum swing-up; theta = (mass, length, damping)", MakePendulum},
       {"cartpole", "force-limited cart-pole swing-up (seed 001 dynamics); theta = (cart mass, pole mass, half-length)",
@@ -51,7 +53,12 @@ const std::vector<TaskInfo>& AllTasks() {
       {"switched_lq", "two-mode switched LQ of Xu & Antsaklis (OCS2 EXP0); theta = (switch time t1)", MakeSwitchedLq},
       {"switched_lq_sto", "the same as a multi-mode problem: theta = (d1, d2), d1 + d2 = 2 as a constraint",
        MakeSwitchedLqSto},
-  };
+    };
+    if (HaveMujoco())  // built with MuJoCo only (libmujoco-dev)
+      all.push_back({"ant", "MuJoCo quadruped to x = 0.5 m, black-box step with finite differences; theta = (torso mass)",
+                     MakeAnt});
+    return all;
+  }();
   return tasks;
 }
 

@@ -13,7 +13,7 @@ packages=(
   libgtest-dev           # tests
   libbenchmark-dev       # micro-benchmarks
   libcli11-dev           # the ocpbench command line
-  python3-matplotlib     # plots, run with /usr/bin/python3
+  python3-matplotlib libmujoco-dev     # plots, run with /usr/bin/python3
 )
 
 missing=()

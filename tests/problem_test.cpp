@@ -176,7 +176,11 @@ TEST(TaskRegistry, BuildsEveryTaskAndRejectsUnknownNames) {
     EXPECT_GT(p.time_step(), 0.0);
     const Problem longer = task.make({2 * p.horizon(), Integrator::kExplicitEuler});
     EXPECT_EQ(longer.horizon(), 2 * p.horizon());
-    EXPECT_NEAR(longer.time_step() * longer.horizon(), p.time_step() * p.horizon(), 1e-12);
+    // A longer horizon keeps the final time (finer steps) — except the ant, whose stage is a
+    // fixed number of MuJoCo steps (a physics engine's step is its own).
+    if (task.name != "ant") {
+      EXPECT_NEAR(longer.time_step() * longer.horizon(), p.time_step() * p.horizon(), 1e-12);
+    }
   }
   EXPECT_THROW(tasks::FindTask("segway"), std::invalid_argument);
   EXPECT_THROW(tasks::FindTask("cartpole").make({-3}), InvalidProblemError);

@@ -25,6 +25,9 @@ FiniteDifferenceOptions StepsFor(const Problem& p, bool with_controls) {
 std::vector<TaskCase> AllCases() {
   std::vector<TaskCase> cases;
   for (const auto& task : tasks::AllTasks()) {
+    // The ant is a black box: its derivatives are finite differences (compared with MuJoCo's
+    // own mjd_transitionFD in ant_test), so checking them against finite differences says nothing.
+    if (task.name == "ant") continue;
     for (Integrator i : {Integrator::kExplicitEuler, Integrator::kRK4}) cases.push_back({task.name, i});
   }
   return cases;

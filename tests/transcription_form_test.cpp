@@ -29,12 +29,18 @@ Vector LagrangianGradient(const TranscriptionForm& form, const Vector& z, double
 class TranscriptionTasks : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(TranscriptionTasks, DerivativesMatchFiniteDifferences) {
-  const TranscriptionForm form(tasks::FindTask(GetParam()).make({20, Integrator::kRK4}));
+  // 20 stages and ±0.2 on the controls, except for the Lift+Cruise vehicle: its 60 s guess
+  // diverges with 3 s steps or with ±0.2 g of thrust (±0.2 rad/s² of pitch) for a minute.
+  const bool vehicle = GetParam() == "lift_cruise";
+  const int T = vehicle ? 45 : 20;
+  const double perturbation = vehicle ? 0.01 : 0.2;
+  const TranscriptionForm form(tasks::FindTask(GetParam()).make({T, Integrator::kRK4}));
   const Problem& p = form.problem();
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   Vector z;
-  const Matrix U = p.initial_controls() + 0.2 * Matrix::NullaryExpr(p.nu(), p.horizon(), [&] { return unit(rng); });
+  const Matrix U =
+      p.initial_controls() + perturbation * Matrix::NullaryExpr(p.nu(), p.horizon(), [&] { return unit(rng); });
   ASSERT_TRUE(form.InitialGuess(U, p.nominal_theta(), z));
   z.head(z.size() - p.np()) += 0.1 * Vector::NullaryExpr(z.size() - p.np(), [&] { return unit(rng); });
   const int n = form.num_variables(), m = form.num_constraints();
@@ -81,8 +87,13 @@ TEST_P(TranscriptionTasks, DerivativesMatchFiniteDifferences) {
   EXPECT_LT(c0.head((p.horizon() + 1) * p.nx()).cwiseAbs().maxCoeff(), 1e-12);
 }
 
-INSTANTIATE_TEST_SUITE_P(AllTasks, TranscriptionTasks,
-                         ::testing::Values("lqr", "pendulum", "cartpole", "acrobot", "quadrotor", "brachistochrone", "switched_lq", "bryson_denham", "steering"),
+std::vector<std::string> TranscribedTasks() {
+  std::vector<std::string> names;
+  for (const auto& task : tasks::AllTasks())
+    if (task.name != "ant") names.push_back(task.name);  // black box: see task_derivatives_test
+  return names;
+}
+INSTANTIATE_TEST_SUITE_P(AllTasks, TranscriptionTasks, ::testing::ValuesIn(TranscribedTasks()),
                          [](const auto& info) { return info.param; });
 
 TEST(TranscriptionForm, LayoutAndBounds) {

@@ -1,0 +1,125 @@
+// The MuJoCo ant as a black-box model: its finite-difference derivatives against MuJoCo's own
+// mjd_transitionFD, smooth (contact-free) agreement of forward and central differences, a short
+// PDDP solve, and the torso mass recovered by an estimation window. Skipped, with the reason,
+// when the build has no MuJoCo.
+#include "problems/ant.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ceres/ceres_estimator.h"
+#include "ddp/pddp_solver.h"
+#include "ocp/finite_difference.h"
+#include "ocp/least_squares_form.h"
+#include "ocp/shooting_form.h"
+
+namespace ocp {
+namespace {
+
+#define SKIP_WITHOUT_MUJOCO() \
+  if (!tasks::HaveMujoco()) GTEST_SKIP() << "MuJoCo not found at configure time (install libmujoco-dev and reconfigure)"
+
+double RelativeError(const Matrix& a, const Matrix& b) {
+  return (a - b).cwiseAbs().maxCoeff() / std::max(1.0, b.cwiseAbs().maxCoeff());
+}
+
+// Our Jacobian of one MuJoCo step against mjd_transitionFD, on the blocks where both use the
+// same coordinates: velocities (rows and columns) and controls; hinge angles and the torso
+// position (rows, against the controls).
+void CompareWithMujoco(const Vector& x, const Vector& u, double mass, double tolerance) {
+  const tasks::AntConstants c;
+  const auto f = tasks::MakeAntDynamics(1);
+  Vector next(f->nx());
+  Matrix J(f->nx(), f->nz()), A, B;
+  f->Jacobian(x, u, Vector::Constant(1, mass), next, J);
+  tasks::AntTransitionFD(x, u, mass, 1e-6, A, B);
+  const int nq = c.nq, nv = c.nv, nx = nq + nv;
+  EXPECT_LT(RelativeError(J.block(nq, nq, nv, nv), A.block(nv, nv, nv, nv)), tolerance) << "d qvel+ / d qvel";
+  EXPECT_LT(RelativeError(J.block(nq, nx, nv, c.nu), B.block(nv, 0, nv, c.nu)), tolerance) << "d qvel+ / d u";
+  EXPECT_LT(RelativeError(J.block(7, nx, 8, c.nu), B.block(6, 0, 8, c.nu)), tolerance) << "d hinge+ / d u";
+  EXPECT_LT(RelativeError(J.block(0, nx, 3, c.nu), B.block(0, 0, 3, c.nu)), tolerance) << "d position+ / d u";
+  EXPECT_GT(B.block(nv, 0, nv, c.nu).cwiseAbs().maxCoeff(), 1e-3);  // the controls act
+}
+
+TEST(Ant, FiniteDifferencesAgreeWithMujocosTransitionDerivatives) {
+  SKIP_WITHOUT_MUJOCO();
+  const Vector standing = tasks::AntStandingState();
+  const Vector u = Vector::LinSpaced(8, -0.6, 0.6);
+  CompareWithMujoco(standing, u, 2.0, 1e-4);  // on the ground, four contacts
+  Vector moving = standing;
+  moving.segment(15, 3) << 0.2, -0.1, 0.0;
+  CompareWithMujoco(moving, -u, 3.0, 1e-4);
+}
+
+TEST(Ant, ContactFreeStepIsSmooth) {
+  SKIP_WITHOUT_MUJOCO();
+  Vector air = tasks::AntStandingState();
+  air[2] = 2.0;  // legs in the air: no contact within one stage
+  const Vector u = Vector::Constant(8, 0.3), theta = Vector::Constant(1, 2.0);
+  FiniteDifferenceOptions forward;
+  forward.scheme = FiniteDifferenceOptions::Scheme::kForward;
+  forward.second_order = false;
+  const FiniteDifferenceDynamics forward_fd(tasks::MakeAntStep(1), forward);
+  const auto central = tasks::MakeAntDynamics(1);
+  Vector next(29);
+  Matrix Jf(29, 38), Jc(29, 38);
+  forward_fd.Jacobian(air, u, theta, next, Jf);
+  central->Jacobian(air, u, theta, next, Jc);
+  EXPECT_LT(RelativeError(Jf, Jc), 1e-5);  // O(h) forward vs O(h²) central: agree where smooth
+  CompareWithMujoco(air, u, 2.0, 1e-6);
+}
+
+TEST(Ant, ShortPddpSolveReducesTheCostWithAFiniteRollout) {
+  SKIP_WITHOUT_MUJOCO();
+  const Problem p = tasks::MakeAnt({10});
+  PddpOptions o;
+  o.second_order = PddpOptions::SecondOrder::kGaussNewton;
+  o.optimize_parameters = false;
+  o.max_iterations = 4;
+  const SolveReport r = PddpSolver(p, o).Solve();
+  ASSERT_TRUE(r.usable()) << r.reason;
+  EXPECT_LT(r.cost, 0.5 * r.initial_cost);
+  EXPECT_TRUE(r.states.allFinite());
+  EXPECT_EQ(r.derivative_source, "finite-difference");
+}
+
+// Contact-free (released 2 m above the ground, 8 stages = 0.4 s of flight): the torso mass sets
+// how the legs' torques move the body. On the ground the same estimator stalls (measured: 2.65 kg
+// from 2.0 towards 3.0): finite differences across contact events are no derivatives.
+TEST(Ant, EstimationWindowRecoversAChangedTorsoMass) {
+  SKIP_WITHOUT_MUJOCO();
+  const double true_mass = 3.0;  // a 1 kg payload the model does not know about
+  const auto f = tasks::MakeAntDynamics();
+  const int H = 8;
+  EstimationWindow w;
+  w.name = "ant_mass";
+  w.dynamics.assign(H, f);
+  w.controls.resize(8, H);
+  Matrix X(29, H + 1);
+  X.col(0) = tasks::AntStandingState();
+  X(2, 0) = 2.0;  // in the air
+  for (int t = 0; t < H; ++t) {
+    for (int i = 0; i < 8; ++i) w.controls(i, t) = 0.8 * std::sin(0.7 * t + i);
+    f->Evaluate(X.col(t), w.controls.col(t), Vector::Constant(1, true_mass), X.col(t + 1));
+  }
+  w.measurements = X;
+  w.measurement_weight = Vector::Constant(29, 10.0);
+  w.process_weight = Vector::Constant(29, 1e3);
+  w.arrival_state = X.col(0);
+  w.arrival_weight = Vector::Constant(29, 1e3);
+  w.theta_prior = Vector::Constant(1, 2.0);
+  w.theta_prior_weight = Vector::Zero(1);
+  w.theta_bounds = Bounds::Box(Vector::Constant(1, 0.5), Vector::Constant(1, 20.0));
+  w.theta_guess = Vector::Constant(1, 2.0);
+  CeresEstimatorOptions o;
+  o.formulation = CeresEstimatorOptions::Formulation::kSingleShooting;
+  const SolveReport r = CeresEstimator(LeastSquaresForm(w), o).Solve();
+  ASSERT_TRUE(r.usable()) << r.reason;
+  std::printf("ant: torso mass estimate %.6f kg (true %.1f, start 2.0), %d iterations\n", r.theta[0], true_mass,
+              r.iterations);
+  EXPECT_NEAR(r.theta[0], true_mass, 1e-3 * true_mass);
+}
+
+}  // namespace
+}  // namespace ocp
