@@ -1,15 +1,18 @@
-// Closed-loop adaptive MPC on the cartpole scenario (solvers/mpc/cartpole_scenario.h): the four
-// controllers on three runs — noiseless, measurement noise σ = 0.01 (seed 1), and a payload drop
-// half-way (noiseless) — written as
+// Closed-loop adaptive MPC: the four controllers on the cartpole scenario (solvers/mpc/
+// cartpole_scenario.h) in three runs — noiseless, measurement noise σ = 0.01 (seed 1), a payload
+// drop half-way — and on the quadrotor with an unknown payload (quadrotor_scenario.h), written as
 //   <dir>/adaptive_mpc.csv        run, controller, success, closed-loop cost, final relative θ error,
 //                                 solve time per step (median, max) [ms], estimator failures
-//   <dir>/adaptive_mpc_trace.csv  run, controller, step, time, x0..x3, u, theta0..theta2, solve_ms, status
+//   <dir>/adaptive_mpc_trace.csv  run, controller, step, time, x, u, theta (space-separated
+//                                 vectors), solve_ms, status
 // Plots: bench/plot_adaptive.py. Usage: adaptive_mpc_benchmark [dir, default results]
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "mpc/cartpole_scenario.h"
+#include "mpc/quadrotor_scenario.h"
 
 int main(int argc, char** argv) {
   const std::string dir = argc > 1 ? argv[1] : "results";
@@ -19,30 +22,36 @@ int main(int argc, char** argv) {
     return 2;
   }
   table << "run,controller,success,cost,final_theta_error,solve_ms_median,solve_ms_max,estimator_failures\n";
-  trace << "run,controller,step,time,x0,x1,x2,x3,u,theta0,theta1,theta2,solve_ms,status\n";
+  trace << "run,controller,step,time,x,u,theta,solve_ms,status\n";
   struct Run {
     std::string name;
-    ocp::CartpoleScenarioOptions options;
+    ocp::AdaptiveMpcScenario scenario;
   };
   ocp::CartpoleScenarioOptions noisy, drop;
   noisy.measurement_noise = 0.01;
   drop.payload_drop = true;
-  for (const Run& run : {Run{"noiseless", {}}, Run{"noise_0.01", noisy}, Run{"payload_drop", drop}}) {
-    const ocp::AdaptiveMpcScenario scenario = ocp::MakeCartpoleAdaptiveScenario(run.options);
+  const std::vector<Run> runs = {{"cartpole_noiseless", ocp::MakeCartpoleAdaptiveScenario()},
+                                 {"cartpole_noise_0.01", ocp::MakeCartpoleAdaptiveScenario(noisy)},
+                                 {"cartpole_payload_drop", ocp::MakeCartpoleAdaptiveScenario(drop)},
+                                 {"quadrotor_payload", ocp::MakeQuadrotorAdaptiveScenario()}};
+  auto join = [](const ocp::Vector& v) {
+    std::string text;
+    for (int i = 0; i < v.size(); ++i) text += (i ? " " : "") + std::to_string(v[i]);
+    return text;
+  };
+  for (const Run& run : runs) {
+    const ocp::AdaptiveMpcScenario& scenario = run.scenario;
     for (auto controller : {ocp::AdaptiveController::kFixedWrong, ocp::AdaptiveController::kTwoStage,
                             ocp::AdaptiveController::kJoint, ocp::AdaptiveController::kOracle}) {
       const ocp::ClosedLoopResult r = ocp::RunClosedLoop(scenario, controller);
-      std::printf("%-13s %-16s success %d  cost %9.3f  final theta error %.3g  solve ms median %.2f max %.1f\n",
+      std::printf("%-22s %-16s success %d  cost %9.3f  final theta error %.3g  solve ms median %.2f max %.1f\n",
                   run.name.c_str(), r.controller.c_str(), r.success, r.cost, r.final_theta_error, r.solve_ms_median,
                   r.solve_ms_max);
       table << run.name << "," << r.controller << "," << r.success << "," << r.cost << "," << r.final_theta_error << ","
             << r.solve_ms_median << "," << r.solve_ms_max << "," << r.estimator_failures << "\n";
       for (const auto& s : r.trace) {
-        trace << run.name << "," << r.controller << "," << s.step << "," << s.time;
-        for (int i = 0; i < 4; ++i) trace << "," << s.x[i];
-        trace << "," << s.u[0];
-        for (int i = 0; i < 3; ++i) trace << "," << s.theta_estimate[i];
-        trace << "," << s.solve_ms << "," << s.status << "\n";
+        trace << run.name << "," << r.controller << "," << s.step << "," << s.time << "," << join(s.x) << ","
+              << join(s.u) << "," << join(s.theta_estimate) << "," << s.solve_ms << "," << s.status << "\n";
       }
     }
   }

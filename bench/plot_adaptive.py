@@ -2,8 +2,10 @@
 """Plots of the closed-loop adaptive-MPC runs (tables from build/bench/adaptive_mpc_benchmark).
 
 Usage: /usr/bin/python3 bench/plot_adaptive.py [results/adaptive_mpc_trace.csv] [results/plots]
-Writes adaptive_<run>.png: cart position, pole angle (wrapped) and force of the four controllers,
-and the pole mass and half-length estimates against time (dotted: the plant's values).
+Writes adaptive_<run>.png: for cartpole runs the cart position, pole angle (wrapped), force and
+the pole mass and half-length estimates; for the quadrotor the altitude, the distance to the
+goal, the total thrust and the mass estimate — the four controllers against time (dotted: the
+plant's parameter).
 Uses Debian's python3-matplotlib.
 """
 import collections
@@ -17,7 +19,23 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-TRUE = {"noiseless": (0.4, 0.8), "noise_0.01": (0.4, 0.8), "payload_drop": (None, 0.8)}
+def vec(text):
+    return [float(v) for v in text.split()]
+
+
+def panels(run):
+    """(label, function of a row) per panel, and the plant's parameter line per panel (or None)."""
+    if run.startswith("quadrotor"):
+        goal = (1.0, 1.0, 1.0)
+        return [("altitude z [m]", lambda r: vec(r["x"])[2], None),
+                ("distance to goal [m]", lambda r: math.dist(vec(r["x"])[:3], goal), None),
+                ("total thrust [N]", lambda r: sum(vec(r["u"])), None),
+                ("mass estimate [kg]", lambda r: vec(r["theta"])[0], 0.7)]
+    return [("cart position [m]", lambda r: vec(r["x"])[0], None),
+            ("pole angle [rad]", lambda r: math.remainder(vec(r["x"])[1], 2 * math.pi), None),
+            ("force [N]", lambda r: vec(r["u"])[0], None),
+            ("pole mass estimate [kg]", lambda r: vec(r["theta"])[1], None if "drop" in run else 0.4),
+            ("half-length estimate [m]", lambda r: vec(r["theta"])[2], 0.8)]
 
 
 def main():
@@ -28,26 +46,20 @@ def main():
     for r in csv.DictReader(open(source)):
         runs[r["run"]][r["controller"]].append(r)
     for run, controllers in runs.items():
-        fig, axes = plt.subplots(5, 1, figsize=(8, 10), sharex=True)
+        spec = panels(run)
+        fig, axes = plt.subplots(len(spec), 1, figsize=(8, 2 * len(spec)), sharex=True)
         for name, rows in controllers.items():
             t = [float(r["time"]) for r in rows]
-            axes[0].plot(t, [float(r["x0"]) for r in rows], label=name)
-            axes[1].plot(t, [math.remainder(float(r["x1"]), 2 * math.pi) for r in rows], label=name)
-            axes[2].step(t, [float(r["u"]) for r in rows], where="post", label=name)
-            axes[3].plot(t, [float(r["theta1"]) for r in rows], label=name)
-            axes[4].plot(t, [float(r["theta2"]) for r in rows], label=name)
-        mp, l = TRUE.get(run, (None, None))
-        if mp is not None:
-            axes[3].axhline(mp, color="k", linestyle=":")
-        if l is not None:
-            axes[4].axhline(l, color="k", linestyle=":")
-        for ax, name in zip(axes, ["cart position [m]", "pole angle [rad]", "force [N]", "pole mass estimate [kg]",
-                                   "half-length estimate [m]"]):
-            ax.set_ylabel(name, fontsize=8)
+            for ax, (label, value, _) in zip(axes, spec):
+                ax.plot(t, [value(r) for r in rows], label=name)
+        for ax, (label, _, plant) in zip(axes, spec):
+            if plant is not None:
+                ax.axhline(plant, color="k", linestyle=":")
+            ax.set_ylabel(label, fontsize=8)
             ax.grid(True, alpha=0.3)
         axes[0].legend(fontsize=7)
         axes[-1].set_xlabel("time [s]")
-        fig.suptitle(f"cartpole adaptive MPC, run '{run}' (dotted: plant)")
+        fig.suptitle(f"adaptive MPC, run '{run}' (dotted: plant)")
         fig.tight_layout()
         path = os.path.join(target, f"adaptive_{run}.png")
         fig.savefig(path, dpi=100)

@@ -138,8 +138,11 @@ ClosedLoopResult RunClosedLoop(const AdaptiveMpcScenario& s, AdaptiveController 
   Matrix X(nx, s.steps + 1), Y(nx, s.steps + 1), U_applied(nu, s.steps);
   X.col(0) = s.x0;
   Y.col(0) = s.x0 + noise(s.measurement_noise);
-  Matrix plan = Matrix::Zero(nu, N);  // warm start: the previous plan, shifted
-  for (int t = 0; t < N; ++t) plan.col(t) = s.control_bounds.size() ? Vector(Vector::Zero(nu).cwiseMax(s.control_bounds.lower).cwiseMin(s.control_bounds.upper)) : Vector(Vector::Zero(nu));
+  // Warm start: the previous plan, shifted; at the start and after a failed plan, the guess.
+  Vector guess = s.initial_control.size() == nu ? s.initial_control : Vector(Vector::Zero(nu));
+  if (s.control_bounds.size()) guess = guess.cwiseMax(s.control_bounds.lower).cwiseMin(s.control_bounds.upper);
+  const Matrix cold_plan = guess.replicate(1, N);
+  Matrix plan = cold_plan;
   std::vector<double> solve_ms;
   Vector estimated_window_start = s.x0;
   bool have_window_start = false;  // the joint estimator's last estimate of its window's first state
@@ -275,13 +278,15 @@ ClosedLoopResult RunClosedLoop(const AdaptiveMpcScenario& s, AdaptiveController 
         u = r.controls.col(0);
         plan = r.controls;
       } else {
-        u = plan.col(0);  // keep the previous plan's next control
+        u = plan.col(0);  // keep the previous plan's next control, and plan afresh next step
+        plan = cold_plan;
       }
     }
     previous_start = x_start;
     const double ms = 1e3 * SecondsSince(t0);
     solve_ms.push_back(ms);
     // Shift the plan for the next warm start (repeat the last control).
+    if (plan.cols() != N) plan = cold_plan;
     Matrix shifted(nu, N);
     shifted.leftCols(N - 1) = plan.rightCols(N - 1);
     shifted.col(N - 1) = plan.col(N - 1);

@@ -33,6 +33,8 @@ struct AdaptiveMpcScenario {
   std::shared_ptr<const DynamicsModel> model;  // one control step, parameterized by θ
   std::shared_ptr<const CostModel> stage_cost, terminal_cost;  // planning costs (same θ layout)
   Bounds control_bounds;
+  Vector initial_control;      // the first plan's guess at every stage (empty: zeros on the bounds);
+                               // also the restart after a failed plan
   Bounds theta_bounds;
   Vector theta_true, theta_initial;  // the plant's; the controllers' belief at the start
   Vector x0;
