@@ -6,5 +6,11 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh
 dir=build
-[ "${OCP_SANITIZE:-0}" = "1" ] && dir=build-sanitize
-ctest --test-dir "$dir" -j "$(nproc)" --output-on-failure --timeout 900
+exclude=()
+if [ "${OCP_SANITIZE:-0}" = "1" ]; then
+  dir=build-sanitize
+  # The two longest closed-loop / multi-solver runs (minutes under the sanitizers) repeat code
+  # paths the other tests cover; they run in the Release suite.
+  exclude=(-E "SwitchingTime.PddpAndIpoptAgreeOnEveryStoTask|AdaptiveMpc.WrongModelFailsJointPddpAndOracleSucceed")
+fi
+ctest --test-dir "$dir" -j "$(nproc)" --output-on-failure --timeout 900 "${exclude[@]}"

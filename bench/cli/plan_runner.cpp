@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <set>
 
 #include "ocp/integrator.h"
@@ -91,6 +92,17 @@ std::vector<Case> ExpandPlan(const BenchmarkPlan& plan) {
       }
     }
   }
+  // Details for each task's smallest horizon only (horizon 0, the default, counts as its own).
+  std::map<std::string, int> smallest;
+  for (const Case& c : cases) {
+    const int T = c.horizon == 0 ? tasks::FindTask(c.task).make({}).horizon() : c.horizon;
+    auto [it, inserted] = smallest.emplace(c.task, T);
+    if (!inserted) it->second = std::min(it->second, T);
+  }
+  for (Case& c : cases) {
+    const int T = c.horizon == 0 ? tasks::FindTask(c.task).make({}).horizon() : c.horizon;
+    c.record_details = T == smallest[c.task];
+  }
   return cases;
 }
 
@@ -134,12 +146,17 @@ RunOutput RunPlan(const BenchmarkPlan& plan, const std::vector<Case>& cases, boo
       if (!report.usable()) ++output.unusable;
       const std::string prefix = c.task + "," + std::to_string(problem.horizon()) + "," + c.integrator + "," +
                                  c.solver + "," + (c.variant.find(',') == std::string::npos ? c.variant : "\"" + c.variant + "\"") + ",";
-      if (repeat == 0 && history.is_open())
-        for (const IterationRecord& h : report.history)
+      const int n_history = static_cast<int>(report.history.size());
+      const int stride = std::max(1, (n_history + kMaxHistoryRows - 1) / kMaxHistoryRows);
+      if (repeat == 0 && c.record_details && history.is_open())
+        for (int i = 0; i < n_history; ++i) {
+          if (i % stride != 0 && i != n_history - 1) continue;
+          const IterationRecord& h = report.history[i];
           history << prefix << h.iteration << "," << Number(h.time_s) << "," << Number(h.cost) << ","
                   << Number(h.infeasibility) << "," << Number(h.stationarity) << "," << Number(h.step) << ","
                   << Number(h.regularization) << "\n";
-      if (repeat == 0 && trajectories.is_open() && report.states.cols() == problem.horizon() + 1) {
+        }
+      if (repeat == 0 && c.record_details && trajectories.is_open() && report.states.cols() == problem.horizon() + 1) {
         for (int t = 0; t <= problem.horizon(); ++t)
           for (int i = 0; i < problem.nx(); ++i)
             trajectories << prefix << "x," << t << "," << i << "," << Number(t * problem.time_step()) << ","

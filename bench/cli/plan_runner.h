@@ -24,6 +24,9 @@ struct Case {
   std::string task, solver, integrator, variant;
   int horizon = 0;  // 0: the task's default
   SolverSettings settings;
+  // Whether the history and trajectory tables record this case: only a task's smallest horizon
+  // in the plan (what the convergence and trajectory plots show), to keep the tables small.
+  bool record_details = true;
 };
 
 // All cases of the plan, validated (tasks, solvers, settings, integrators exist and settings
@@ -32,12 +35,15 @@ std::vector<Case> ExpandPlan(const BenchmarkPlan& plan);
 // The cases of one shard.
 std::vector<Case> SelectShard(const std::vector<Case>& cases, const Shard& shard);
 
+constexpr int kMaxHistoryRows = 1000;
+
 struct RunOutput {
   std::vector<ResultRow> rows;
   int unusable = 0;  // rows whose status is not converged / max_iterations
 };
 
 // Runs the cases, writes plan.output (and history / trajectories if set), returns the rows.
+// The history keeps at most kMaxHistoryRows records per run (every k-th, and always the last).
 // Progress on stderr unless quiet: case, repeat, status, elapsed and ETA.
 RunOutput RunPlan(const BenchmarkPlan& plan, const std::vector<Case>& cases, bool quiet);
 

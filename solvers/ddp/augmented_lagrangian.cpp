@@ -134,7 +134,8 @@ SolveReport AugmentedLagrangianSolver::Solve(const Matrix& initial_controls, con
         if (std::isfinite(state_bounds.lower[i]))
           state->mu_lower(i, t) = std::max(0.0, state->mu_lower(i, t) + state->rho * (state_bounds.lower[i] - X(i, t)));
       }
-    if (violation > 0.25 * previous_violation) {
+    // (Not when the constraints already hold: then only the inner solve has to finish.)
+    if (violation > options_.constraint_tolerance && violation > 0.25 * previous_violation) {
       state->rho *= options_.penalty_factor;
       if (state->rho > options_.max_penalty)
         return finish(SolveStatus::kNumericalFailure, "penalty exceeded max_penalty with constraint violation " +

@@ -9,8 +9,8 @@
 // (the Powell–Hestenes–Rockafellar form: C¹, piecewise C²), with exact second derivatives
 // (ρ c_zᵀc_z + Σ(λ + ρc)_i ∇²c_i for the equalities). Outer loop, after each inner solve warm-
 // started from the last (U, θ):
-//   λ ← λ + ρ c,   μ ← max(0, μ + ρ g),   ρ ← min(factor · ρ, max_penalty) if the violation did
-//   not fall below ¼ of its previous value
+//   λ ← λ + ρ c,   μ ← max(0, μ + ρ g),   ρ ← factor · ρ if the violation exceeds the tolerance
+//   and did not fall below ¼ of its previous value (numerical failure beyond max_penalty)
 // (the first-order update of Bertsekas 1982 and ALTRO, Howell et al. 2019). Converged when the
 // inner solve converged at the final inner tolerance and the largest violation ≤
 // constraint_tolerance. Early inner solves are inexact (see initial_inner_tolerance).
