@@ -28,17 +28,26 @@ std::string Quote(const std::string& field) {
   return quoted + "\"";
 }
 
-// `git describe --always --dirty` of the source tree, read once; "unknown" without git.
+std::string Run(const std::string& command) {
+  std::string out;
+  if (FILE* pipe = popen(command.c_str(), "r")) {
+    char buffer[256];
+    while (std::fgets(buffer, sizeof buffer, pipe)) out += buffer;
+    pclose(pipe);
+  }
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  return out;
+}
+
+// The source tree's commit, "-dirty" if tracked files outside results/ differ from it (the run
+// rewrites results/ itself); "unknown" without git. Read once.
 const std::string& GitRevision() {
   static const std::string revision = [] {
-    std::string out;
-    if (FILE* pipe = popen("git -C \"" OCPBENCH_SOURCE_DIR "\" describe --always --dirty 2>/dev/null", "r")) {
-      char buffer[128];
-      while (std::fgets(buffer, sizeof buffer, pipe)) out += buffer;
-      pclose(pipe);
-    }
-    while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-    return out.empty() ? std::string("unknown") : out;
+    const std::string git = "git -C \"" OCPBENCH_SOURCE_DIR "\" ";
+    const std::string head = Run(git + "rev-parse --short HEAD 2>/dev/null");
+    if (head.empty()) return std::string("unknown");
+    const std::string changes = Run(git + "status --porcelain --untracked-files=no -- . ':(exclude)results' 2>/dev/null");
+    return head + (changes.empty() ? "" : "-dirty");
   }();
   return revision;
 }
