@@ -3,7 +3,8 @@
 // control and parameter bounds as NLopt box bounds. Algorithms:
 //   slsqp — LD_SLSQP (Kraft 1988): a dense SQP with a BFGS Hessian; its QP is O(n³) in
 //           n = T·nu + np, which is the point of including it (see the benchmark).
-//   lbfgs — LD_LBFGS (Nocedal's limited-memory BFGS, bounds by projection in NLopt's variant).
+//   lbfgs — LD_LBFGS (NLopt's limited-memory BFGS, Lukšan's implementation, with its own bound
+//           handling).
 //   mma   — LD_MMA (Svanberg's method of moving asymptotes).
 // NLopt has no iteration count: `iterations` and `function_evaluations` are objective-and-
 // gradient evaluations. Converged only when the projected gradient ‖z − P(z − ∇J)‖∞ is at most
