@@ -93,24 +93,20 @@ SolveReport BilevelSolver::Solve(const Matrix& initial_controls, const Vector& i
   std::vector<double> lower(p.theta_bounds().lower.data(), p.theta_bounds().lower.data() + np);
   std::vector<double> upper(p.theta_bounds().upper.data(), p.theta_bounds().upper.data() + np);
   std::string stop_reason;
-  nlopt::opt* running = nullptr;
   // The best evaluation so far (J*, θ, U*): what the report describes. Re-solving at NLopt's
   // returned θ could land the nonconvex inner problem in another local minimum.
   double best_cost = INFINITY;
   Vector best_theta = theta, best_gradient = Vector::Zero(np);
   Matrix best_controls = U;
 
-  auto objective = [&](unsigned, const double* x, double* grad) -> double {
+  auto objective = [&](const double* x, double* grad) -> double {
     const Vector at = Eigen::Map<const Vector>(x, np);
     const auto t0 = Clock::now();
     const double J = OptimalCost(at, U, &gradient, &stop_reason, &report.iterations);
     report.timing.backward_s += SecondsSince(t0);
     ++report.outer_iterations;
     ++report.function_evaluations;
-    if (!std::isfinite(J)) {
-      running->force_stop();
-      return HUGE_VAL;
-    }
+    if (!std::isfinite(J)) throw nlopt::forced_stop();  // the inner solve failed: stop_reason says why
     if (grad) Eigen::Map<Vector>(grad, np) = gradient;
     if (J < best_cost) {
       best_cost = J;
@@ -125,26 +121,16 @@ SolveReport BilevelSolver::Solve(const Matrix& initial_controls, const Vector& i
                    report.outer_iterations, J, stationarity, at[0]);
     return J;
   };
-  using Callback = decltype(objective);
-  auto trampoline = [](unsigned size, const double* x, double* grad, void* data) {
-    return (*static_cast<Callback*>(data))(size, x, grad);
-  };
-
-  double final_cost = NAN;
-  const nlopt_support::Outcome outcome = nlopt_support::Guarded([&] {
-    const nlopt::algorithm algorithm = options_.outer == BilevelOptions::Outer::kLbfgs   ? nlopt::LD_LBFGS
-                                       : options_.outer == BilevelOptions::Outer::kSlsqp ? nlopt::LD_SLSQP
-                                                                                         : nlopt::LN_BOBYQA;
-    nlopt::opt opt(algorithm, static_cast<unsigned>(np));
-    running = &opt;
-    opt.set_lower_bounds(lower);
-    opt.set_upper_bounds(upper);
-    opt.set_min_objective(trampoline, &objective);
-    opt.set_ftol_rel(options_.relative_cost_tolerance);
-    opt.set_xtol_rel(options_.relative_step_tolerance);
-    opt.set_maxeval(options_.max_outer_evaluations);
-    return opt.optimize(z, final_cost);
-  });
+  nlopt_support::MinimizeSettings settings;
+  settings.algorithm = options_.outer == BilevelOptions::Outer::kLbfgs   ? nlopt::LD_LBFGS
+                       : options_.outer == BilevelOptions::Outer::kSlsqp ? nlopt::LD_SLSQP
+                                                                         : nlopt::LN_BOBYQA;
+  settings.lower = lower;
+  settings.upper = upper;
+  settings.relative_cost_tolerance = options_.relative_cost_tolerance;
+  settings.relative_step_tolerance = options_.relative_step_tolerance;
+  settings.max_evaluations = options_.max_outer_evaluations;
+  const nlopt_support::Outcome outcome = nlopt_support::Minimize(settings, objective, z);
 
   // The report at the best evaluated point.
   theta = best_theta;

@@ -1,5 +1,6 @@
 #include "nlopt_status.h"
 
+#include <cmath>
 #include <cstdio>
 #include <new>
 #include <stdexcept>
@@ -46,6 +47,26 @@ Outcome Guarded(const std::function<nlopt::result()>& body) {
     outcome.message = std::string("NLopt: failure (") + e.what() + ")";
   }
   return outcome;
+}
+
+Outcome Minimize(const MinimizeSettings& s, const std::function<double(const double*, double*)>& objective,
+                 std::vector<double>& z) {
+  using Objective = std::function<double(const double*, double*)>;
+  auto trampoline = [](unsigned, const double* x, double* grad, void* data) {
+    return (*static_cast<const Objective*>(data))(x, grad);
+  };
+  double f = NAN;
+  return Guarded([&] {
+    nlopt::opt opt(s.algorithm, static_cast<unsigned>(z.size()));
+    opt.set_lower_bounds(s.lower);
+    opt.set_upper_bounds(s.upper);
+    opt.set_min_objective(trampoline, const_cast<Objective*>(&objective));
+    opt.set_ftol_rel(s.relative_cost_tolerance);
+    opt.set_xtol_rel(s.relative_step_tolerance);
+    opt.set_maxeval(s.max_evaluations);
+    if (s.vector_storage > 0) opt.set_vector_storage(s.vector_storage);
+    return opt.optimize(z, f);
+  });
 }
 
 void SetStatus(const Outcome& outcome, double stationarity, double threshold, SolveReport& report) {

@@ -3,6 +3,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include <nlopt.hpp>
 
@@ -26,6 +27,20 @@ struct Outcome {
 // stop request, whose reason the caller holds), std::invalid_argument (invalid options or bounds),
 // std::bad_alloc and std::runtime_error (failure).
 Outcome Guarded(const std::function<nlopt::result()>& body);
+
+// One NLopt minimisation: the algorithm on box bounds with the relative tolerances and the
+// evaluation budget (vector_storage > 0 sets L-BFGS's memory). `objective(x, grad)` returns f
+// and fills grad if non-null; it may throw nlopt::forced_stop to end the run. z is the start and
+// receives NLopt's best point. Runs Guarded, so NLopt's exceptions become the Outcome.
+struct MinimizeSettings {
+  nlopt::algorithm algorithm;
+  std::vector<double> lower, upper;
+  double relative_cost_tolerance = 0.0, relative_step_tolerance = 0.0;
+  int max_evaluations = 0;
+  int vector_storage = 0;
+};
+Outcome Minimize(const MinimizeSettings& settings, const std::function<double(const double*, double*)>& objective,
+                 std::vector<double>& z);
 
 // Sets report.status and report.reason from how NLopt ended and the final first-order test
 // (stationarity ≤ threshold): converged if the test passes (NLopt's own reason is kept in the

@@ -79,7 +79,7 @@ SolveReport NloptReducedSolver::Solve(const Matrix& initial_controls, const Vect
   }
 
   double last_stationarity = NAN;
-  auto objective = [&](unsigned, const double* x, double* grad) -> double {
+  auto objective = [&](const double* x, double* grad) -> double {
     const auto t0 = Clock::now();
     unpack(x);
     const double J = shooting.ReducedGradient(U, theta, grad_U, grad_theta);
@@ -97,26 +97,17 @@ SolveReport NloptReducedSolver::Solve(const Matrix& initial_controls, const Vect
                    report.function_evaluations, J, last_stationarity);
     return J;
   };
-  using Callback = decltype(objective);
-  auto trampoline = [](unsigned size, const double* x, double* grad, void* data) {
-    return (*static_cast<Callback*>(data))(size, x, grad);
-  };
-
-  double final_cost = NAN;
-  const nlopt_support::Outcome outcome = nlopt_support::Guarded([&] {
-    const nlopt::algorithm algorithm = options_.algorithm == NloptReducedOptions::Algorithm::kSlsqp   ? nlopt::LD_SLSQP
-                                       : options_.algorithm == NloptReducedOptions::Algorithm::kLbfgs ? nlopt::LD_LBFGS
-                                                                                                       : nlopt::LD_MMA;
-    nlopt::opt opt(algorithm, static_cast<unsigned>(n));
-    opt.set_lower_bounds(lower);
-    opt.set_upper_bounds(upper);
-    opt.set_min_objective(trampoline, &objective);
-    opt.set_ftol_rel(options_.relative_cost_tolerance);
-    opt.set_xtol_rel(options_.relative_step_tolerance);
-    opt.set_maxeval(options_.max_evaluations);
-    if (options_.algorithm == NloptReducedOptions::Algorithm::kLbfgs) opt.set_vector_storage(options_.lbfgs_memory);
-    return opt.optimize(z, final_cost);
-  });
+  nlopt_support::MinimizeSettings settings;
+  settings.algorithm = options_.algorithm == NloptReducedOptions::Algorithm::kSlsqp   ? nlopt::LD_SLSQP
+                       : options_.algorithm == NloptReducedOptions::Algorithm::kLbfgs ? nlopt::LD_LBFGS
+                                                                                       : nlopt::LD_MMA;
+  settings.lower = lower;
+  settings.upper = upper;
+  settings.relative_cost_tolerance = options_.relative_cost_tolerance;
+  settings.relative_step_tolerance = options_.relative_step_tolerance;
+  settings.max_evaluations = options_.max_evaluations;
+  if (options_.algorithm == NloptReducedOptions::Algorithm::kLbfgs) settings.vector_storage = options_.lbfgs_memory;
+  const nlopt_support::Outcome outcome = nlopt_support::Minimize(settings, objective, z);
 
   // Report at the best point NLopt returns (z holds it also after most exceptions).
   unpack(z.data());
