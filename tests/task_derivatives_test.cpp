@@ -25,9 +25,9 @@ FiniteDifferenceOptions StepsFor(const Problem& p, bool with_controls) {
 std::vector<TaskCase> AllCases() {
   std::vector<TaskCase> cases;
   for (const auto& task : tasks::AllTasks()) {
-    // The ant is a black box: its derivatives are finite differences (compared with MuJoCo's
-    // own mjd_transitionFD in ant_test), so checking them against finite differences says nothing.
-    if (task.name == "ant") continue;
+    // Black-box tasks (the ant) have finite-difference derivatives already (the ant's are compared
+    // with MuJoCo's own in ant_test): checking them against finite differences says nothing.
+    if (task.make({}).dynamics(0).derivative_source() == DerivativeSource::kFiniteDifference) continue;
     for (Integrator i : {Integrator::kExplicitEuler, Integrator::kRK4}) cases.push_back({task.name, i});
   }
   return cases;

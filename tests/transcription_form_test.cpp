@@ -90,7 +90,8 @@ TEST_P(TranscriptionTasks, DerivativesMatchFiniteDifferences) {
 std::vector<std::string> TranscribedTasks() {
   std::vector<std::string> names;
   for (const auto& task : tasks::AllTasks())
-    if (task.name != "ant") names.push_back(task.name);  // black box: see task_derivatives_test
+    if (task.make({}).dynamics(0).derivative_source() != DerivativeSource::kFiniteDifference)
+      names.push_back(task.name);  // black boxes: see task_derivatives_test
   return names;
 }
 INSTANTIATE_TEST_SUITE_P(AllTasks, TranscriptionTasks, ::testing::ValuesIn(TranscribedTasks()),
