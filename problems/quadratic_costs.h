@@ -11,6 +11,7 @@ namespace ocp::tasks {
 template <int NX, int NU, int NP>
 struct DiagonalQuadraticStageCost {
   static constexpr int kNx = NX, kNu = NU, kNp = NP;
+  static constexpr bool kConstantHessian = true;  // quadratic: solvers compute ∇²ℓ once
   std::array<double, NX> q{};         // state weights
   std::array<double, NU> r{};         // control weights
   std::array<double, NX> x_ref{};     // state reference x̄
@@ -35,6 +36,7 @@ struct DiagonalQuadraticStageCost {
 template <int NX, int NP>
 struct DiagonalQuadraticTerminalCost {
   static constexpr int kNx = NX, kNp = NP;
+  static constexpr bool kConstantHessian = true;
   std::array<double, NX> q{};      // state weights
   std::array<double, NX> x_ref{};  // target state x̄
 
@@ -53,6 +55,7 @@ struct DiagonalQuadraticTerminalCost {
 template <int NX, int NU, int NP>
 struct ZeroStageCost {
   static constexpr int kNx = NX, kNu = NU, kNp = NP;
+  static constexpr bool kConstantHessian = true;
   template <class T>
   T operator()(const T*, const T*, const T*) const {
     return T(0.0);

@@ -44,6 +44,56 @@ void DynamicsModel::SecondOrderDerivatives(const ConstVectorRef& x, const ConstV
   }
 }
 
+namespace {
+// Per-thread scratch for the default ...WrtStateControl members (sized once per thread and shape).
+struct Scratch {
+  Vector vector;
+  Matrix jacobian, hessian;
+};
+Scratch& ThreadScratch() {
+  thread_local Scratch scratch;
+  return scratch;
+}
+}  // namespace
+
+void DynamicsModel::JacobianWrtStateControl(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
+                                            VectorRef x_next, MatrixRef jacobian) const {
+  Scratch& s = ThreadScratch();
+  s.jacobian.resize(nx_, nz());
+  Jacobian(x, u, p, x_next, s.jacobian);
+  jacobian = s.jacobian.leftCols(nx_ + nu_);
+}
+
+void DynamicsModel::WeightedHessianWrtStateControl(const ConstVectorRef& x, const ConstVectorRef& u,
+                                                   const ConstVectorRef& p, const ConstVectorRef& lambda,
+                                                   MatrixRef hessian) const {
+  Scratch& s = ThreadScratch();
+  s.hessian.resize(nz(), nz());
+  WeightedHessian(x, u, p, lambda, s.hessian);
+  hessian = s.hessian.topLeftCorner(nx_ + nu_, nx_ + nu_);
+}
+
+double CostModel::GradientWrtStateControl(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
+                                          VectorRef gradient) const {
+  Scratch& s = ThreadScratch();
+  s.vector.resize(nz());
+  const double value = Gradient(x, u, p, s.vector);
+  gradient = s.vector.head(nx_ + nu_);
+  return value;
+}
+
+double CostModel::GradientAndHessianWrtStateControl(const ConstVectorRef& x, const ConstVectorRef& u,
+                                                    const ConstVectorRef& p, VectorRef gradient,
+                                                    MatrixRef hessian) const {
+  Scratch& s = ThreadScratch();
+  s.vector.resize(nz());
+  s.hessian.resize(nz(), nz());
+  const double value = GradientAndHessian(x, u, p, s.vector, s.hessian);
+  gradient = s.vector.head(nx_ + nu_);
+  hessian = s.hessian.topLeftCorner(nx_ + nu_, nx_ + nu_);
+  return value;
+}
+
 CostModel::CostModel(int nx, int nu, int np) : nx_(nx), nu_(nu), np_(np) {
   CheckDimension("cost", "nx", nx, 1);
   CheckDimension("cost", "nu", nu, 0);

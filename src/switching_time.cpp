@@ -31,6 +31,24 @@ class CostSum final : public CostModel {
     hessian += h;
     return value;
   }
+  // The parts' references where they have one (their own derivatives where not).
+  bool GradientAndHessianReference(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
+                                   VectorRef gradient, MatrixRef hessian) const override {
+    Vector& g = Scratch();
+    thread_local Matrix h;
+    h.resize(nz(), nz());
+    bool any = a_->GradientAndHessianReference(x, u, p, gradient, hessian);
+    if (!any) a_->GradientAndHessian(x, u, p, gradient, hessian);
+    if (b_->GradientAndHessianReference(x, u, p, g, h)) {
+      any = true;
+    } else {
+      b_->GradientAndHessian(x, u, p, g, h);
+    }
+    gradient += g;
+    hessian += h;
+    return any;
+  }
+  bool HasConstantHessian() const override { return a_->HasConstantHessian() && b_->HasConstantHessian(); }
   DerivativeSource derivative_source() const override { return a_->derivative_source(); }
 
  private:
@@ -63,6 +81,7 @@ class TotalTimePenalty final : public CostModel {
     hessian.block(nx(), nx(), modes_, modes_).setConstant(weight_);
     return Gradient(x, u, p, gradient);
   }
+  bool HasConstantHessian() const override { return true; }
   DerivativeSource derivative_source() const override { return DerivativeSource::kAnalytic; }
 
  private:

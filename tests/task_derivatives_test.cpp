@@ -131,6 +131,112 @@ TEST_P(TaskDerivatives, FirstOrderPathsMatchSecondOrderPaths) {
   EXPECT_LT((f2 - f1).cwiseAbs().maxCoeff(), 1e-12 * (1 + f1.cwiseAbs().maxCoeff()));
 }
 
+// The tape engine (forward-over-reverse) against the engine it replaced (dense second-order jets,
+// kept as each AutoDiff model's Reference) to 1e-12 of the Hessian's size, at stages across the
+// horizon (every mode of a multi-mode task); and the θ-fixed members against the leading blocks of
+// the full derivatives.
+TEST_P(TaskDerivatives, TapeMatchesSecondOrderJetOracle) {
+  const TaskCase c = GetParam();
+  const Problem problem = tasks::FindTask(c.task).make({0, c.integrator});
+  std::mt19937 rng(11);
+  const int nx = problem.nx(), nu = problem.nu(), np = problem.np(), nz = nx + nu + np, nw = nx + nu;
+  auto relative = [](const Matrix& a, const Matrix& reference) {
+    return (a - reference).cwiseAbs().maxCoeff() / std::max(reference.cwiseAbs().maxCoeff(), 1e-300);
+  };
+  int compared = 0;
+  for (int t : {0, problem.horizon() / 3, (2 * problem.horizon()) / 3, problem.horizon() - 1}) {
+    SCOPED_TRACE("stage " + std::to_string(t));
+    Vector x, u, theta, lambda;
+    SamplePoint(problem, rng, x, u, theta, lambda);
+    Matrix H(nz, nz), H_ref(nz, nz);
+    if (problem.dynamics(t).WeightedHessianReference(x, u, theta, lambda, H_ref)) {
+      problem.dynamics(t).WeightedHessian(x, u, theta, lambda, H);
+      EXPECT_LE(relative(H, H_ref), 1e-12) << "dynamics λ·F_zz";
+      ++compared;
+    }
+    // θ fixed: the leading (x, u) blocks, without differentiating θ.
+    Matrix J(nx, nz), J_w(nx, nw), H_w(nw, nw);
+    Vector f(nx), f_w(nx);
+    problem.dynamics(t).Jacobian(x, u, theta, f, J);
+    problem.dynamics(t).JacobianWrtStateControl(x, u, theta, f_w, J_w);
+    problem.dynamics(t).WeightedHessian(x, u, theta, lambda, H);
+    problem.dynamics(t).WeightedHessianWrtStateControl(x, u, theta, lambda, H_w);
+    EXPECT_EQ(f_w, f);
+    EXPECT_LE(relative(J_w, J.leftCols(nw)), 1e-14);
+    if (H.topLeftCorner(nw, nw).cwiseAbs().maxCoeff() > 0) {
+      EXPECT_LE(relative(H_w, H.topLeftCorner(nw, nw)), 1e-12);
+    }
+
+    Vector g(nz), g_ref(nz), g_w(nw);
+    if (problem.stage_cost(t).GradientAndHessianReference(x, u, theta, g_ref, H_ref)) {
+      const double v = problem.stage_cost(t).GradientAndHessian(x, u, theta, g, H);
+      EXPECT_NEAR(v, problem.stage_cost(t).Evaluate(x, u, theta), 1e-12 * (1 + std::abs(v)));
+      EXPECT_LE(relative(g, g_ref), 1e-12) << "stage cost gradient";
+      if (H_ref.cwiseAbs().maxCoeff() > 0) {
+        EXPECT_LE(relative(H, H_ref), 1e-12) << "stage cost Hessian";
+      }
+      ++compared;
+    }
+    problem.stage_cost(t).GradientAndHessian(x, u, theta, g, H);
+    problem.stage_cost(t).GradientAndHessianWrtStateControl(x, u, theta, g_w, H_w);
+    EXPECT_LE((g_w - g.head(nw)).cwiseAbs().maxCoeff(), 1e-12 * (1 + g.cwiseAbs().maxCoeff()));
+    EXPECT_LE((H_w - H.topLeftCorner(nw, nw)).cwiseAbs().maxCoeff(), 1e-12 * (1 + H.cwiseAbs().maxCoeff()));
+    problem.stage_cost(t).GradientWrtStateControl(x, u, theta, g_w);
+    EXPECT_LE((g_w - g.head(nw)).cwiseAbs().maxCoeff(), 1e-12 * (1 + g.cwiseAbs().maxCoeff()));
+    if (problem.stage_cost(t).HasConstantHessian()) {  // the declaration is true: same ∇²ℓ elsewhere
+      Vector x2, u2, theta2, unused;
+      SamplePoint(problem, rng, x2, u2, theta2, unused);
+      Vector g2(nz);
+      Matrix H2(nz, nz);
+      problem.stage_cost(t).GradientAndHessian(x2, u2, theta2, g2, H2);
+      EXPECT_LE((H2 - H).cwiseAbs().maxCoeff(), 1e-12 * (1 + H.cwiseAbs().maxCoeff())) << "declared constant";
+    }
+    if (const ConstraintModel* path = problem.path_constraint(t)) {
+      const Vector weights = Vector::NullaryExpr(path->nc(), [&] { return std::uniform_real_distribution<>(-1, 1)(rng); });
+      if (path->WeightedHessianReference(x, u, theta, weights, H_ref)) {
+        path->WeightedHessian(x, u, theta, weights, H);
+        if (H_ref.cwiseAbs().maxCoeff() > 0) {
+          EXPECT_LE(relative(H, H_ref), 1e-12) << "path constraint";
+        }
+        ++compared;
+      }
+    }
+  }
+  Vector x, u, theta, lambda;
+  SamplePoint(problem, rng, x, u, theta, lambda);
+  const int nT = nx + np;
+  Matrix H(nT, nT), H_ref(nT, nT);
+  Vector g(nT), g_ref(nT);
+  if (problem.terminal_cost().GradientAndHessianReference(x, Vector(), theta, g_ref, H_ref)) {
+    problem.terminal_cost().GradientAndHessian(x, Vector(), theta, g, H);
+    EXPECT_LE(relative(g, g_ref), 1e-12) << "terminal cost gradient";
+    if (H_ref.cwiseAbs().maxCoeff() > 0) {
+      EXPECT_LE(relative(H, H_ref), 1e-12) << "terminal cost Hessian";
+    }
+    ++compared;
+  }
+  if (problem.has_terminal_constraint()) {
+    const ConstraintModel& c_T = problem.terminal_constraint();
+    const Vector weights = Vector::Ones(c_T.nc());
+    if (c_T.WeightedHessianReference(x, Vector(), theta, weights, H_ref)) {
+      c_T.WeightedHessian(x, Vector(), theta, weights, H);
+      if (H_ref.cwiseAbs().maxCoeff() > 0) {
+        EXPECT_LE(relative(H, H_ref), 1e-12) << "terminal constraint";
+      }
+    }
+  }
+  if (problem.has_parametric_initial_state()) {
+    Matrix P(np, np), P_ref(np, np);
+    if (problem.initial_state_model().WeightedHessianReference(theta, lambda, P_ref)) {
+      problem.initial_state_model().WeightedHessian(theta, lambda, P);
+      if (P_ref.cwiseAbs().maxCoeff() > 0) {
+        EXPECT_LE(relative(P, P_ref), 1e-12) << "initial state";
+      }
+    }
+  }
+  EXPECT_GT(compared, 0) << "no model of this task has a reference: the comparison did not run";
+}
+
 INSTANTIATE_TEST_SUITE_P(AllTasks, TaskDerivatives, ::testing::ValuesIn(AllCases()),
                          [](const ::testing::TestParamInfo<TaskCase>& info) {
                            return info.param.task + "_" + IntegratorName(info.param.integrator);

@@ -1,6 +1,13 @@
 // Adapters from templated model code to the runtime model interfaces, with exact derivatives:
-// first order by ceres::Jet<double, nz>, second order by SecondOrderJet<nz> (both fixed-size,
-// on the stack: nothing is allocated per call).
+// first order by ceres::Jet<double, nz> (fixed-size, on the stack), second order by
+// forward-over-reverse on a per-thread HessianTape (hessian_tape.h: λ·∇²F at a few Jacobians'
+// cost; the tape's buffers are reused, so nothing is allocated per call after a thread's first),
+// or, below kMinTapeDirections directions, where recording costs more than it saves, by
+// SecondOrderJet<N> on the stack.
+// SecondOrderJet<nz> (dense Hessians carried forward, the engine before the tape) stays as the
+// test oracle: the ...Reference members compute the same quantities the old way.
+// The ...WrtStateControl members differentiate (x, u) only, θ held fixed: DDP and iLQR seed
+// nx + nu directions instead of nz.
 //
 // A model is written once as a struct with compile-time dimensions and a templated call
 // operator; the same source then runs with double, ceres::Jet (and so with Ceres'
@@ -23,11 +30,13 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <type_traits>
 #include <utility>
 
 #include "ocp/constraint_model.h"
 #include "ocp/cost_model.h"
 #include "ocp/initial_state_model.h"
+#include "ocp/hessian_tape.h"
 #include "ocp/integrator.h"
 #include "ocp/second_order_jet.h"
 
@@ -65,6 +74,173 @@ template <class Jet, int n>
 void Seed(const double* values, int offset, std::array<Jet, n>& out) {
   for (int i = 0; i < n; ++i) out[i] = Jet(values[i], offset + i);
 }
+// The same, but only directions below `directions` are seeded; the rest are constants.
+template <class Jet, int n>
+void SeedFirst(const double* values, int offset, int directions, std::array<Jet, n>& out) {
+  for (int i = 0; i < n; ++i) out[i] = offset + i < directions ? Jet(values[i], offset + i) : Jet(values[i]);
+}
+// Taped inputs: directions below `directions` are recorded, the rest are constants.
+template <int N, int n>
+void SeedTape(HessianTape<N>& tape, const double* values, int offset, int directions, std::array<TapedScalar<N>, n>& out) {
+  for (int i = 0; i < n; ++i) out[i] = offset + i < directions ? tape.Input(values[i], offset + i) : TapedScalar<N>(values[i]);
+}
+// hessian(i, j) = row i of the taped reverse sweep, for the recorded inputs of one block.
+template <int N, int n>
+void ReadHessianRows(const HessianTape<N>& tape, const std::array<TapedScalar<N>, n>& in, int offset, MatrixRef hessian) {
+  for (int i = 0; i < n; ++i) {
+    if (in[i].index >= 0) hessian.row(offset + i) = tape.HessianRow(in[i].index).transpose();
+  }
+}
+// The reverse sweep gives each row to round-off; the mean with its transpose is exactly symmetric.
+inline void Symmetrize(MatrixRef hessian) {
+  for (Eigen::Index i = 0; i < hessian.rows(); ++i) {
+    for (Eigen::Index j = 0; j < i; ++j) hessian(i, j) = hessian(j, i) = 0.5 * (hessian(i, j) + hessian(j, i));
+  }
+}
+
+// The evaluation kernels every adapter below uses, for a function f(x, u, p) → out[NO] (or a
+// scalar, NO = 0 meaning "returns T") of blocks of sizes NX, NU, NP, differentiated with respect to
+// the first ND variables of z = (x, u, p).
+template <int ND, int NX, int NU, int NP, int NO, class F>
+void VectorJacobian(const F& f, const double* x, const double* u, const double* p, double* value,
+                    MatrixRef jacobian) {
+  using Jet = ceres::Jet<double, ND>;
+  std::array<Jet, NX> xj;
+  std::array<Jet, NU> uj;
+  std::array<Jet, NP> pj;
+  std::array<Jet, NO> out;
+  SeedFirst<Jet, NX>(x, 0, ND, xj);
+  SeedFirst<Jet, NU>(u, NX, ND, uj);
+  SeedFirst<Jet, NP>(p, NX + NU, ND, pj);
+  f(xj.data(), uj.data(), pj.data(), out.data());
+  for (int i = 0; i < NO; ++i) {
+    value[i] = out[i].a;
+    jacobian.row(i) = out[i].v.transpose();
+  }
+}
+// Below this many directions dense second-order jets beat the tape (O(N²) per operation, but
+// no recording): measured by bench/derivatives_benchmark, the crossover is at N ≈ 4.
+constexpr int kMinTapeDirections = 5;
+
+template <int ND, int NX, int NU, int NP, int NO, class F>
+void VectorWeightedHessian(const F& f, const double* x, const double* u, const double* p, const double* lambda,
+                           MatrixRef hessian) {
+  if constexpr (ND < kMinTapeDirections) {
+    using Jet = SecondOrderJet<ND>;
+    std::array<Jet, NX> xj;
+    std::array<Jet, NU> uj;
+    std::array<Jet, NP> pj;
+    std::array<Jet, NO> out;
+    SeedFirst<Jet, NX>(x, 0, ND, xj);
+    SeedFirst<Jet, NU>(u, NX, ND, uj);
+    SeedFirst<Jet, NP>(p, NX + NU, ND, pj);
+    f(xj.data(), uj.data(), pj.data(), out.data());
+    typename Jet::Hessian sum = Jet::Hessian::Zero();
+    for (int i = 0; i < NO; ++i) sum += lambda[i] * out[i].h;
+    hessian = sum;
+  } else {
+    HessianTape<ND>& tape = ThreadTape<ND>();
+    tape.Clear();
+    std::array<TapedScalar<ND>, NX> xj;
+    std::array<TapedScalar<ND>, NU> uj;
+    std::array<TapedScalar<ND>, NP> pj;
+    std::array<TapedScalar<ND>, NO> out;
+    SeedTape<ND, NX>(tape, x, 0, ND, xj);
+    SeedTape<ND, NU>(tape, u, NX, ND, uj);
+    SeedTape<ND, NP>(tape, p, NX + NU, ND, pj);
+    f(xj.data(), uj.data(), pj.data(), out.data());
+    tape.Reverse(out.data(), lambda, NO);
+    hessian.setZero();
+    ReadHessianRows<ND, NX>(tape, xj, 0, hessian);
+    ReadHessianRows<ND, NU>(tape, uj, NX, hessian);
+    ReadHessianRows<ND, NP>(tape, pj, NX + NU, hessian);
+    Symmetrize(hessian);
+  }
+}
+template <int ND, int NX, int NU, int NP, class F>
+double ScalarGradient(const F& f, const double* x, const double* u, const double* p, VectorRef gradient) {
+  using Jet = ceres::Jet<double, ND>;
+  std::array<Jet, NX> xj;
+  std::array<Jet, NU> uj;
+  std::array<Jet, NP> pj;
+  SeedFirst<Jet, NX>(x, 0, ND, xj);
+  SeedFirst<Jet, NU>(u, NX, ND, uj);
+  SeedFirst<Jet, NP>(p, NX + NU, ND, pj);
+  const Jet value = f(xj.data(), uj.data(), pj.data());
+  gradient = value.v;
+  return value.a;
+}
+template <int ND, int NX, int NU, int NP, class F>
+double ScalarGradientAndHessian(const F& f, const double* x, const double* u, const double* p, VectorRef gradient,
+                                MatrixRef hessian) {
+  if constexpr (ND < kMinTapeDirections) {
+    using Jet = SecondOrderJet<ND>;
+    std::array<Jet, NX> xj;
+    std::array<Jet, NU> uj;
+    std::array<Jet, NP> pj;
+    SeedFirst<Jet, NX>(x, 0, ND, xj);
+    SeedFirst<Jet, NU>(u, NX, ND, uj);
+    SeedFirst<Jet, NP>(p, NX + NU, ND, pj);
+    const Jet value = f(xj.data(), uj.data(), pj.data());
+    gradient = value.v;
+    hessian = value.h;
+    return value.a;
+  } else {
+    HessianTape<ND>& tape = ThreadTape<ND>();
+    tape.Clear();
+    std::array<TapedScalar<ND>, NX> xj;
+    std::array<TapedScalar<ND>, NU> uj;
+    std::array<TapedScalar<ND>, NP> pj;
+    SeedTape<ND, NX>(tape, x, 0, ND, xj);
+    SeedTape<ND, NU>(tape, u, NX, ND, uj);
+    SeedTape<ND, NP>(tape, p, NX + NU, ND, pj);
+    const TapedScalar<ND> value = f(xj.data(), uj.data(), pj.data());
+    const double one = 1.0;
+    tape.Reverse(&value, &one, 1);
+    if (value.index >= 0) {
+      gradient = tape.TangentOf(value.index);
+    } else {
+      gradient.setZero();
+    }
+    hessian.setZero();
+    ReadHessianRows<ND, NX>(tape, xj, 0, hessian);
+    ReadHessianRows<ND, NU>(tape, uj, NX, hessian);
+    ReadHessianRows<ND, NP>(tape, pj, NX + NU, hessian);
+    Symmetrize(hessian);
+    return value.a;
+  }
+}
+// The oracle: value, gradient and Hessian of a scalar by dense forward second-order jets.
+template <int NX, int NU, int NP, class F>
+double ScalarHessianBySecondOrderJet(const F& f, const double* x, const double* u, const double* p,
+                                     VectorRef gradient, MatrixRef hessian) {
+  using Jet = SecondOrderJet<NX + NU + NP>;
+  std::array<Jet, NX> xj;
+  std::array<Jet, NU> uj;
+  std::array<Jet, NP> pj;
+  Seed<Jet, NX>(x, 0, xj);
+  Seed<Jet, NU>(u, NX, uj);
+  Seed<Jet, NP>(p, NX + NU, pj);
+  const Jet value = f(xj.data(), uj.data(), pj.data());
+  gradient = value.v;
+  hessian = value.h;
+  return value.a;
+}
+template <int NX, int NU, int NP, int NO, class F>
+void VectorWeightedHessianBySecondOrderJet(const F& f, const double* x, const double* u, const double* p,
+                                           const double* lambda, MatrixRef hessian) {
+  using Jet = SecondOrderJet<NX + NU + NP>;
+  std::array<Jet, NX> xj;
+  std::array<Jet, NU> uj;
+  std::array<Jet, NP> pj;
+  std::array<Jet, NO> out;
+  Seed<Jet, NX>(x, 0, xj);
+  Seed<Jet, NU>(u, NX, uj);
+  Seed<Jet, NP>(p, NX + NU, pj);
+  f(xj.data(), uj.data(), pj.data(), out.data());
+  hessian.setZero();
+  for (int i = 0; i < NO; ++i) hessian += lambda[i] * out[i].h;
+}
 }  // namespace autodiff_internal
 
 // DynamicsModel for a templated discrete map (see the top of this file).
@@ -82,37 +258,34 @@ class AutoDiffDynamics final : public DynamicsModel {
                 VectorRef x_next) const override {
     map_(x.data(), u.data(), p.data(), x_next.data());
   }
-
   void Jacobian(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
                 VectorRef x_next, MatrixRef jacobian) const override {
-    using Jet = ceres::Jet<double, kNz>;
-    std::array<Jet, kNx> xj, out;
-    std::array<Jet, kNu> uj;
-    std::array<Jet, kNp> pj;
-    autodiff_internal::Seed<Jet, kNx>(x.data(), 0, xj);
-    autodiff_internal::Seed<Jet, kNu>(u.data(), kNx, uj);
-    autodiff_internal::Seed<Jet, kNp>(p.data(), kNx + kNu, pj);
-    map_(xj.data(), uj.data(), pj.data(), out.data());
-    for (int i = 0; i < kNx; ++i) {
-      x_next[i] = out[i].a;
-      jacobian.row(i) = out[i].v.transpose();
-    }
+    autodiff_internal::VectorJacobian<kNz, kNx, kNu, kNp, kNx>(map_, x.data(), u.data(), p.data(), x_next.data(),
+                                                                jacobian);
   }
-
+  void JacobianWrtStateControl(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
+                               VectorRef x_next, MatrixRef jacobian) const override {
+    autodiff_internal::VectorJacobian<kNx + kNu, kNx, kNu, kNp, kNx>(map_, x.data(), u.data(), p.data(),
+                                                                      x_next.data(), jacobian);
+  }
   void WeightedHessian(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
                        const ConstVectorRef& lambda, MatrixRef hessian) const override {
-    using Jet = SecondOrderJet<kNz>;
-    std::array<Jet, kNx> xj, out;
-    std::array<Jet, kNu> uj;
-    std::array<Jet, kNp> pj;
-    autodiff_internal::Seed<Jet, kNx>(x.data(), 0, xj);
-    autodiff_internal::Seed<Jet, kNu>(u.data(), kNx, uj);
-    autodiff_internal::Seed<Jet, kNp>(p.data(), kNx + kNu, pj);
-    map_(xj.data(), uj.data(), pj.data(), out.data());
-    hessian.setZero();
-    for (int i = 0; i < kNx; ++i) hessian += lambda[i] * out[i].h;
+    autodiff_internal::VectorWeightedHessian<kNz, kNx, kNu, kNp, kNx>(map_, x.data(), u.data(), p.data(),
+                                                                       lambda.data(), hessian);
   }
-
+  void WeightedHessianWrtStateControl(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
+                                      const ConstVectorRef& lambda, MatrixRef hessian) const override {
+    autodiff_internal::VectorWeightedHessian<kNx + kNu, kNx, kNu, kNp, kNx>(map_, x.data(), u.data(), p.data(),
+                                                                             lambda.data(), hessian);
+  }
+  // The oracle for WeightedHessian: dense forward second-order jets.
+  bool WeightedHessianReference(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
+                                const ConstVectorRef& lambda, MatrixRef hessian) const override {
+    autodiff_internal::VectorWeightedHessianBySecondOrderJet<kNx, kNu, kNp, kNx>(map_, x.data(), u.data(), p.data(),
+                                                                                lambda.data(), hessian);
+    return true;
+  }
+  // Every output's Hessian at once, by dense second-order jets (one pass).
   void SecondOrderDerivatives(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
                               VectorRef x_next, MatrixRef jacobian, MatrixRef hessians) const override {
     using Jet = SecondOrderJet<kNz>;
@@ -129,12 +302,21 @@ class AutoDiffDynamics final : public DynamicsModel {
       hessians.middleRows(i * kNz, kNz) = out[i].h;
     }
   }
-
   DerivativeSource derivative_source() const override { return DerivativeSource::kAutomatic; }
 
  private:
   Map map_;
 };
+
+namespace autodiff_internal {
+// Whether a templated cost declares `static constexpr bool kConstantHessian = true` (quadratic
+// costs: their Hessian is computed once per stage by solvers that cache it).
+template <class Cost, class = void>
+struct DeclaresConstantHessian : std::false_type {};
+template <class Cost>
+struct DeclaresConstantHessian<Cost, std::void_t<decltype(Cost::kConstantHessian)>>
+    : std::integral_constant<bool, Cost::kConstantHessian> {};
+}  // namespace autodiff_internal
 
 // CostModel for a templated stage cost ℓ(x, u; θ).
 template <class Cost>
@@ -152,31 +334,36 @@ class AutoDiffStageCost final : public CostModel {
   }
   double Gradient(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
                   VectorRef gradient) const override {
-    const auto value = Run<ceres::Jet<double, kNz>>(x, u, p);
-    gradient = value.v;
-    return value.a;
+    return autodiff_internal::ScalarGradient<kNz, kNx, kNu, kNp>(cost_, x.data(), u.data(), p.data(), gradient);
+  }
+  double GradientWrtStateControl(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
+                                 VectorRef gradient) const override {
+    return autodiff_internal::ScalarGradient<kNx + kNu, kNx, kNu, kNp>(cost_, x.data(), u.data(), p.data(),
+                                                                        gradient);
   }
   double GradientAndHessian(const ConstVectorRef& x, const ConstVectorRef& u,
                             const ConstVectorRef& p, VectorRef gradient,
                             MatrixRef hessian) const override {
-    const auto value = Run<SecondOrderJet<kNz>>(x, u, p);
-    gradient = value.v;
-    hessian = value.h;
-    return value.a;
+    return autodiff_internal::ScalarGradientAndHessian<kNz, kNx, kNu, kNp>(cost_, x.data(), u.data(), p.data(),
+                                                                            gradient, hessian);
   }
+  double GradientAndHessianWrtStateControl(const ConstVectorRef& x, const ConstVectorRef& u,
+                                           const ConstVectorRef& p, VectorRef gradient,
+                                           MatrixRef hessian) const override {
+    return autodiff_internal::ScalarGradientAndHessian<kNx + kNu, kNx, kNu, kNp>(cost_, x.data(), u.data(),
+                                                                                  p.data(), gradient, hessian);
+  }
+  // The oracle for GradientAndHessian: dense forward second-order jets.
+  bool GradientAndHessianReference(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
+                                   VectorRef gradient, MatrixRef hessian) const override {
+    autodiff_internal::ScalarHessianBySecondOrderJet<kNx, kNu, kNp>(cost_, x.data(), u.data(), p.data(), gradient,
+                                                                     hessian);
+    return true;
+  }
+  bool HasConstantHessian() const override { return autodiff_internal::DeclaresConstantHessian<Cost>::value; }
   DerivativeSource derivative_source() const override { return DerivativeSource::kAutomatic; }
 
  private:
-  template <class Jet>
-  Jet Run(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p) const {
-    std::array<Jet, kNx> xj;
-    std::array<Jet, kNu> uj;
-    std::array<Jet, kNp> pj;
-    autodiff_internal::Seed<Jet, kNx>(x.data(), 0, xj);
-    autodiff_internal::Seed<Jet, kNu>(u.data(), kNx, uj);
-    autodiff_internal::Seed<Jet, kNp>(p.data(), kNx + kNu, pj);
-    return cost_(xj.data(), uj.data(), pj.data());
-  }
   Cost cost_;
 };
 
@@ -187,38 +374,50 @@ class AutoDiffTerminalCost final : public CostModel {
   static constexpr int kNx = Cost::kNx, kNp = Cost::kNp;
   static constexpr int kNz = kNx + kNp;
 
-  explicit AutoDiffTerminalCost(Cost cost) : CostModel(kNx, 0, kNp), cost_(std::move(cost)) {}
-  const Cost& cost() const { return cost_; }
+  explicit AutoDiffTerminalCost(Cost cost) : CostModel(kNx, 0, kNp), cost_{std::move(cost)} {}
+  const Cost& cost() const { return cost_.terminal; }
 
   double Evaluate(const ConstVectorRef& x, const ConstVectorRef&,
                   const ConstVectorRef& p) const override {
-    return cost_(x.data(), p.data());
+    return cost_.terminal(x.data(), p.data());
   }
   double Gradient(const ConstVectorRef& x, const ConstVectorRef&, const ConstVectorRef& p,
                   VectorRef gradient) const override {
-    const auto value = Run<ceres::Jet<double, kNz>>(x, p);
-    gradient = value.v;
-    return value.a;
+    return autodiff_internal::ScalarGradient<kNz, kNx, 0, kNp>(cost_, x.data(), nullptr, p.data(), gradient);
+  }
+  double GradientWrtStateControl(const ConstVectorRef& x, const ConstVectorRef&, const ConstVectorRef& p,
+                                 VectorRef gradient) const override {
+    return autodiff_internal::ScalarGradient<kNx, kNx, 0, kNp>(cost_, x.data(), nullptr, p.data(), gradient);
   }
   double GradientAndHessian(const ConstVectorRef& x, const ConstVectorRef&, const ConstVectorRef& p,
                             VectorRef gradient, MatrixRef hessian) const override {
-    const auto value = Run<SecondOrderJet<kNz>>(x, p);
-    gradient = value.v;
-    hessian = value.h;
-    return value.a;
+    return autodiff_internal::ScalarGradientAndHessian<kNz, kNx, 0, kNp>(cost_, x.data(), nullptr, p.data(),
+                                                                          gradient, hessian);
   }
+  double GradientAndHessianWrtStateControl(const ConstVectorRef& x, const ConstVectorRef&, const ConstVectorRef& p,
+                                           VectorRef gradient, MatrixRef hessian) const override {
+    return autodiff_internal::ScalarGradientAndHessian<kNx, kNx, 0, kNp>(cost_, x.data(), nullptr, p.data(),
+                                                                          gradient, hessian);
+  }
+  bool GradientAndHessianReference(const ConstVectorRef& x, const ConstVectorRef&, const ConstVectorRef& p,
+                                   VectorRef gradient, MatrixRef hessian) const override {
+    autodiff_internal::ScalarHessianBySecondOrderJet<kNx, 0, kNp>(cost_, x.data(), nullptr, p.data(), gradient,
+                                                                   hessian);
+    return true;
+  }
+  bool HasConstantHessian() const override { return autodiff_internal::DeclaresConstantHessian<Cost>::value; }
   DerivativeSource derivative_source() const override { return DerivativeSource::kAutomatic; }
 
  private:
-  template <class Jet>
-  Jet Run(const ConstVectorRef& x, const ConstVectorRef& p) const {
-    std::array<Jet, kNx> xj;
-    std::array<Jet, kNp> pj;
-    autodiff_internal::Seed<Jet, kNx>(x.data(), 0, xj);
-    autodiff_internal::Seed<Jet, kNp>(p.data(), kNx, pj);
-    return cost_(xj.data(), pj.data());
-  }
-  Cost cost_;
+  // Φ(x; θ) called as ℓ(x, u; θ) with no u, so the stage-cost kernels serve it.
+  struct AsStage {
+    Cost terminal;
+    template <class T>
+    T operator()(const T* x, const T*, const T* p) const {
+      return terminal(x, p);
+    }
+  };
+  AsStage cost_;
 };
 
 // InitialStateModel for a templated x_0(θ).
@@ -228,34 +427,35 @@ class AutoDiffInitialState final : public InitialStateModel {
   static constexpr int kNx = Init::kNx, kNp = Init::kNp;
   static_assert(kNp > 0, "an initial state that depends on no parameter is a fixed x0");
 
-  explicit AutoDiffInitialState(Init init) : InitialStateModel(kNx, kNp), init_(std::move(init)) {}
+  explicit AutoDiffInitialState(Init init) : InitialStateModel(kNx, kNp), init_{std::move(init)} {}
 
-  void Evaluate(const ConstVectorRef& p, VectorRef x0) const override { init_(p.data(), x0.data()); }
+  void Evaluate(const ConstVectorRef& p, VectorRef x0) const override { init_.init(p.data(), x0.data()); }
   void Jacobian(const ConstVectorRef& p, VectorRef x0, MatrixRef jacobian) const override {
-    using Jet = ceres::Jet<double, kNp>;
-    std::array<Jet, kNp> pj;
-    std::array<Jet, kNx> out;
-    autodiff_internal::Seed<Jet, kNp>(p.data(), 0, pj);
-    init_(pj.data(), out.data());
-    for (int i = 0; i < kNx; ++i) {
-      x0[i] = out[i].a;
-      jacobian.row(i) = out[i].v.transpose();
-    }
+    autodiff_internal::VectorJacobian<kNp, 0, 0, kNp, kNx>(init_, nullptr, nullptr, p.data(), x0.data(), jacobian);
   }
   void WeightedHessian(const ConstVectorRef& p, const ConstVectorRef& lambda,
                        MatrixRef hessian) const override {
-    using Jet = SecondOrderJet<kNp>;
-    std::array<Jet, kNp> pj;
-    std::array<Jet, kNx> out;
-    autodiff_internal::Seed<Jet, kNp>(p.data(), 0, pj);
-    init_(pj.data(), out.data());
-    hessian.setZero();
-    for (int i = 0; i < kNx; ++i) hessian += lambda[i] * out[i].h;
+    autodiff_internal::VectorWeightedHessian<kNp, 0, 0, kNp, kNx>(init_, nullptr, nullptr, p.data(), lambda.data(),
+                                                                   hessian);
+  }
+  bool WeightedHessianReference(const ConstVectorRef& p, const ConstVectorRef& lambda,
+                                MatrixRef hessian) const override {
+    autodiff_internal::VectorWeightedHessianBySecondOrderJet<0, 0, kNp, kNx>(init_, nullptr, nullptr, p.data(),
+                                                                            lambda.data(), hessian);
+    return true;
   }
   DerivativeSource derivative_source() const override { return DerivativeSource::kAutomatic; }
 
  private:
-  Init init_;
+  // x_0(θ) called as f(x, u, p, out) with empty x and u, so the vector kernels serve it.
+  struct AsMap {
+    Init init;
+    template <class T>
+    void operator()(const T*, const T*, const T* p, T* x0) const {
+      init(p, x0);
+    }
+  };
+  AsMap init_;
 };
 
 // ConstraintModel for a templated path constraint g(x, u; θ) (kNu = 0: a terminal constraint
@@ -274,33 +474,23 @@ class AutoDiffConstraint final : public ConstraintModel {
   }
   void Jacobian(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p, VectorRef value,
                 MatrixRef jacobian) const override {
-    const auto out = Run<ceres::Jet<double, kNz>>(x, u, p);
-    for (int i = 0; i < kNc; ++i) {
-      value[i] = out[i].a;
-      jacobian.row(i) = out[i].v.transpose();
-    }
+    autodiff_internal::VectorJacobian<kNz, kNx, kNu, kNp, kNc>(c_, x.data(), u.data(), p.data(), value.data(),
+                                                                jacobian);
   }
   void WeightedHessian(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
                        const ConstVectorRef& lambda, MatrixRef hessian) const override {
-    const auto out = Run<SecondOrderJet<kNz>>(x, u, p);
-    hessian.setZero();
-    for (int i = 0; i < kNc; ++i) hessian += lambda[i] * out[i].h;
+    autodiff_internal::VectorWeightedHessian<kNz, kNx, kNu, kNp, kNc>(c_, x.data(), u.data(), p.data(),
+                                                                       lambda.data(), hessian);
+  }
+  bool WeightedHessianReference(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
+                                const ConstVectorRef& lambda, MatrixRef hessian) const override {
+    autodiff_internal::VectorWeightedHessianBySecondOrderJet<kNx, kNu, kNp, kNc>(c_, x.data(), u.data(), p.data(),
+                                                                                lambda.data(), hessian);
+    return true;
   }
   DerivativeSource derivative_source() const override { return DerivativeSource::kAutomatic; }
 
  private:
-  template <class Jet>
-  std::array<Jet, kNc> Run(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p) const {
-    std::array<Jet, kNx> xj;
-    std::array<Jet, kNu> uj;
-    std::array<Jet, kNp> pj;
-    std::array<Jet, kNc> out;
-    autodiff_internal::Seed<Jet, kNx>(x.data(), 0, xj);
-    autodiff_internal::Seed<Jet, kNu>(u.data(), kNx, uj);
-    autodiff_internal::Seed<Jet, kNp>(p.data(), kNx + kNu, pj);
-    c_(xj.data(), uj.data(), pj.data(), out.data());
-    return out;
-  }
   Constraint c_;
 };
 

@@ -29,6 +29,13 @@ class ConstraintModel {
   // hessian = Σ_i λ_i ∇²_z c_i, nz × nz.
   virtual void WeightedHessian(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
                                const ConstVectorRef& lambda, MatrixRef hessian) const = 0;
+  // An independent computation of WeightedHessian for tests and benchmarks (AutoDiff models:
+  // dense forward second-order jets, the engine before the tape). False (nothing written) if none.
+  virtual bool WeightedHessianReference(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
+                                        const ConstVectorRef& lambda, MatrixRef hessian) const {
+    (void)x, (void)u, (void)p, (void)lambda, (void)hessian;
+    return false;
+  }
   virtual DerivativeSource derivative_source() const = 0;
 
  private:

@@ -26,6 +26,24 @@ class CostModel {
   virtual double GradientAndHessian(const ConstVectorRef& x, const ConstVectorRef& u,
                                     const ConstVectorRef& p, VectorRef gradient,
                                     MatrixRef hessian) const = 0;
+  // The same over w = (x, u) only (terminal: x), θ held fixed (DDP, iLQR). Defaults take the
+  // leading block of the full derivatives; AutoDiff costs differentiate fewer directions.
+  virtual double GradientWrtStateControl(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
+                                         VectorRef gradient) const;
+  virtual double GradientAndHessianWrtStateControl(const ConstVectorRef& x, const ConstVectorRef& u,
+                                                   const ConstVectorRef& p, VectorRef gradient,
+                                                   MatrixRef hessian) const;
+  // An independent computation of the second derivatives above, for tests and benchmarks
+  // (AutoDiff models: dense forward second-order jets, the engine before the tape). Returns false
+  // (and writes nothing) for a model that has none.
+  virtual bool GradientAndHessianReference(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
+                                           VectorRef gradient, MatrixRef hessian) const {
+    (void)x, (void)u, (void)p, (void)gradient, (void)hessian;
+    return false;
+  }
+  // True if ∇²ℓ does not depend on the point (quadratic costs): solvers may compute it once
+  // per stage and afterwards ask only for gradients.
+  virtual bool HasConstantHessian() const { return false; }
   virtual DerivativeSource derivative_source() const = 0;
 
  private:

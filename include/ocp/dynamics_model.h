@@ -49,6 +49,22 @@ class DynamicsModel {
   // WeightedHessian with unit vectors; AutoDiffDynamics does it in one pass.
   virtual void SecondOrderDerivatives(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
                                       VectorRef x_next, MatrixRef jacobian, MatrixRef hessians) const;
+  // The same over w = (x, u) only, θ held fixed (DDP, iLQR): jacobian is nx × (nx + nu), hessian
+  // (nx + nu)². Defaults take the leading block of the full derivatives (in per-thread scratch);
+  // AutoDiffDynamics differentiates in nx + nu directions instead of nz.
+  virtual void JacobianWrtStateControl(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
+                                       VectorRef x_next, MatrixRef jacobian) const;
+  virtual void WeightedHessianWrtStateControl(const ConstVectorRef& x, const ConstVectorRef& u,
+                                              const ConstVectorRef& p, const ConstVectorRef& lambda,
+                                              MatrixRef hessian) const;
+  // An independent computation of the second derivatives above, for tests and benchmarks
+  // (AutoDiff models: dense forward second-order jets, the engine before the tape). Returns false
+  // (and writes nothing) for a model that has none.
+  virtual bool WeightedHessianReference(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
+                                        const ConstVectorRef& lambda, MatrixRef hessian) const {
+    (void)x, (void)u, (void)p, (void)lambda, (void)hessian;
+    return false;
+  }
   // False for models without second derivatives (solvers then use Gauss-Newton).
   virtual bool HasSecondDerivatives() const { return true; }
   virtual DerivativeSource derivative_source() const = 0;

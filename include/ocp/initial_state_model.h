@@ -21,6 +21,13 @@ class InitialStateModel {
   // hessian = Σ_i λ_i ∇²_θ x_0,i (np × np).
   virtual void WeightedHessian(const ConstVectorRef& p, const ConstVectorRef& lambda,
                                MatrixRef hessian) const = 0;
+  // An independent computation of WeightedHessian for tests (AutoDiff: dense forward
+  // second-order jets). False (nothing written) if the model has none.
+  virtual bool WeightedHessianReference(const ConstVectorRef& p, const ConstVectorRef& lambda,
+                                        MatrixRef hessian) const {
+    (void)p, (void)lambda, (void)hessian;
+    return false;
+  }
   virtual DerivativeSource derivative_source() const = 0;
 
  private:

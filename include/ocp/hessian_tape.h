@@ -1,0 +1,392 @@
+// Second derivatives by forward-over-reverse automatic differentiation: λ·∇²F at a few times
+// the cost of the Jacobian, where SecondOrderJet<N> pays O(N²) per operation.
+//
+// How: the templated model runs once with TapedScalar<N>, whose operations compute forward-mode
+// values (value + N-direction tangent, exactly what ceres::Jet<double, N> computes: the Jacobian
+// comes out of this sweep) and record each operation on a HessianTape<N>. A reverse sweep then
+// propagates the adjoint of s = Σ_i λ_i F_i backwards in the same value-plus-tangent arithmetic:
+// the adjoint of input j is ∂s/∂z_j, and its tangent is the j-th row of ∇²s = Σ_i λ_i ∇²F_i.
+// Cost: one forward Jet sweep plus one reverse sweep of ~2× its flops, for any number of outputs;
+// the dense Hessians of the individual outputs are never formed.
+//
+// Each operation is stored as its kind, its operands and its local first and second partial
+// derivatives (scalars): the reverse sweep needs nothing else but the operands' tangents.
+// The tape's buffers grow to the largest model recorded on them and are then reused, so a
+// thread that keeps one tape (see ThreadTape) allocates nothing after its first evaluation.
+// A tape is not thread-safe; a scalar refers to the tape it was recorded on.
+//
+// Constants (doubles, T(c), or inputs that are not differentiated) carry no tape entry: an
+// operation between constants is plain double arithmetic, and one with a constant operand
+// records a cheaper linear or unary node.
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace ocp {
+
+template <int N>
+class HessianTape;
+
+// The scalar type model code is evaluated with. `index` < 0: a constant, no tape entry.
+template <int N>
+struct TapedScalar {
+  double a = 0.0;                  // value
+  int index = -1;                  // node on the tape, or -1 for a constant
+  HessianTape<N>* tape = nullptr;  // the tape it was recorded on (null for a constant)
+
+  TapedScalar() = default;
+  // A constant: implicit, so that `T(2.0)`, `2.0 * x` and `x + 1` work in model code.
+  TapedScalar(double value) : a(value) {}  // NOLINT
+
+  TapedScalar& operator+=(const TapedScalar& g) { return *this = *this + g; }
+  TapedScalar& operator-=(const TapedScalar& g) { return *this = *this - g; }
+  TapedScalar& operator*=(const TapedScalar& g) { return *this = *this * g; }
+  TapedScalar& operator/=(const TapedScalar& g) { return *this = *this / g; }
+};
+
+template <int N>
+class HessianTape {
+ public:
+  using Tangent = Eigen::Matrix<double, N, 1>;
+  using TangentMap = Eigen::Map<Tangent>;
+  using ConstTangentMap = Eigen::Map<const Tangent>;
+
+  // Forgets every node (keeps the buffers).
+  void Clear() { size_ = 0; }
+  int size() const { return size_; }
+
+  // An input with the given value, seeded in direction `direction` ∈ [0, N).
+  TapedScalar<N> Input(double value, int direction) {
+    TapedScalar<N> s = Push(Node{kInput, -1, -1, 0, 0, 0, 0, 0}, value);
+    WritableTangent(s.index).setZero();
+    WritableTangent(s.index)[direction] = 1.0;
+    return s;
+  }
+
+  // Forward results: the value and the tangent (row of the Jacobian) of a recorded scalar.
+  double Value(const TapedScalar<N>& s) const { return s.a; }
+  ConstTangentMap TangentOf(int index) const { return ConstTangentMap(tangents_.data() + std::size_t(index) * N); }
+
+  // Reverse sweep for s = Σ_i weights[i] · outputs[i]. Afterwards, for an input node j,
+  // Gradient(j) = ∂s/∂z_j and HessianRow(j) = ∂²s/∂z_j∂z (row j of ∇²s over the N directions).
+  void Reverse(const TapedScalar<N>* outputs, const double* weights, int count) {
+    const std::size_t n = static_cast<std::size_t>(size_);
+    if (adjoint_values_.size() < values_.size()) {  // grows with the forward buffers, then stays
+      adjoint_values_.resize(values_.size());
+      adjoint_tangents_.resize(tangents_.size());
+    }
+    std::fill(adjoint_values_.begin(), adjoint_values_.begin() + n, 0.0);
+    std::fill(adjoint_tangents_.begin(), adjoint_tangents_.begin() + n * N, 0.0);
+    for (int i = 0; i < count; ++i) {
+      if (outputs[i].index >= 0) adjoint_values_[outputs[i].index] += weights[i];
+    }
+    for (std::size_t c = n; c-- > 0;) {
+      const Node& node = nodes_[c];
+      const double ca = adjoint_values_[c];
+      const ConstTangentMap cv(adjoint_tangents_.data() + c * N);
+      switch (node.kind) {
+        case kInput:  // nothing flows further back
+          break;
+        case kLinear:  // c = d·a + k
+          adjoint_values_[node.a] += node.da * ca;
+          AdjointTangent(node.a) += node.da * cv;
+          break;
+        case kAdd:
+          adjoint_values_[node.a] += ca;
+          AdjointTangent(node.a) += cv;
+          adjoint_values_[node.b] += ca;
+          AdjointTangent(node.b) += cv;
+          break;
+        case kSub:
+          adjoint_values_[node.a] += ca;
+          AdjointTangent(node.a) += cv;
+          adjoint_values_[node.b] -= ca;
+          AdjointTangent(node.b) -= cv;
+          break;
+        case kMul: {  // ∂c/∂a = b and ∂c/∂b = a, as value-plus-tangent
+          const double va = values_[node.a], vb = values_[node.b];
+          adjoint_values_[node.a] += ca * vb;
+          adjoint_values_[node.b] += ca * va;
+          AdjointTangent(node.a) += vb * cv + ca * TangentOf(node.b);
+          AdjointTangent(node.b) += va * cv + ca * TangentOf(node.a);
+          break;
+        }
+        case kUnary:  // ∂c/∂a = φ'(a) + φ''(a) ȧ
+          adjoint_values_[node.a] += ca * node.da;
+          AdjointTangent(node.a) += node.da * cv + (ca * node.daa) * TangentOf(node.a);
+          break;
+        case kBinary: {  // ∂c/∂a = φ_a + φ_aa ȧ + φ_ab ḃ, ∂c/∂b = φ_b + φ_ab ȧ + φ_bb ḃ
+          adjoint_values_[node.a] += ca * node.da;
+          adjoint_values_[node.b] += ca * node.db;
+          const ConstTangentMap ta = TangentOf(node.a), tb = TangentOf(node.b);
+          AdjointTangent(node.a) += node.da * cv + (ca * node.daa) * ta + (ca * node.dab) * tb;
+          AdjointTangent(node.b) += node.db * cv + (ca * node.dab) * ta + (ca * node.dbb) * tb;
+          break;
+        }
+      }
+    }
+  }
+  double Gradient(int input_index) const { return adjoint_values_[input_index]; }
+  ConstTangentMap HessianRow(int input_index) const {
+    return ConstTangentMap(adjoint_tangents_.data() + std::size_t(input_index) * N);
+  }
+
+  // ---- recording (called by the operators below) ---------------------------------------------
+  // c = d·a + k for a recorded a.
+  TapedScalar<N> Linear(const TapedScalar<N>& a, double d, double k) {
+    TapedScalar<N> c = Push(Node{kLinear, a.index, -1, d, 0, 0, 0, 0}, d * a.a + k);
+    WritableTangent(c.index) = d * TangentOf(a.index);
+    return c;
+  }
+  // c = a ± b, both recorded.
+  TapedScalar<N> AddSub(const TapedScalar<N>& a, const TapedScalar<N>& b, bool subtract) {
+    TapedScalar<N> c = Push(Node{subtract ? kSub : kAdd, a.index, b.index, 0, 0, 0, 0, 0}, subtract ? a.a - b.a : a.a + b.a);
+    if (subtract) {
+      WritableTangent(c.index) = TangentOf(a.index) - TangentOf(b.index);
+    } else {
+      WritableTangent(c.index) = TangentOf(a.index) + TangentOf(b.index);
+    }
+    return c;
+  }
+  // c = a·b, both recorded.
+  TapedScalar<N> Mul(const TapedScalar<N>& a, const TapedScalar<N>& b) {
+    TapedScalar<N> c = Push(Node{kMul, a.index, b.index, 0, 0, 0, 0, 0}, a.a * b.a);
+    WritableTangent(c.index) = a.a * TangentOf(b.index) + b.a * TangentOf(a.index);
+    return c;
+  }
+  // c = φ(a) given φ(a), φ'(a), φ''(a), a recorded.
+  TapedScalar<N> Unary(const TapedScalar<N>& a, double value, double d1, double d2) {
+    TapedScalar<N> c = Push(Node{kUnary, a.index, -1, d1, 0, d2, 0, 0}, value);
+    WritableTangent(c.index) = d1 * TangentOf(a.index);
+    return c;
+  }
+  // c = φ(a, b) given φ and its partials, both recorded.
+  TapedScalar<N> Binary(const TapedScalar<N>& a, const TapedScalar<N>& b, double value, double da, double db,
+                        double daa, double dab, double dbb) {
+    TapedScalar<N> c = Push(Node{kBinary, a.index, b.index, da, db, daa, dab, dbb}, value);
+    WritableTangent(c.index) = da * TangentOf(a.index) + db * TangentOf(b.index);
+    return c;
+  }
+
+ private:
+  enum Kind : int { kInput, kLinear, kAdd, kSub, kMul, kUnary, kBinary };
+  struct Node {
+    Kind kind;
+    int a, b;                      // operand nodes
+    double da, db, daa, dab, dbb;  // local partials (kLinear: da = d; kUnary: da = φ', daa = φ'')
+  };
+
+  TapedScalar<N> Push(const Node& node, double value) {
+    if (size_ == static_cast<int>(nodes_.size())) Grow();
+    TapedScalar<N> s;
+    s.a = value;
+    s.index = size_++;
+    s.tape = this;
+    nodes_[s.index] = node;
+    values_[s.index] = value;
+    return s;
+  }
+  // Doubles the buffers (the only allocation: a thread's first evaluations of its largest model).
+  void Grow() {
+    const std::size_t capacity = std::max<std::size_t>(256, 2 * nodes_.size());
+    nodes_.resize(capacity);
+    values_.resize(capacity);
+    tangents_.resize(capacity * N);
+  }
+  TangentMap WritableTangent(int index) { return TangentMap(tangents_.data() + std::size_t(index) * N); }
+  TangentMap AdjointTangent(int index) { return TangentMap(adjoint_tangents_.data() + std::size_t(index) * N); }
+
+  int size_ = 0;                                           // nodes recorded (buffers hold more)
+  std::vector<Node> nodes_;
+  std::vector<double> values_, tangents_;                 // forward sweep: value and N tangents per node
+  std::vector<double> adjoint_values_, adjoint_tangents_;  // reverse sweep
+};
+
+// One tape per thread and width, reused across evaluations (models are shared between threads).
+template <int N>
+HessianTape<N>& ThreadTape() {
+  thread_local HessianTape<N> tape;
+  return tape;
+}
+
+namespace tape_internal {
+template <int N>
+HessianTape<N>* TapeOf(const TapedScalar<N>& f, const TapedScalar<N>& g) {
+  return f.tape != nullptr ? f.tape : g.tape;
+}
+// φ(f) for a scalar with φ(a), φ'(a), φ''(a) given.
+template <int N>
+TapedScalar<N> Chain(const TapedScalar<N>& f, double value, double d1, double d2) {
+  return f.index < 0 ? TapedScalar<N>(value) : f.tape->Unary(f, value, d1, d2);
+}
+// φ(f, g) with its partials; falls back to the unary form when one side is constant.
+template <int N>
+TapedScalar<N> Chain(const TapedScalar<N>& f, const TapedScalar<N>& g, double value, double df, double dg,
+                     double dff, double dfg, double dgg) {
+  if (f.index < 0 && g.index < 0) return TapedScalar<N>(value);
+  if (g.index < 0) return f.tape->Unary(f, value, df, dff);
+  if (f.index < 0) return g.tape->Unary(g, value, dg, dgg);
+  return f.tape->Binary(f, g, value, df, dg, dff, dfg, dgg);
+}
+}  // namespace tape_internal
+
+// ---- arithmetic -------------------------------------------------------------------------------
+template <int N> TapedScalar<N> operator+(const TapedScalar<N>& f) { return f; }
+template <int N> TapedScalar<N> operator-(const TapedScalar<N>& f) {
+  return f.index < 0 ? TapedScalar<N>(-f.a) : f.tape->Linear(f, -1.0, 0.0);
+}
+template <int N> TapedScalar<N> operator+(const TapedScalar<N>& f, const TapedScalar<N>& g) {
+  if (f.index < 0 && g.index < 0) return TapedScalar<N>(f.a + g.a);
+  if (g.index < 0) return f.tape->Linear(f, 1.0, g.a);
+  if (f.index < 0) return g.tape->Linear(g, 1.0, f.a);
+  return f.tape->AddSub(f, g, false);
+}
+template <int N> TapedScalar<N> operator-(const TapedScalar<N>& f, const TapedScalar<N>& g) {
+  if (f.index < 0 && g.index < 0) return TapedScalar<N>(f.a - g.a);
+  if (g.index < 0) return f.tape->Linear(f, 1.0, -g.a);
+  if (f.index < 0) return g.tape->Linear(g, -1.0, f.a);
+  return f.tape->AddSub(f, g, true);
+}
+template <int N> TapedScalar<N> operator*(const TapedScalar<N>& f, const TapedScalar<N>& g) {
+  if (f.index < 0 && g.index < 0) return TapedScalar<N>(f.a * g.a);
+  if (g.index < 0) return f.tape->Linear(f, g.a, 0.0);
+  if (f.index < 0) return g.tape->Linear(g, f.a, 0.0);
+  return f.tape->Mul(f, g);
+}
+// q = f/g: ∂f = 1/g, ∂g = -q/g, ∂ff = 0, ∂fg = -1/g², ∂gg = 2q/g².
+template <int N> TapedScalar<N> operator/(const TapedScalar<N>& f, const TapedScalar<N>& g) {
+  if (g.index < 0) {
+    return f.index < 0 ? TapedScalar<N>(f.a / g.a) : f.tape->Linear(f, 1.0 / g.a, 0.0);
+  }
+  const double inv = 1.0 / g.a, q = f.a * inv;
+  return tape_internal::Chain(f, g, q, inv, -q * inv, 0.0, -inv * inv, 2.0 * q * inv * inv);
+}
+// Mixed with double (the model writes `2.0 * x`, `x - 1`): through the implicit constant.
+template <int N> TapedScalar<N> operator+(const TapedScalar<N>& f, double s) { return f + TapedScalar<N>(s); }
+template <int N> TapedScalar<N> operator+(double s, const TapedScalar<N>& f) { return TapedScalar<N>(s) + f; }
+template <int N> TapedScalar<N> operator-(const TapedScalar<N>& f, double s) { return f - TapedScalar<N>(s); }
+template <int N> TapedScalar<N> operator-(double s, const TapedScalar<N>& f) { return TapedScalar<N>(s) - f; }
+template <int N> TapedScalar<N> operator*(const TapedScalar<N>& f, double s) { return f * TapedScalar<N>(s); }
+template <int N> TapedScalar<N> operator*(double s, const TapedScalar<N>& f) { return TapedScalar<N>(s) * f; }
+template <int N> TapedScalar<N> operator/(const TapedScalar<N>& f, double s) { return f / TapedScalar<N>(s); }
+template <int N> TapedScalar<N> operator/(double s, const TapedScalar<N>& f) { return TapedScalar<N>(s) / f; }
+
+// ---- comparisons (by value, as for ceres::Jet) ------------------------------------------------
+#define OCP_TAPE_COMPARISON(op)                                                                       \
+  template <int N> bool operator op(const TapedScalar<N>& f, const TapedScalar<N>& g) { return f.a op g.a; } \
+  template <int N> bool operator op(const TapedScalar<N>& f, double s) { return f.a op s; }               \
+  template <int N> bool operator op(double s, const TapedScalar<N>& g) { return s op g.a; }
+OCP_TAPE_COMPARISON(<)
+OCP_TAPE_COMPARISON(<=)
+OCP_TAPE_COMPARISON(>)
+OCP_TAPE_COMPARISON(>=)
+OCP_TAPE_COMPARISON(==)
+OCP_TAPE_COMPARISON(!=)
+#undef OCP_TAPE_COMPARISON
+
+// ---- elementary functions (the set SecondOrderJet has; found by argument-dependent lookup) -----
+template <int N> TapedScalar<N> sin(const TapedScalar<N>& f) {
+  const double s = std::sin(f.a);
+  return tape_internal::Chain(f, s, std::cos(f.a), -s);
+}
+template <int N> TapedScalar<N> cos(const TapedScalar<N>& f) {
+  const double c = std::cos(f.a);
+  return tape_internal::Chain(f, c, -std::sin(f.a), -c);
+}
+template <int N> TapedScalar<N> tan(const TapedScalar<N>& f) {
+  const double t = std::tan(f.a), d = 1.0 + t * t;
+  return tape_internal::Chain(f, t, d, 2.0 * t * d);
+}
+template <int N> TapedScalar<N> asin(const TapedScalar<N>& f) {
+  const double w = 1.0 - f.a * f.a, d = 1.0 / std::sqrt(w);
+  return tape_internal::Chain(f, std::asin(f.a), d, f.a * d / w);
+}
+template <int N> TapedScalar<N> acos(const TapedScalar<N>& f) {
+  const double w = 1.0 - f.a * f.a, d = 1.0 / std::sqrt(w);
+  return tape_internal::Chain(f, std::acos(f.a), -d, -f.a * d / w);
+}
+template <int N> TapedScalar<N> atan(const TapedScalar<N>& f) {
+  const double d = 1.0 / (1.0 + f.a * f.a);
+  return tape_internal::Chain(f, std::atan(f.a), d, -2.0 * f.a * d * d);
+}
+template <int N> TapedScalar<N> sinh(const TapedScalar<N>& f) {
+  const double s = std::sinh(f.a);
+  return tape_internal::Chain(f, s, std::cosh(f.a), s);
+}
+template <int N> TapedScalar<N> cosh(const TapedScalar<N>& f) {
+  const double c = std::cosh(f.a);
+  return tape_internal::Chain(f, c, std::sinh(f.a), c);
+}
+template <int N> TapedScalar<N> tanh(const TapedScalar<N>& f) {
+  const double t = std::tanh(f.a), d = 1.0 - t * t;
+  return tape_internal::Chain(f, t, d, -2.0 * t * d);
+}
+template <int N> TapedScalar<N> exp(const TapedScalar<N>& f) {
+  const double e = std::exp(f.a);
+  return tape_internal::Chain(f, e, e, e);
+}
+template <int N> TapedScalar<N> log(const TapedScalar<N>& f) {
+  const double inv = 1.0 / f.a;
+  return tape_internal::Chain(f, std::log(f.a), inv, -inv * inv);
+}
+template <int N> TapedScalar<N> sqrt(const TapedScalar<N>& f) {
+  const double s = std::sqrt(f.a);
+  return tape_internal::Chain(f, s, 0.5 / s, -0.25 / (s * f.a));
+}
+template <int N> TapedScalar<N> abs(const TapedScalar<N>& f) { return f.a < 0.0 ? -f : f; }
+template <int N> TapedScalar<N> fabs(const TapedScalar<N>& f) { return abs(f); }
+template <int N> TapedScalar<N> pow(const TapedScalar<N>& f, double b) {
+  return tape_internal::Chain(f, std::pow(f.a, b), b * std::pow(f.a, b - 1.0), b * (b - 1.0) * std::pow(f.a, b - 2.0));
+}
+template <int N> TapedScalar<N> pow(double base, const TapedScalar<N>& g) {
+  const double value = std::pow(base, g.a), l = std::log(base);
+  return tape_internal::Chain(g, value, value * l, value * l * l);
+}
+template <int N> TapedScalar<N> pow(const TapedScalar<N>& f, const TapedScalar<N>& g) {
+  const double value = std::pow(f.a, g.a), l = std::log(f.a), fg1 = std::pow(f.a, g.a - 1.0);
+  return tape_internal::Chain(f, g, value, g.a * fg1, value * l, g.a * (g.a - 1.0) * std::pow(f.a, g.a - 2.0),
+                              fg1 * (1.0 + g.a * l), value * l * l);
+}
+template <int N> TapedScalar<N> atan2(const TapedScalar<N>& y, const TapedScalar<N>& x) {
+  const double r2 = x.a * x.a + y.a * y.a, inv2 = 1.0 / (r2 * r2);
+  return tape_internal::Chain(y, x, std::atan2(y.a, x.a), x.a / r2, -y.a / r2, -2.0 * x.a * y.a * inv2,
+                              (y.a * y.a - x.a * x.a) * inv2, 2.0 * x.a * y.a * inv2);
+}
+template <int N> TapedScalar<N> hypot(const TapedScalar<N>& x, const TapedScalar<N>& y) {
+  const double r = std::hypot(x.a, y.a), r3 = r * r * r;
+  return tape_internal::Chain(x, y, r, x.a / r, y.a / r, y.a * y.a / r3, -x.a * y.a / r3, x.a * x.a / r3);
+}
+template <int N> TapedScalar<N> fmax(const TapedScalar<N>& f, const TapedScalar<N>& g) { return f.a < g.a ? g : f; }
+template <int N> TapedScalar<N> fmin(const TapedScalar<N>& f, const TapedScalar<N>& g) { return g.a < f.a ? g : f; }
+template <int N> bool isfinite(const TapedScalar<N>& f) { return std::isfinite(f.a); }
+
+}  // namespace ocp
+
+namespace Eigen {
+// Lets model code hold TapedScalar in fixed-size Eigen vectors and matrices.
+template <int N>
+struct NumTraits<ocp::TapedScalar<N>> : GenericNumTraits<ocp::TapedScalar<N>> {
+  using Real = ocp::TapedScalar<N>;
+  using NonInteger = ocp::TapedScalar<N>;
+  using Nested = ocp::TapedScalar<N>;
+  using Literal = double;
+  enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 1, ReadCost = 2, AddCost = 3 * N, MulCost = 5 * N };
+  static Real epsilon() { return Real(std::numeric_limits<double>::epsilon()); }
+  static Real dummy_precision() { return Real(1e-12); }
+  static Real highest() { return Real(std::numeric_limits<double>::max()); }
+  static Real lowest() { return Real(std::numeric_limits<double>::lowest()); }
+  static int digits10() { return NumTraits<double>::digits10(); }
+};
+template <int N, typename BinaryOp>
+struct ScalarBinaryOpTraits<ocp::TapedScalar<N>, double, BinaryOp> {
+  using ReturnType = ocp::TapedScalar<N>;
+};
+template <int N, typename BinaryOp>
+struct ScalarBinaryOpTraits<double, ocp::TapedScalar<N>, BinaryOp> {
+  using ReturnType = ocp::TapedScalar<N>;
+};
+}  // namespace Eigen
