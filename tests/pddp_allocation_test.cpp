@@ -73,6 +73,9 @@ TEST_P(PddpAllocations, IterationsDoNotAllocate) {
   options.optimize_parameters = c.optimize_parameters;
   options.second_order = c.order;
   SolveReport short_run, long_run;
+  // Per-thread buffers (the derivative tape, default-method scratch) grow on a thread's first
+  // evaluations and are reused afterwards: one solve first, so they are in place.
+  AllocationsOfSolve(problem, options, 2, &short_run);
   const long few = AllocationsOfSolve(problem, options, 2, &short_run);
   const long many = AllocationsOfSolve(problem, options, 6, &long_run);
   ASSERT_EQ(short_run.status, SolveStatus::kMaxIterations) << short_run.FullReport();

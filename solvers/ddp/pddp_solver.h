@@ -25,8 +25,11 @@
 // the Gauss-Newton Q_uu is not) and the next iteration tries the full terms again; the reason
 // then counts such iterations. W_θθ is regularised
 // by its own μ_θ ≥ μ, raised ×10 (from 1e-8 of its largest entry) until the parameter QP is
-// convex, without repeating the backward pass. Full second order stores each stage's dynamics
-// Hessians (nx·nz² doubles) once per iteration, so retries only re-contract them.
+// convex, without repeating the backward pass. Full second order evaluates V'_x·F_zz at each
+// stage of the backward pass, once V'_x is known (one forward-over-reverse sweep per stage, no
+// per-output Hessians stored); a retry with more regularisation evaluates it again, since V'_x
+// changed. With θ held fixed (DDP, iLQR) no derivative is taken with respect to θ, and constant
+// cost Hessians (CostModel::HasConstantHessian) are computed once per solve.
 // Stopping: projected gradient (converged); predicted decrease below round-off of J with the
 // line search failing (converged "acceptable" if the gradient is within √gradient_tolerance,
 // else numerical failure); cost change below cost_tolerance after a full step; max_iterations.

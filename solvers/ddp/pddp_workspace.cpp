@@ -6,20 +6,22 @@
 namespace ocp::pddp {
 
 Workspace::Workspace(const Problem& p, int parameters_optimised, bool second_order_in)
-    : second_order(second_order_in), nx(p.nx()), nu(p.nu()), np(p.np()), npo(parameters_optimised), T(p.horizon()) {
-  const int nz = nx + nu + np, nzo = nx + nu + npo, ny = nx + npo;
+    : second_order(second_order_in), nx(p.nx()), nu(p.nu()), np(p.np()), npo(parameters_optimised),
+      nd(nx + nu + npo), T(p.horizon()) {
+  const int nzo = nd, ny = nx + npo;
   X.resize(nx, T + 1);
   X_trial.resize(nx, T + 1);
   U.resize(nu, T);
   U_trial.resize(nu, T);
   theta.resize(np);
   theta_trial.resize(np);
-  jac.assign(T, Matrix(nx, nz));
-  if (second_order) dyn_hess.assign(T, Matrix(nx * nz, nz));
-  cost_grad.assign(T, Vector(nz));
-  cost_hess.assign(T, Matrix(nz, nz));
-  terminal_grad.resize(nx + np);
-  terminal_hess.resize(nx + np, nx + np);
+  jac.assign(T, Matrix(nx, nd));
+  cost_grad.assign(T, Vector(nd));
+  cost_hess.assign(T, Matrix(nd, nd));
+  cost_hess_fixed.assign(T, 0);
+  terminal_grad.resize(ny);
+  terminal_hess.resize(ny, ny);
+  if (second_order) dyn_hess.resize(nd, nd);
   k.assign(T, Vector::Zero(nu));
   K.assign(T, Matrix::Zero(nu, nx));
   M.assign(T, Matrix::Zero(nu, npo));
@@ -55,32 +57,67 @@ Workspace::Workspace(const Problem& p, int parameters_optimised, bool second_ord
 }
 
 void EvaluateDerivatives(const Problem& p, Workspace& w) {
+  const bool all = w.npo > 0;  // θ optimised: differentiate it too
   for (int t = 0; t < w.T; ++t) {
-    if (w.second_order) {
-      p.dynamics(t).SecondOrderDerivatives(w.X.col(t), w.U.col(t), w.theta, w.f, w.jac[t], w.dyn_hess[t]);
+    const auto x = w.X.col(t), u = w.U.col(t);
+    if (all) {
+      p.dynamics(t).Jacobian(x, u, w.theta, w.f, w.jac[t]);
     } else {
-      p.dynamics(t).Jacobian(w.X.col(t), w.U.col(t), w.theta, w.f, w.jac[t]);
+      p.dynamics(t).JacobianWrtStateControl(x, u, w.theta, w.f, w.jac[t]);
     }
-    p.stage_cost(t).GradientAndHessian(w.X.col(t), w.U.col(t), w.theta, w.cost_grad[t], w.cost_hess[t]);
+    const CostModel& cost = p.stage_cost(t);
+    if (w.cost_hess_fixed[t]) {
+      if (all) {
+        cost.Gradient(x, u, w.theta, w.cost_grad[t]);
+      } else {
+        cost.GradientWrtStateControl(x, u, w.theta, w.cost_grad[t]);
+      }
+    } else {
+      if (all) {
+        cost.GradientAndHessian(x, u, w.theta, w.cost_grad[t], w.cost_hess[t]);
+      } else {
+        cost.GradientAndHessianWrtStateControl(x, u, w.theta, w.cost_grad[t], w.cost_hess[t]);
+      }
+      w.cost_hess_fixed[t] = cost.HasConstantHessian();
+    }
   }
-  p.terminal_cost().GradientAndHessian(w.X.col(w.T), Vector(), w.theta, w.terminal_grad, w.terminal_hess);
+  const CostModel& terminal = p.terminal_cost();
+  const auto xT = w.X.col(w.T);
+  if (w.terminal_hess_fixed) {
+    if (all) {
+      terminal.Gradient(xT, Vector(), w.theta, w.terminal_grad);
+    } else {
+      terminal.GradientWrtStateControl(xT, Vector(), w.theta, w.terminal_grad);
+    }
+  } else {
+    if (all) {
+      terminal.GradientAndHessian(xT, Vector(), w.theta, w.terminal_grad, w.terminal_hess);
+    } else {
+      terminal.GradientAndHessianWrtStateControl(xT, Vector(), w.theta, w.terminal_grad, w.terminal_hess);
+    }
+    w.terminal_hess_fixed = terminal.HasConstantHessian();
+  }
 }
 
 void ReducedGradient(const Problem& p, Workspace& w) {
-  const int nx = w.nx, nu = w.nu, np = w.np;
+  const int nx = w.nx, nu = w.nu, npo = w.npo;
   // λ_T = Φ_x; λ_t = ℓ_x + F_xᵀ λ_{t+1} (λ kept in Vy.head(nx), free before the backward pass).
+  // ∇_θ J only for the optimised θ (zero otherwise: its derivatives were not taken).
   auto lambda = w.Vy.head(nx);
   lambda = w.terminal_grad.head(nx);
-  w.grad_theta = w.terminal_grad.tail(np);
+  w.grad_theta.setZero();
+  w.grad_theta.head(npo) = w.terminal_grad.tail(npo);
   for (int t = w.T - 1; t >= 0; --t) {
     w.grad_U.col(t) = w.cost_grad[t].segment(nx, nu);
     w.grad_U.col(t).noalias() += w.jac[t].middleCols(nx, nu).transpose() * lambda;
-    w.grad_theta += w.cost_grad[t].tail(np);
-    w.grad_theta.noalias() += w.jac[t].rightCols(np).transpose() * lambda;
+    if (npo > 0) {
+      w.grad_theta += w.cost_grad[t].tail(npo);
+      w.grad_theta.noalias() += w.jac[t].rightCols(npo).transpose() * lambda;
+    }
     w.dx.noalias() = w.jac[t].leftCols(nx).transpose() * lambda;
     lambda = w.cost_grad[t].head(nx) + w.dx;
   }
-  if (p.has_parametric_initial_state()) {
+  if (npo > 0 && p.has_parametric_initial_state()) {
     p.initial_state_model().Jacobian(w.theta, w.f, w.x0_jac);
     w.grad_theta.noalias() += w.x0_jac.transpose() * lambda;
   }
@@ -90,9 +127,9 @@ namespace {
 
 // Q expansion at stage t from V' = (Vy, Vyy) (see pddp_solver.h), then its blocks over
 // y = (x, θ) and u.
-void ExpandQ(int t, Workspace& w) {
-  const int nx = w.nx, nu = w.nu, npo = w.npo, nzo = nx + nu + npo;
-  const auto Fz = w.jac[t].leftCols(nzo);
+void ExpandQ(const Problem& p, int t, Workspace& w) {
+  const int nx = w.nx, nu = w.nu, npo = w.npo, nzo = w.nd;
+  const Matrix& Fz = w.jac[t];
   w.Qz = w.cost_grad[t].head(nzo);
   w.Qz.noalias() += Fz.transpose() * w.Vy.head(nx);
   w.Qz.tail(npo) += w.Vy.tail(npo);
@@ -104,9 +141,15 @@ void ExpandQ(int t, Workspace& w) {
     w.Qzz.bottomRows(npo).noalias() += w.Vyy.bottomLeftCorner(npo, nx) * Fz;
     w.Qzz.bottomRightCorner(npo, npo) += w.Vyy.bottomRightCorner(npo, npo);
   }
-  if (w.second_order && w.contract_dynamics_hessians) {  // V'_x·F_zz = Σ_i V'_x,i ∇²F_i, on the rows and columns kept
-    const int nz = nx + nu + w.np;
-    for (int i = 0; i < nx; ++i) w.Qzz += w.Vy[i] * w.dyn_hess[t].block(i * nz, 0, nzo, nzo);
+  if (w.second_order && w.contract_dynamics_hessians) {  // V'_x·F_zz = Σ_i V'_x,i ∇²F_i, now that V'_x is known
+    const auto x = w.X.col(t), u = w.U.col(t);
+    const auto lambda = w.Vy.head(nx);
+    if (npo > 0) {
+      p.dynamics(t).WeightedHessian(x, u, w.theta, lambda, w.dyn_hess);
+    } else {
+      p.dynamics(t).WeightedHessianWrtStateControl(x, u, w.theta, lambda, w.dyn_hess);
+    }
+    w.Qzz += w.dyn_hess;
   }
   w.Qy.head(nx) = w.Qz.head(nx);
   w.Qy.tail(npo) = w.Qz.tail(npo);
@@ -225,7 +268,7 @@ bool BackwardPass(const Problem& p, double mu, Workspace& w) {
   w.Vyy.bottomLeftCorner(npo, nx) = w.terminal_hess.block(nx, 0, npo, nx);
   w.Vyy.bottomRightCorner(npo, npo) = w.terminal_hess.block(nx, nx, npo, npo);
   for (int t = w.T - 1; t >= 0; --t) {
-    ExpandQ(t, w);
+    ExpandQ(p, t, w);
     if (!ComputeGains(p, t, mu, w)) return false;
     UpdateValue(t, w);
   }

@@ -10,26 +10,30 @@
 
 namespace ocp::pddp {
 
-// Everything an iteration reads and writes. nz = nx + nu + np (all parameters, as the models
-// differentiate them); npo = the number of parameters optimised (np, or 0 for DDP / iLQR).
+// Everything an iteration reads and writes. npo = the number of parameters optimised (np, or 0
+// for DDP / iLQR); derivatives are taken over z = (x, u, θ) when θ is optimised and over (x, u)
+// alone when it is held fixed (nd = nx + nu + npo directions: nothing differentiates θ needlessly).
 struct Workspace {
-  // second_order: keep the dynamics Hessians (nx·nz² doubles per stage) for full DDP/PDDP.
+  // second_order: full DDP/PDDP, which adds V'_x·F_zz, contracted stage by stage in the backward
+  // pass (never stored as nx Hessians per stage).
   Workspace(const Problem& problem, int parameters_optimised, bool second_order);
   bool second_order;
   // With second_order: whether this backward pass adds V'_x·F_zz (false: a Gauss-Newton pass on
   // the stored first derivatives, see PddpOptions::gauss_newton_fallback).
   bool contract_dynamics_hessians = true;
 
-  int nx, nu, np, npo, T;
+  int nx, nu, np, npo, nd, T;
   Matrix X, X_trial;          // states nx × (T+1): current and line-search trial
   Matrix U, U_trial;          // controls nu × T
   Vector theta, theta_trial;  // parameters np
-  std::vector<Matrix> jac;        // [F_x F_u F_θ] per stage, nx × nz
-  std::vector<Matrix> dyn_hess;   // ∇²_z F_i stacked per stage, (nx·nz) × nz (full second order only)
-  std::vector<Vector> cost_grad;  // ∇_z ℓ_t
-  std::vector<Matrix> cost_hess;  // ∇²_z ℓ_t
-  Vector terminal_grad;           // ∇_(x,θ) Φ
-  Matrix terminal_hess;           // ∇²_(x,θ) Φ
+  std::vector<Matrix> jac;        // [F_x F_u (F_θ)] per stage, nx × nd
+  std::vector<Vector> cost_grad;  // ∇ℓ_t over the nd directions
+  std::vector<Matrix> cost_hess;  // ∇²ℓ_t, nd × nd
+  std::vector<char> cost_hess_fixed;  // ∇²ℓ_t is constant (CostModel::HasConstantHessian) and already computed
+  bool terminal_hess_fixed = false;   // the same for Φ
+  Vector terminal_grad;           // ∇Φ over (x, θ optimised)
+  Matrix terminal_hess;           // ∇²Φ, (nx + npo)²
+  Matrix dyn_hess;                // V'_x·F_zz at the stage the backward pass is at, nd × nd
   std::vector<Vector> k;          // feedforward gains, nu
   std::vector<Matrix> K, M;       // state (nu × nx) and parameter (nu × npo) feedback gains
   Vector m;                       // parameter step, npo
@@ -46,14 +50,15 @@ struct Workspace {
   BoxQp control_qp, theta_qp;
 };
 
-// Jacobians of F (and, if w.second_order, its Hessians) and gradients/Hessians of ℓ and Φ
-// along (X, U, θ).
+// Jacobians of F and gradients/Hessians of ℓ and Φ along (X, U, θ); constant cost Hessians
+// only at the first call.
 void EvaluateDerivatives(const Problem& problem, Workspace& w);
 // ∇_U J and ∇_θ J by the adjoint recursion on the stored derivatives.
 void ReducedGradient(const Problem& problem, Workspace& w);
 // One backward pass with regularisation mu: gains k, K, M, the parameter step m and the
 // expected-reduction terms. With w.second_order and w.contract_dynamics_hessians it adds
-// V'_x·F_zz (full second order), contracted from the stored Hessians.
+// V'_x·F_zz (full second order), evaluated at each stage once V'_x is known
+// (DynamicsModel::WeightedHessian, forward-over-reverse for AutoDiff models).
 // Returns false if some Q_uu + μI is not positive definite on its free set (W_θθ is
 // regularised separately, see theta_regularization; false too if even that fails).
 bool BackwardPass(const Problem& problem, double mu, Workspace& w);
