@@ -68,6 +68,17 @@ add_library(ocpbench::ocp ALIAS ocp)
 target_include_directories(ocp PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                       $<INSTALL_INTERFACE:include>)
 target_link_libraries(ocp PUBLIC Eigen3::Eigen Ceres::ceres PRIVATE ocp_warnings)
+# One Eigen alignment for the library and every project that links it, whatever their SIMD flags:
+# a user's -march=native (AVX: 32- or 64-byte alignment) against a library built for SSE2 (16)
+# otherwise disagrees on struct layouts (static alignment) and on how Eigen's heap blocks are
+# allocated and freed (glibc malloc against Eigen's hand-made aligned malloc), and crashes when a
+# vector made on one side is freed on the other. So both sides cap alignment at 16 bytes (the
+# default x86-64 build's; wider vectors then load unaligned, which costs little on current
+# processors) and take heap blocks from malloc, which glibc aligns to 16 on 64-bit systems (Eigen's
+# own rule, which it stops applying under AddressSanitizer: sanitizer builds leave the allocator
+# to Eigen on both sides). Exported with the target (INTERFACE_COMPILE_DEFINITIONS).
+target_compile_definitions(ocp PUBLIC EIGEN_MAX_ALIGN_BYTES=16
+                                      $<$<NOT:$<BOOL:${OCP_SANITIZE}>>:EIGEN_MALLOC_ALREADY_ALIGNED=1>)
 
 # ---- built-in tasks ----------------------------------------------------------------------------
 add_library(ocp_tasks

@@ -35,6 +35,14 @@ add_test(NAME outside_project_builds_against_installed_package
                  -DSANITIZE=${OCP_SANITIZE}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/outside_project/run_outside_project.cmake)
 set_tests_properties(outside_project_builds_against_installed_package PROPERTIES TIMEOUT 600)
+# The same project compiled with the build machine's full SIMD set (AVX, AVX-512 where present),
+# which the library is not: the exported Eigen alignment settings keep the two compatible.
+add_test(NAME outside_project_with_march_native
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/outside_project_native_work
+                 -DSANITIZE=${OCP_SANITIZE} -DEXTRA_FLAGS=-march=native
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/outside_project/run_outside_project.cmake)
+set_tests_properties(outside_project_with_march_native PROPERTIES TIMEOUT 600)
 
 # The command line: listing, a solve, and bad input that must exit 2 with a one-line reason.
 if(TARGET ocpbench)

@@ -1,5 +1,6 @@
 # Installs the already-built ocpbench into a scratch prefix, then configures, builds and runs
-# tests/outside_project against it, as a user's own project would.
+# tests/outside_project against it, as a user's own project would. EXTRA_FLAGS: compiler flags of
+# the user's project that the library was not built with (e.g. -march=native).
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 function(run)
@@ -10,9 +11,9 @@ function(run)
   message(STATUS "${out}")
 endfunction()
 run(${CMAKE_COMMAND} --install ${BINARY_DIR} --prefix ${prefix})
-set(flags "")
+set(flags "${EXTRA_FLAGS}")
 if(SANITIZE)
-  set(flags "-fsanitize=address,undefined")
+  string(APPEND flags " -fsanitize=address,undefined")
 endif()
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/outside_project -B ${WORK_DIR}/build -DCMAKE_PREFIX_PATH=${prefix}
     -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS=${flags}" "-DCMAKE_EXE_LINKER_FLAGS=${flags}")
