@@ -11,12 +11,11 @@ target_link_libraries(ocpbench_cli PUBLIC ocp_tasks ocp_solvers PRIVATE ocp_warn
 add_executable(ocpbench ocpbench_main.cpp)
 target_link_libraries(ocpbench PRIVATE ocpbench_cli CLI11::CLI11 ocp_warnings)
 
-find_package(benchmark REQUIRED)
 add_executable(derivatives_benchmark derivatives_benchmark.cpp)
-target_link_libraries(derivatives_benchmark PRIVATE ocp_tasks benchmark::benchmark ocp_warnings)
+target_link_libraries(derivatives_benchmark PRIVATE ocp_tasks ocp_warnings)
 
 add_executable(pddp_backward_benchmark pddp_backward_benchmark.cpp)
-target_link_libraries(pddp_backward_benchmark PRIVATE ocp_tasks ocp_solvers benchmark::benchmark ocp_warnings)
+target_link_libraries(pddp_backward_benchmark PRIVATE ocp_tasks ocp_solvers ocp_warnings)
 
 add_executable(pddp_scaling pddp_scaling.cpp)
 target_link_libraries(pddp_scaling PRIVATE ocp_tasks ocp_solvers ocp_warnings)

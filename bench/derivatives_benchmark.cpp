@@ -1,63 +1,117 @@
-// Cost of one stage's derivatives per task (Google Benchmark): value, Jacobian (ceres::Jet) and
-// λ-weighted Hessian (SecondOrderJet) of the dynamics, gradient and Hessian of the stage cost.
-#include <benchmark/benchmark.h>
+// Cost of one stage's derivatives per task, old engine beside new, as a CSV table:
+//   build/bench/derivatives_benchmark results/derivatives.csv
+// Columns (µs per call, median of 7 batches of ≥ 2 ms each, at stage 0 of the task's default
+// horizon, x = x_0 + 0.1, u and θ the task's guess, λ = 1):
+//   value_us                   F(x, u; θ)
+//   jacobian_us                [F_x F_u F_θ] by ceres::Jet<nz>
+//   jacobian_fixed_theta_us    [F_x F_u] by ceres::Jet<nx+nu> (θ held fixed: DDP, iLQR)
+//   hessian_jet_us             λ·F_zz by SecondOrderJet<nz> (the engine before the tape)
+//   hessian_tape_us            λ·F_zz by forward-over-reverse on the tape
+//   hessian_tape_fixed_theta_us  the same over (x, u) only
+//   cost_hessian_jet_us, cost_hessian_tape_us   ∇ℓ and ∇²ℓ, old and new
+//   hessian_over_jacobian      hessian_tape_us / jacobian_us   (the target: ≤ 3)
+//   tape_speedup               hessian_jet_us / hessian_tape_us
+// Times are from one run on one machine: compare them within the table, never across machines.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <vector>
 
 #include "problems/registry.h"
 
 namespace {
 
-struct Point {
-  explicit Point(const ocp::Problem& p)
-      : x(p.nx()), u(p.initial_controls().col(0)), theta(p.nominal_theta()), lambda(ocp::Vector::Ones(p.nx())),
-        next(p.nx()), jacobian(p.nx(), p.nx() + p.nu() + p.np()), hessian(jacobian.cols(), jacobian.cols()),
-        gradient(jacobian.cols()) {
-    p.InitialState(theta, x);
-    x.array() += 0.1;
+// Median µs per call of `f` over 7 batches, each long enough (≥ 2 ms) to swamp the clock.
+double MicrosecondsPerCall(const std::function<void()>& f) {
+  using Clock = std::chrono::steady_clock;
+  auto seconds = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
+  long calls = 1;
+  for (;;) {
+    const auto start = Clock::now();
+    for (long i = 0; i < calls; ++i) f();
+    if (seconds(start, Clock::now()) >= 2e-3 || calls > (1L << 28)) break;
+    calls *= 2;
   }
-  ocp::Vector x, u, theta, lambda, next;
-  ocp::Matrix jacobian, hessian;
-  ocp::Vector gradient;
-};
-
-void Register() {
-  for (const auto& task : ocp::tasks::AllTasks()) {
-    const auto problem = std::make_shared<ocp::Problem>(task.make({}));
-    benchmark::RegisterBenchmark((task.name + "/dynamics_value").c_str(), [problem](benchmark::State& s) {
-      Point pt(*problem);
-      for (auto _ : s) {
-        problem->dynamics(0).Evaluate(pt.x, pt.u, pt.theta, pt.next);
-        benchmark::DoNotOptimize(pt.next.data());
-      }
-    });
-    benchmark::RegisterBenchmark((task.name + "/dynamics_jacobian").c_str(), [problem](benchmark::State& s) {
-      Point pt(*problem);
-      for (auto _ : s) {
-        problem->dynamics(0).Jacobian(pt.x, pt.u, pt.theta, pt.next, pt.jacobian);
-        benchmark::DoNotOptimize(pt.jacobian.data());
-      }
-    });
-    benchmark::RegisterBenchmark((task.name + "/dynamics_weighted_hessian").c_str(), [problem](benchmark::State& s) {
-      Point pt(*problem);
-      for (auto _ : s) {
-        problem->dynamics(0).WeightedHessian(pt.x, pt.u, pt.theta, pt.lambda, pt.hessian);
-        benchmark::DoNotOptimize(pt.hessian.data());
-      }
-    });
-    benchmark::RegisterBenchmark((task.name + "/stage_cost_hessian").c_str(), [problem](benchmark::State& s) {
-      Point pt(*problem);
-      for (auto _ : s) {
-        benchmark::DoNotOptimize(
-            problem->stage_cost(0).GradientAndHessian(pt.x, pt.u, pt.theta, pt.gradient, pt.hessian));
-      }
-    });
+  std::vector<double> batches;
+  for (int b = 0; b < 7; ++b) {
+    const auto start = Clock::now();
+    for (long i = 0; i < calls; ++i) f();
+    batches.push_back(1e6 * seconds(start, Clock::now()) / static_cast<double>(calls));
   }
+  std::nth_element(batches.begin(), batches.begin() + 3, batches.end());
+  return batches[3];
 }
+
+// Keeps the optimiser from dropping a result it thinks unused.
+void Use(const double* p) { asm volatile("" : : "r"(p) : "memory"); }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  Register();
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
+  if (argc != 2) {
+    std::cerr << "usage: derivatives_benchmark OUT.csv\n";
+    return 2;
+  }
+  const std::string path = argv[1], partial = path + ".partial";
+  std::ofstream out(partial);
+  if (!out) {
+    std::cerr << "derivatives_benchmark: cannot write " << partial << "\n";
+    return 2;
+  }
+  out << "task,nx,nu,np,derivative_source,value_us,jacobian_us,jacobian_fixed_theta_us,hessian_jet_us,"
+         "hessian_tape_us,hessian_tape_fixed_theta_us,cost_hessian_jet_us,cost_hessian_tape_us,"
+         "hessian_over_jacobian,tape_speedup\n";
+  for (const auto& task : ocp::tasks::AllTasks()) {
+    const ocp::Problem p = task.make({});
+    const ocp::DynamicsModel& F = p.dynamics(0);
+    const ocp::CostModel& l = p.stage_cost(0);
+    const int nx = p.nx(), nu = p.nu(), np = p.np(), nz = nx + nu + np, nw = nx + nu;
+    ocp::Vector x(nx), next(nx), gradient(nz), gradient_w(nw);
+    p.InitialState(p.nominal_theta(), x);
+    x.array() += 0.1;
+    const ocp::Vector u = p.initial_controls().col(0), theta = p.nominal_theta(), lambda = ocp::Vector::Ones(nx);
+    ocp::Matrix jacobian(nx, nz), jacobian_w(nx, nw), hessian(nz, nz), hessian_w(nw, nw);
+    std::cerr << "derivatives: " << task.name << "\n";
+
+    const double value = MicrosecondsPerCall([&] { F.Evaluate(x, u, theta, next); Use(next.data()); });
+    const double jac = MicrosecondsPerCall([&] { F.Jacobian(x, u, theta, next, jacobian); Use(jacobian.data()); });
+    const double jac_w = MicrosecondsPerCall([&] {
+      F.JacobianWrtStateControl(x, u, theta, next, jacobian_w);
+      Use(jacobian_w.data());
+    });
+    const bool has_reference = F.WeightedHessianReference(x, u, theta, lambda, hessian);
+    const double hess_jet = has_reference ? MicrosecondsPerCall([&] {
+      F.WeightedHessianReference(x, u, theta, lambda, hessian);
+      Use(hessian.data());
+    })
+                                          : -1.0;
+    const double hess_tape = MicrosecondsPerCall([&] { F.WeightedHessian(x, u, theta, lambda, hessian); Use(hessian.data()); });
+    const double hess_tape_w = MicrosecondsPerCall([&] {
+      F.WeightedHessianWrtStateControl(x, u, theta, lambda, hessian_w);
+      Use(hessian_w.data());
+    });
+    const bool cost_reference = l.GradientAndHessianReference(x, u, theta, gradient, hessian);
+    const double cost_jet = cost_reference ? MicrosecondsPerCall([&] {
+      l.GradientAndHessianReference(x, u, theta, gradient, hessian);
+      Use(hessian.data());
+    })
+                                           : -1.0;
+    const double cost_tape = MicrosecondsPerCall([&] { l.GradientAndHessian(x, u, theta, gradient, hessian); Use(hessian.data()); });
+    char row[512];
+    std::snprintf(row, sizeof row, "%s,%d,%d,%d,%s,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%.3g,%.3g\n",
+                  task.name.c_str(), nx, nu, np, ocp::DerivativeSourceName(F.derivative_source()).c_str(), value, jac,
+                  jac_w, hess_jet, hess_tape, hess_tape_w, cost_jet, cost_tape, hess_tape / jac,
+                  has_reference ? hess_jet / hess_tape : -1.0);
+    out << row;
+  }
+  out.close();
+  if (!out || std::rename(partial.c_str(), path.c_str()) != 0) {
+    std::cerr << "derivatives_benchmark: cannot write " << path << "\n";
+    return 2;
+  }
+  std::cerr << "derivatives: wrote " << path << "\n";
   return 0;
 }

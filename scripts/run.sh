@@ -19,9 +19,10 @@ if ./build/bench/ocpbench list | grep -q '^  ant '; then ./build/bench/ocpbench 
 # Closed-loop adaptive MPC: cartpole (three runs), quadrotor and ant, four controllers each, with plots.
 ./build/bench/adaptive_mpc_benchmark results
 /usr/bin/python3 bench/plot_adaptive.py results/adaptive_mpc_trace.csv results/plots
-# PDDP time per iteration against the horizon (results/pddp_scaling.csv) and one iteration's
-# parts against a fixed-size Riccati floor (results/pddp_backward_benchmark.csv).
+# PDDP time per iteration against the horizon (results/pddp_scaling.csv), one iteration's parts
+# against a fixed-size Riccati floor (results/pddp_backward_benchmark.csv), and one stage's
+# derivatives per task, the tape beside the dense second-order jets it replaced (results/derivatives.csv).
 ./build/bench/pddp_scaling results/pddp_scaling.csv
-./build/bench/pddp_backward_benchmark --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
-  --benchmark_format=csv > results/pddp_backward_benchmark.csv
+./build/bench/pddp_backward_benchmark results/pddp_backward_benchmark.csv
+./build/bench/derivatives_benchmark results/derivatives.csv
 /usr/bin/python3 bench/plot_scaling.py results/pddp_scaling.csv results/plots/pddp_scaling.png
