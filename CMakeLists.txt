@@ -121,6 +121,7 @@ add_library(ocp_solvers
   solvers/ceres/ceres_estimator.cpp
   solvers/ddp/augmented_costs.cpp
   solvers/ddp/augmented_lagrangian.cpp
+  solvers/ddp/backward_pass_fixed.cpp
   solvers/ddp/box_qp.cpp
   solvers/ddp/pddp_solver.cpp
   solvers/ddp/pddp_workspace.cpp

@@ -1,5 +1,7 @@
 #include "pddp_workspace.h"
 
+#include "backward_pass_fixed.h"
+
 #include <cmath>
 #include <limits>
 
@@ -161,7 +163,8 @@ void ExpandQ(const Problem& p, int t, Workspace& w) {
   w.Quy.rightCols(npo) = w.Qzz.block(nx, nx + nu, nu, npo);
 }
 
-// k from the box QP on Q_uu + μI; K_y = [K M] = -Q_uu,ff⁻¹ Q_uy,f on the free set.
+}  // namespace
+
 bool ComputeGains(const Problem& p, int t, double mu, Workspace& w) {
   const int nx = w.nx, nu = w.nu;
   const auto Quu = w.Qzz.block(nx, nx, nu, nu);
@@ -200,6 +203,8 @@ bool ComputeGains(const Problem& p, int t, double mu, Workspace& w) {
   return true;
 }
 
+namespace {
+
 // V_y = Q_y + K_yᵀ Q_uu k + K_yᵀ Q_u + Q_yu k,  V_yy = Q_yy + K_yᵀ Q_uu K_y + K_yᵀ Q_uy + Q_yu K_y.
 void UpdateValue(int t, Workspace& w) {
   const int nx = w.nx, nu = w.nu;
@@ -217,7 +222,8 @@ void UpdateValue(int t, Workspace& w) {
   w.Vyy = 0.5 * (w.Vyy_sym + w.Vyy_sym.transpose());
 }
 
-// m = argmin ½ δθᵀ(W_θθ + μI)δθ + W_θᵀ δθ within the θ bounds, W(θ) = V_0(x_0(θ), θ).
+}  // namespace
+
 bool ParameterStep(const Problem& p, double mu, Workspace& w) {
   const int nx = w.nx, npo = w.npo;
   w.W_theta = w.Vy.tail(npo);
@@ -255,9 +261,11 @@ bool ParameterStep(const Problem& p, double mu, Workspace& w) {
   return true;
 }
 
-}  // namespace
-
 bool BackwardPass(const Problem& p, double mu, Workspace& w) {
+  if (w.fixed_size_kernels) {
+    bool completed = false;
+    if (FixedSizeBackwardPass(p, mu, w, &completed)) return completed;
+  }
   const int nx = w.nx, npo = w.npo;
   w.expected_linear = w.expected_quadratic = 0.0;
   // V_T over y = (x, θ_optimised): Φ's gradient and Hessian.

@@ -21,6 +21,9 @@ struct Workspace {
   // With second_order: whether this backward pass adds V'_x·F_zz (false: a Gauss-Newton pass on
   // the stored first derivatives, see PddpOptions::gauss_newton_fallback).
   bool contract_dynamics_hessians = true;
+  // Run the backward pass on compile-time sizes where (nx, nu, npo) is one of the built-in
+  // instantiations (backward_pass_fixed.h); false: always the dynamic-size steps (tests compare them).
+  bool fixed_size_kernels = true;
 
   int nx, nu, np, npo, nd, T;
   Matrix X, X_trial;          // states nx × (T+1): current and line-search trial
@@ -62,6 +65,13 @@ void ReducedGradient(const Problem& problem, Workspace& w);
 // Returns false if some Q_uu + μI is not positive definite on its free set (W_θθ is
 // regularised separately, see theta_regularization; false too if even that fails).
 bool BackwardPass(const Problem& problem, double mu, Workspace& w);
+// The backward pass's steps that the fixed-size kernel shares with the dynamic one:
+// gains at stage t from w.Qz, w.Qzz, w.Quy (box QP on Q_uu + μI; K_y = [K M] = -Q_uu,ff⁻¹ Q_uy,f on the
+// free set), adding to the expected-reduction terms; false if Q_uu + μI is not positive definite
+// on its free set.
+bool ComputeGains(const Problem& problem, int t, double mu, Workspace& w);
+// m = argmin ½ δθᵀ(W_θθ + μ_θ I)δθ + W_θᵀ δθ within the θ bounds, W(θ) = V_0(x_0(θ), θ), from w.Vy, w.Vyy at t = 0.
+bool ParameterStep(const Problem& problem, double mu, Workspace& w);
 // Rolls out θ⁺ = θ + εm, u⁺ = clamp(ū + εk + Kδx + Mδθ) into the trial buffers and returns the
 // trial cost (+∞ if the rollout is not finite).
 double ForwardPass(const Problem& problem, double step, Workspace& w);

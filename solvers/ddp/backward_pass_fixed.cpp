@@ -1,0 +1,143 @@
+#include "backward_pass_fixed.h"
+
+#include <Eigen/Cholesky>
+
+namespace ocp::pddp {
+namespace {
+
+template <int NX, int NU, int NPO>
+bool Run(const Problem& p, double mu, Workspace& w) {
+  constexpr int NY = NX + NPO, NZ = NX + NU + NPO;
+  using VecU = Eigen::Matrix<double, NU, 1>;
+  using VecY = Eigen::Matrix<double, NY, 1>;
+  using VecZ = Eigen::Matrix<double, NZ, 1>;
+  using MatUU = Eigen::Matrix<double, NU, NU>;
+  using MatUY = Eigen::Matrix<double, NU, NY>;
+  using MatYY = Eigen::Matrix<double, NY, NY>;
+  using MatZZ = Eigen::Matrix<double, NZ, NZ>;
+  using MatXZ = Eigen::Matrix<double, NX, NZ>;
+  w.expected_linear = w.expected_quadratic = 0.0;
+  // V_T over y = (x, θ optimised) = Φ's gradient and Hessian (EvaluateDerivatives sizes them so).
+  VecY Vy = Eigen::Map<const VecY>(w.terminal_grad.data());
+  MatYY Vyy = Eigen::Map<const MatYY>(w.terminal_hess.data());
+  for (int t = w.T - 1; t >= 0; --t) {
+    // Q expansion: Q_z = ℓ_z + F_zᵀ V'_x (+ V'_θ), Q_zz = ℓ_zz + F_zᵀ V'_xx F_z + the θ blocks (+ V'_x·F_zz).
+    const Eigen::Map<const MatXZ> Fz(w.jac[t].data());
+    VecZ Qz = Eigen::Map<const VecZ>(w.cost_grad[t].data());
+    Qz.noalias() += Fz.transpose() * Vy.template head<NX>();
+    const MatXZ P = Vyy.template topLeftCorner<NX, NX>() * Fz;
+    MatZZ Qzz = Eigen::Map<const MatZZ>(w.cost_hess[t].data());
+    Qzz.noalias() += Fz.transpose() * P;
+    if constexpr (NPO > 0) {
+      Qz.template tail<NPO>() += Vy.template tail<NPO>();
+      const Eigen::Matrix<double, NZ, NPO> FVxt = Fz.transpose() * Vyy.template topRightCorner<NX, NPO>();
+      Qzz.template rightCols<NPO>() += FVxt;
+      Qzz.template bottomRows<NPO>() += FVxt.transpose();
+      Qzz.template bottomRightCorner<NPO, NPO>() += Vyy.template bottomRightCorner<NPO, NPO>();
+    }
+    if (w.second_order && w.contract_dynamics_hessians) {
+      const auto x = w.X.col(t), u = w.U.col(t);
+      const auto lambda = Vy.template head<NX>();
+      if constexpr (NPO > 0) {
+        p.dynamics(t).WeightedHessian(x, u, w.theta, lambda, w.dyn_hess);
+      } else {
+        p.dynamics(t).WeightedHessianWrtStateControl(x, u, w.theta, lambda, w.dyn_hess);
+      }
+      Qzz += Eigen::Map<const MatZZ>(w.dyn_hess.data());
+    }
+    const MatUU Quu = Qzz.template block<NU, NU>(NX, NX);
+    const VecU Qu = Qz.template segment<NU>(NX);
+    MatUY Quy;
+    Quy.template leftCols<NX>() = Qzz.template block<NU, NX>(NX, 0);
+    if constexpr (NPO > 0) Quy.template rightCols<NPO>() = Qzz.template block<NU, NPO>(NX, NX + NU);
+
+    // Gains: the unconstrained minimiser of ½ δuᵀ(Q_uu + μI)δu + Q_uᵀδu if it is inside the
+    // bounds (the box QP's own first answer), else the dynamic box QP.
+    MatUU Quu_reg = Quu;
+    Quu_reg.diagonal().array() += mu;
+    const Eigen::LLT<MatUU> llt(Quu_reg);
+    VecU k;
+    MatUY Ky;
+    bool inside = false;
+    if (llt.info() == Eigen::Success) {
+      k = -llt.solve(Qu);
+      const Bounds& b = p.control_bounds(t);
+      const auto u = w.U.col(t);
+      inside = ((u + k).array() >= b.lower.array()).all() && ((u + k).array() <= b.upper.array()).all();
+    }
+    if (inside) {
+      Ky = -llt.solve(Quy);
+      w.k[t] = k;
+      w.expected_linear += k.dot(Qu);
+      w.expected_quadratic += 0.5 * k.dot(Quu * k);
+    } else {
+      w.Qz = Qz;
+      w.Qzz = Qzz;
+      w.Quy = Quy;
+      if (!ComputeGains(p, t, mu, w)) return false;
+      k = w.k[t];
+      Ky = Eigen::Map<const MatUY>(w.Ky.data());
+    }
+    w.K[t] = Ky.template leftCols<NX>();
+    if constexpr (NPO > 0) w.M[t] = Ky.template rightCols<NPO>();
+
+    // Value: V_y = Q_y + K_yᵀ Q_uu k + K_yᵀ Q_u + Q_yu k,  V_yy = Q_yy + K_yᵀ Q_uu K_y + K_yᵀ Q_uy + Q_yu K_y.
+    VecY Qy;
+    MatYY Qyy;
+    Qy.template head<NX>() = Qz.template head<NX>();
+    Qyy.template topLeftCorner<NX, NX>() = Qzz.template topLeftCorner<NX, NX>();
+    if constexpr (NPO > 0) {
+      Qy.template tail<NPO>() = Qz.template tail<NPO>();
+      Qyy.template topRightCorner<NX, NPO>() = Qzz.template topRightCorner<NX, NPO>();
+      Qyy.template bottomLeftCorner<NPO, NX>() = Qzz.template bottomLeftCorner<NPO, NX>();
+      Qyy.template bottomRightCorner<NPO, NPO>() = Qzz.template bottomRightCorner<NPO, NPO>();
+    }
+    const MatUY QuuKy = Quu * Ky;
+    Vy = Qy;
+    Vy.noalias() += QuuKy.transpose() * k;
+    Vy.noalias() += Ky.transpose() * Qu;
+    Vy.noalias() += Quy.transpose() * k;
+    MatYY S = Qyy;
+    S.noalias() += Ky.transpose() * QuuKy;
+    S.noalias() += Ky.transpose() * Quy;
+    S.noalias() += Quy.transpose() * Ky;
+    Vyy = 0.5 * (S + S.transpose());
+  }
+  w.Vy = Vy;
+  w.Vyy = Vyy;
+  return NPO == 0 || ParameterStep(p, mu, w);
+}
+
+}  // namespace
+
+bool FixedSizeBackwardPass(const Problem& p, double mu, Workspace& w, bool* completed) {
+  // The built-in tasks' sizes, with θ held fixed (npo = 0) and optimised (npo = np).
+#define OCP_FIXED_SIZE(NX, NU, NPO)                          \
+  if (w.nx == NX && w.nu == NU && w.npo == NPO) {            \
+    *completed = Run<NX, NU, NPO>(p, mu, w);                 \
+    return true;                                             \
+  }
+  OCP_FIXED_SIZE(2, 1, 0)
+  OCP_FIXED_SIZE(2, 1, 1)
+  OCP_FIXED_SIZE(2, 1, 2)
+  OCP_FIXED_SIZE(2, 1, 3)
+  OCP_FIXED_SIZE(3, 1, 0)
+  OCP_FIXED_SIZE(3, 1, 1)
+  OCP_FIXED_SIZE(4, 1, 0)
+  OCP_FIXED_SIZE(4, 1, 1)
+  OCP_FIXED_SIZE(4, 1, 2)
+  OCP_FIXED_SIZE(4, 1, 3)
+  OCP_FIXED_SIZE(4, 1, 4)
+  OCP_FIXED_SIZE(4, 2, 0)
+  OCP_FIXED_SIZE(4, 2, 1)
+  OCP_FIXED_SIZE(6, 3, 0)
+  OCP_FIXED_SIZE(6, 3, 3)
+  OCP_FIXED_SIZE(6, 3, 4)
+  OCP_FIXED_SIZE(12, 4, 0)
+  OCP_FIXED_SIZE(12, 4, 3)
+  OCP_FIXED_SIZE(12, 4, 5)
+#undef OCP_FIXED_SIZE
+  return false;
+}
+
+}  // namespace ocp::pddp

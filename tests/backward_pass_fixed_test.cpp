@@ -1,0 +1,73 @@
+// The fixed-size backward pass (backward_pass_fixed.h) computes what the dynamic-size steps
+// compute: gains, the parameter step and the expected reduction, on every built-in task that
+// has an instantiation, θ fixed and optimised, Gauss-Newton and full second order, along a
+// rollout where control bounds are active at some stages (so both its branches run).
+#include <gtest/gtest.h>
+
+#include "ddp/backward_pass_fixed.h"
+#include "ocp/shooting_form.h"
+#include "problems/registry.h"
+
+namespace ocp {
+namespace {
+
+double RelativeGap(const Matrix& a, const Matrix& b) {
+  if (a.size() == 0) return 0.0;
+  return (a - b).cwiseAbs().maxCoeff() / std::max(1.0, b.cwiseAbs().maxCoeff());
+}
+
+struct Pass {
+  Pass(const Problem& p, int npo, bool second_order, bool fixed, double control_scale) : w(p, npo, second_order) {
+    w.fixed_size_kernels = fixed;
+    w.theta = p.nominal_theta();
+    w.U = control_scale * p.initial_controls();
+    if (!w.U.allFinite() || w.U.cwiseAbs().maxCoeff() == 0.0) w.U.setConstant(control_scale);
+    for (int t = 0; t < p.horizon(); ++t) w.U.col(t) = w.U.col(t).cwiseMax(p.control_bounds(t).lower).cwiseMin(p.control_bounds(t).upper);
+    ShootingForm(p).Rollout(w.U, w.theta, w.X);
+    pddp::EvaluateDerivatives(p, w);
+  }
+  pddp::Workspace w;
+};
+
+TEST(FixedSizeBackwardPass, MatchesTheDynamicStepsOnEveryInstantiatedTask) {
+  // μ = 0.1 keeps every Q_uu well conditioned, so the gaps (1e-9 of each quantity's size) measure
+  // the code rather than round-off grown through an ill-conditioned recursion: at μ = 1e-3 the
+  // brachistochrone's Gauss-Newton pass differs by 2e-8 between the two summation orders, and at
+  // μ = 0.1 by 1e-10, growing stage by stage from the end; every other task agrees to 1e-12.
+  constexpr double kMu = 0.1;
+  int compared = 0;
+  for (const auto& task : tasks::AllTasks()) {
+    const Problem p = task.make({});
+    for (int npo : {0, p.np()}) {
+      for (bool second_order : {false, true}) {
+        for (double scale : {1.0, 3.0}) {  // ×3 pushes some controls onto their bounds
+          SCOPED_TRACE(task.name + " npo " + std::to_string(npo) + (second_order ? " full" : " gn") +
+                       " scale " + std::to_string(scale));
+          Pass fixed(p, npo, second_order, true, scale), dynamic(p, npo, second_order, false, scale);
+          if (!fixed.w.X.allFinite()) continue;
+          bool completed = false;
+          if (!pddp::FixedSizeBackwardPass(p, kMu, fixed.w, &completed)) break;  // no instantiation
+          const bool dynamic_completed = pddp::BackwardPass(p, kMu, dynamic.w);
+          ASSERT_EQ(completed, dynamic_completed);
+          if (!completed) continue;
+          ++compared;
+          for (int t = 0; t < p.horizon(); ++t) {
+            EXPECT_LE(RelativeGap(fixed.w.k[t], dynamic.w.k[t]), 1e-9) << "k at stage " << t;
+            ASSERT_LE(RelativeGap(fixed.w.K[t], dynamic.w.K[t]), 1e-9) << "K at stage " << t;
+            ASSERT_LE(RelativeGap(fixed.w.M[t], dynamic.w.M[t]), 1e-9) << "M at stage " << t;
+          }
+          EXPECT_LE(RelativeGap(fixed.w.m, dynamic.w.m), 1e-9);
+          EXPECT_NEAR(fixed.w.expected_linear, dynamic.w.expected_linear,
+                      1e-9 * std::max(1.0, std::abs(dynamic.w.expected_linear)));
+          EXPECT_NEAR(fixed.w.expected_quadratic, dynamic.w.expected_quadratic,
+                      1e-9 * std::max(1.0, std::abs(dynamic.w.expected_quadratic)));
+          EXPECT_LE(RelativeGap(fixed.w.Vyy, dynamic.w.Vyy), 1e-9);
+        }
+      }
+    }
+  }
+  EXPECT_GE(compared, 40) << "too few backward passes compared: an instantiation or a task went missing";
+}
+
+}  // namespace
+}  // namespace ocp
