@@ -119,8 +119,8 @@ void VectorJacobian(const F& f, const double* x, const double* u, const double* 
   }
 }
 // Below this many directions dense second-order jets beat the tape (O(N²) per operation, but
-// no recording): measured by bench/derivatives_benchmark, the crossover is at N ≈ 4.
-constexpr int kMinTapeDirections = 5;
+// no recording): measured by bench/derivatives_benchmark, the two cost the same at N = 3.
+constexpr int kMinTapeDirections = 4;
 
 template <int ND, int NX, int NU, int NP, int NO, class F>
 void VectorWeightedHessian(const F& f, const double* x, const double* u, const double* p, const double* lambda,
@@ -198,7 +198,7 @@ double ScalarGradientAndHessian(const F& f, const double* x, const double* u, co
     const double one = 1.0;
     tape.Reverse(&value, &one, 1);
     if (value.index >= 0) {
-      gradient = tape.TangentOf(value.index);
+      gradient = value.scale * tape.TangentOf(value.index);
     } else {
       gradient.setZero();
     }

@@ -16,8 +16,9 @@
 // A tape is not thread-safe; a scalar refers to the tape it was recorded on.
 //
 // Constants (doubles, T(c), or inputs that are not differentiated) carry no tape entry: an
-// operation between constants is plain double arithmetic, and one with a constant operand
-// records a cheaper linear or unary node.
+// operation between constants is plain double arithmetic. A scalar is an affine image of a node
+// (see TapedScalar), so scaling by or adding a constant records nothing, and a linear combination
+// of two scalars is one node.
 #pragma once
 
 #include <Eigen/Core>
@@ -31,10 +32,14 @@ namespace ocp {
 template <int N>
 class HessianTape;
 
-// The scalar type model code is evaluated with. `index` < 0: a constant, no tape entry.
+// The scalar type model code is evaluated with: the value a and, if index >= 0, the affine image
+// scale · node + (a − scale · node value) of a tape node. Keeping the scale (and the offset, in
+// a) outside the tape means that multiplying by or adding a constant records nothing, and
+// x + h·k (the integrators' staple) is one node. index < 0: a constant.
 template <int N>
 struct TapedScalar {
   double a = 0.0;                  // value
+  double scale = 1.0;              // ∂(this)/∂(node), when recorded
   int index = -1;                  // node on the tape, or -1 for a constant
   HessianTape<N>* tape = nullptr;  // the tape it was recorded on (null for a constant)
 
@@ -56,19 +61,21 @@ class HessianTape {
   using ConstTangentMap = Eigen::Map<const Tangent>;
 
   // Forgets every node (keeps the buffers).
-  void Clear() { size_ = 0; }
+  void Clear() {
+    size_ = 0;
+    binary_size_ = 0;
+  }
   int size() const { return size_; }
 
   // An input with the given value, seeded in direction `direction` ∈ [0, N).
   TapedScalar<N> Input(double value, int direction) {
-    TapedScalar<N> s = Push(Node{kInput, -1, -1, 0, 0, 0, 0, 0}, value);
+    TapedScalar<N> s = Push(Node{kInput, -1, -1, 0, 0, 0}, value);
     WritableTangent(s.index).setZero();
     WritableTangent(s.index)[direction] = 1.0;
     return s;
   }
 
-  // Forward results: the value and the tangent (row of the Jacobian) of a recorded scalar.
-  double Value(const TapedScalar<N>& s) const { return s.a; }
+  // Forward result of a recorded node: its tangent (scale it by the scalar's scale).
   ConstTangentMap TangentOf(int index) const { return ConstTangentMap(tangents_.data() + std::size_t(index) * N); }
 
   // Reverse sweep for s = Σ_i weights[i] · outputs[i]. Afterwards, for an input node j,
@@ -82,8 +89,10 @@ class HessianTape {
     std::fill(adjoint_values_.begin(), adjoint_values_.begin() + n, 0.0);
     std::fill(adjoint_tangents_.begin(), adjoint_tangents_.begin() + n * N, 0.0);
     for (int i = 0; i < count; ++i) {
-      if (outputs[i].index >= 0) adjoint_values_[outputs[i].index] += weights[i];
+      if (outputs[i].index >= 0) adjoint_values_[outputs[i].index] += weights[i] * outputs[i].scale;
     }
+    // The adjoint of node c is (ca, cv): ∂s/∂c and its tangent. Each node passes on
+    // ca · ∂c/∂a and the tangent of that product, ∂c/∂a · cv + ca · (∂²c/∂a∂a ȧ + ∂²c/∂a∂b ḃ).
     for (std::size_t c = n; c-- > 0;) {
       const Node& node = nodes_[c];
       const double ca = adjoint_values_[c];
@@ -91,40 +100,31 @@ class HessianTape {
       switch (node.kind) {
         case kInput:  // nothing flows further back
           break;
-        case kLinear:  // c = d·a + k
-          adjoint_values_[node.a] += node.da * ca;
-          AdjointTangent(node.a) += node.da * cv;
+        case kLinear:  // c = α a + β b
+          adjoint_values_[node.a] += node.d1 * ca;
+          AdjointTangent(node.a) += node.d1 * cv;
+          adjoint_values_[node.b] += node.d2 * ca;
+          AdjointTangent(node.b) += node.d2 * cv;
           break;
-        case kAdd:
-          adjoint_values_[node.a] += ca;
-          AdjointTangent(node.a) += cv;
-          adjoint_values_[node.b] += ca;
-          AdjointTangent(node.b) += cv;
-          break;
-        case kSub:
-          adjoint_values_[node.a] += ca;
-          AdjointTangent(node.a) += cv;
-          adjoint_values_[node.b] -= ca;
-          AdjointTangent(node.b) -= cv;
-          break;
-        case kMul: {  // ∂c/∂a = b and ∂c/∂b = a, as value-plus-tangent
-          const double va = values_[node.a], vb = values_[node.b];
-          adjoint_values_[node.a] += ca * vb;
-          adjoint_values_[node.b] += ca * va;
-          AdjointTangent(node.a) += vb * cv + ca * TangentOf(node.b);
-          AdjointTangent(node.b) += va * cv + ca * TangentOf(node.a);
+        case kMul: {  // c = (α a + ·)(β b + ·): ∂c/∂a = d1, ∂c/∂b = d2, ∂²c/∂a∂b = d3
+          adjoint_values_[node.a] += ca * node.d1;
+          adjoint_values_[node.b] += ca * node.d2;
+          const double cross = ca * node.d3;
+          AdjointTangent(node.a) += node.d1 * cv + cross * TangentOf(node.b);
+          AdjointTangent(node.b) += node.d2 * cv + cross * TangentOf(node.a);
           break;
         }
-        case kUnary:  // ∂c/∂a = φ'(a) + φ''(a) ȧ
-          adjoint_values_[node.a] += ca * node.da;
-          AdjointTangent(node.a) += node.da * cv + (ca * node.daa) * TangentOf(node.a);
+        case kUnary:  // ∂c/∂a = d1, ∂²c/∂a² = d2
+          adjoint_values_[node.a] += ca * node.d1;
+          AdjointTangent(node.a) += node.d1 * cv + (ca * node.d2) * TangentOf(node.a);
           break;
-        case kBinary: {  // ∂c/∂a = φ_a + φ_aa ȧ + φ_ab ḃ, ∂c/∂b = φ_b + φ_ab ȧ + φ_bb ḃ
-          adjoint_values_[node.a] += ca * node.da;
-          adjoint_values_[node.b] += ca * node.db;
+        case kBinary: {  // five partials from binary_partials_[d1]
+          const double* d = &binary_partials_[std::size_t(node.d1)];  // da, db, daa, dab, dbb
+          adjoint_values_[node.a] += ca * d[0];
+          adjoint_values_[node.b] += ca * d[1];
           const ConstTangentMap ta = TangentOf(node.a), tb = TangentOf(node.b);
-          AdjointTangent(node.a) += node.da * cv + (ca * node.daa) * ta + (ca * node.dab) * tb;
-          AdjointTangent(node.b) += node.db * cv + (ca * node.dab) * ta + (ca * node.dbb) * tb;
+          AdjointTangent(node.a) += d[0] * cv + (ca * d[2]) * ta + (ca * d[3]) * tb;
+          AdjointTangent(node.b) += d[1] * cv + (ca * d[3]) * ta + (ca * d[4]) * tb;
           break;
         }
       }
@@ -135,49 +135,52 @@ class HessianTape {
     return ConstTangentMap(adjoint_tangents_.data() + std::size_t(input_index) * N);
   }
 
-  // ---- recording (called by the operators below) ---------------------------------------------
-  // c = d·a + k for a recorded a.
-  TapedScalar<N> Linear(const TapedScalar<N>& a, double d, double k) {
-    TapedScalar<N> c = Push(Node{kLinear, a.index, -1, d, 0, 0, 0, 0}, d * a.a + k);
-    WritableTangent(c.index) = d * TangentOf(a.index);
+  // ---- recording (called by the operators below; operands are recorded scalars) -------------
+  // c = α f + β g, as one node on f's and g's nodes.
+  TapedScalar<N> Linear(const TapedScalar<N>& f, double alpha, const TapedScalar<N>& g, double beta, double value) {
+    const double da = alpha * f.scale, db = beta * g.scale;
+    TapedScalar<N> c = Push(Node{kLinear, f.index, g.index, da, db, 0}, value);
+    WritableTangent(c.index) = da * TangentOf(f.index) + db * TangentOf(g.index);
     return c;
   }
-  // c = a ± b, both recorded.
-  TapedScalar<N> AddSub(const TapedScalar<N>& a, const TapedScalar<N>& b, bool subtract) {
-    TapedScalar<N> c = Push(Node{subtract ? kSub : kAdd, a.index, b.index, 0, 0, 0, 0, 0}, subtract ? a.a - b.a : a.a + b.a);
-    if (subtract) {
-      WritableTangent(c.index) = TangentOf(a.index) - TangentOf(b.index);
-    } else {
-      WritableTangent(c.index) = TangentOf(a.index) + TangentOf(b.index);
-    }
+  // c = f g.
+  TapedScalar<N> Mul(const TapedScalar<N>& f, const TapedScalar<N>& g) {
+    const double da = f.scale * g.a, db = g.scale * f.a;
+    TapedScalar<N> c = Push(Node{kMul, f.index, g.index, da, db, f.scale * g.scale}, f.a * g.a);
+    WritableTangent(c.index) = da * TangentOf(f.index) + db * TangentOf(g.index);
     return c;
   }
-  // c = a·b, both recorded.
-  TapedScalar<N> Mul(const TapedScalar<N>& a, const TapedScalar<N>& b) {
-    TapedScalar<N> c = Push(Node{kMul, a.index, b.index, 0, 0, 0, 0, 0}, a.a * b.a);
-    WritableTangent(c.index) = a.a * TangentOf(b.index) + b.a * TangentOf(a.index);
+  // c = φ(f) given φ(f), φ'(f), φ''(f).
+  TapedScalar<N> Unary(const TapedScalar<N>& f, double value, double d1, double d2) {
+    const double da = d1 * f.scale;
+    TapedScalar<N> c = Push(Node{kUnary, f.index, -1, da, d2 * f.scale * f.scale, 0}, value);
+    WritableTangent(c.index) = da * TangentOf(f.index);
     return c;
   }
-  // c = φ(a) given φ(a), φ'(a), φ''(a), a recorded.
-  TapedScalar<N> Unary(const TapedScalar<N>& a, double value, double d1, double d2) {
-    TapedScalar<N> c = Push(Node{kUnary, a.index, -1, d1, 0, d2, 0, 0}, value);
-    WritableTangent(c.index) = d1 * TangentOf(a.index);
-    return c;
-  }
-  // c = φ(a, b) given φ and its partials, both recorded.
-  TapedScalar<N> Binary(const TapedScalar<N>& a, const TapedScalar<N>& b, double value, double da, double db,
-                        double daa, double dab, double dbb) {
-    TapedScalar<N> c = Push(Node{kBinary, a.index, b.index, da, db, daa, dab, dbb}, value);
-    WritableTangent(c.index) = da * TangentOf(a.index) + db * TangentOf(b.index);
+  // c = φ(f, g) given φ and its partials with respect to f and g.
+  TapedScalar<N> Binary(const TapedScalar<N>& f, const TapedScalar<N>& g, double value, double df, double dg,
+                        double dff, double dfg, double dgg) {
+    const double sf = f.scale, sg = g.scale;
+    const std::size_t slot = binary_size_;
+    if (binary_size_ + 5 > binary_partials_.size()) binary_partials_.resize(std::max<std::size_t>(64, 2 * binary_partials_.size()));
+    double* d = &binary_partials_[slot];
+    d[0] = df * sf;
+    d[1] = dg * sg;
+    d[2] = dff * sf * sf;
+    d[3] = dfg * sf * sg;
+    d[4] = dgg * sg * sg;
+    binary_size_ += 5;
+    TapedScalar<N> c = Push(Node{kBinary, f.index, g.index, static_cast<double>(slot), 0, 0}, value);
+    WritableTangent(c.index) = d[0] * TangentOf(f.index) + d[1] * TangentOf(g.index);
     return c;
   }
 
  private:
-  enum Kind : int { kInput, kLinear, kAdd, kSub, kMul, kUnary, kBinary };
+  enum Kind : int { kInput, kLinear, kMul, kUnary, kBinary };
   struct Node {
     Kind kind;
-    int a, b;                      // operand nodes
-    double da, db, daa, dab, dbb;  // local partials (kLinear: da = d; kUnary: da = φ', daa = φ'')
+    int a, b;            // operand nodes
+    double d1, d2, d3;   // local partials (kBinary: d1 = its slot in binary_partials_)
   };
 
   TapedScalar<N> Push(const Node& node, double value) {
@@ -201,8 +204,10 @@ class HessianTape {
   TangentMap AdjointTangent(int index) { return TangentMap(adjoint_tangents_.data() + std::size_t(index) * N); }
 
   int size_ = 0;                                           // nodes recorded (buffers hold more)
+  std::size_t binary_size_ = 0;                            // partials used in binary_partials_
   std::vector<Node> nodes_;
-  std::vector<double> values_, tangents_;                 // forward sweep: value and N tangents per node
+  std::vector<double> values_, tangents_;                  // forward sweep: value and N tangents per node
+  std::vector<double> binary_partials_;                    // five partials per kBinary node
   std::vector<double> adjoint_values_, adjoint_tangents_;  // reverse sweep
 };
 
@@ -214,10 +219,6 @@ HessianTape<N>& ThreadTape() {
 }
 
 namespace tape_internal {
-template <int N>
-HessianTape<N>* TapeOf(const TapedScalar<N>& f, const TapedScalar<N>& g) {
-  return f.tape != nullptr ? f.tape : g.tape;
-}
 // φ(f) for a scalar with φ(a), φ'(a), φ''(a) given.
 template <int N>
 TapedScalar<N> Chain(const TapedScalar<N>& f, double value, double d1, double d2) {
@@ -232,35 +233,55 @@ TapedScalar<N> Chain(const TapedScalar<N>& f, const TapedScalar<N>& g, double va
   if (f.index < 0) return g.tape->Unary(g, value, dg, dgg);
   return f.tape->Binary(f, g, value, df, dg, dff, dfg, dgg);
 }
+// α f + β g for two recorded scalars (one node, or none if they share one).
+template <int N>
+TapedScalar<N> Combine(const TapedScalar<N>& f, double alpha, const TapedScalar<N>& g, double beta) {
+  const double value = alpha * f.a + beta * g.a;
+  if (f.index == g.index) {
+    const double scale = alpha * f.scale + beta * g.scale;
+    if (scale == 0.0) return TapedScalar<N>(value);
+    TapedScalar<N> c = f;
+    c.a = value;
+    c.scale = scale;
+    return c;
+  }
+  return f.tape->Linear(f, alpha, g, beta, value);
+}
+// α f + k without a node.
+template <int N>
+TapedScalar<N> Affine(TapedScalar<N> f, double alpha, double k) {
+  f.a = alpha * f.a + k;
+  f.scale *= alpha;
+  if (alpha == 0.0) return TapedScalar<N>(f.a);
+  return f;
+}
 }  // namespace tape_internal
 
 // ---- arithmetic -------------------------------------------------------------------------------
 template <int N> TapedScalar<N> operator+(const TapedScalar<N>& f) { return f; }
-template <int N> TapedScalar<N> operator-(const TapedScalar<N>& f) {
-  return f.index < 0 ? TapedScalar<N>(-f.a) : f.tape->Linear(f, -1.0, 0.0);
-}
+template <int N> TapedScalar<N> operator-(const TapedScalar<N>& f) { return tape_internal::Affine(f, -1.0, 0.0); }
 template <int N> TapedScalar<N> operator+(const TapedScalar<N>& f, const TapedScalar<N>& g) {
   if (f.index < 0 && g.index < 0) return TapedScalar<N>(f.a + g.a);
-  if (g.index < 0) return f.tape->Linear(f, 1.0, g.a);
-  if (f.index < 0) return g.tape->Linear(g, 1.0, f.a);
-  return f.tape->AddSub(f, g, false);
+  if (g.index < 0) return tape_internal::Affine(f, 1.0, g.a);
+  if (f.index < 0) return tape_internal::Affine(g, 1.0, f.a);
+  return tape_internal::Combine(f, 1.0, g, 1.0);
 }
 template <int N> TapedScalar<N> operator-(const TapedScalar<N>& f, const TapedScalar<N>& g) {
   if (f.index < 0 && g.index < 0) return TapedScalar<N>(f.a - g.a);
-  if (g.index < 0) return f.tape->Linear(f, 1.0, -g.a);
-  if (f.index < 0) return g.tape->Linear(g, -1.0, f.a);
-  return f.tape->AddSub(f, g, true);
+  if (g.index < 0) return tape_internal::Affine(f, 1.0, -g.a);
+  if (f.index < 0) return tape_internal::Affine(g, -1.0, f.a);
+  return tape_internal::Combine(f, 1.0, g, -1.0);
 }
 template <int N> TapedScalar<N> operator*(const TapedScalar<N>& f, const TapedScalar<N>& g) {
   if (f.index < 0 && g.index < 0) return TapedScalar<N>(f.a * g.a);
-  if (g.index < 0) return f.tape->Linear(f, g.a, 0.0);
-  if (f.index < 0) return g.tape->Linear(g, f.a, 0.0);
+  if (g.index < 0) return tape_internal::Affine(f, g.a, 0.0);
+  if (f.index < 0) return tape_internal::Affine(g, f.a, 0.0);
   return f.tape->Mul(f, g);
 }
 // q = f/g: ∂f = 1/g, ∂g = -q/g, ∂ff = 0, ∂fg = -1/g², ∂gg = 2q/g².
 template <int N> TapedScalar<N> operator/(const TapedScalar<N>& f, const TapedScalar<N>& g) {
   if (g.index < 0) {
-    return f.index < 0 ? TapedScalar<N>(f.a / g.a) : f.tape->Linear(f, 1.0 / g.a, 0.0);
+    return f.index < 0 ? TapedScalar<N>(f.a / g.a) : tape_internal::Affine(f, 1.0 / g.a, 0.0);
   }
   const double inv = 1.0 / g.a, q = f.a * inv;
   return tape_internal::Chain(f, g, q, inv, -q * inv, 0.0, -inv * inv, 2.0 * q * inv * inv);
