@@ -125,6 +125,7 @@ add_library(ocp_solvers
   solvers/ddp/box_qp.cpp
   solvers/ddp/pddp_solver.cpp
   solvers/ddp/pddp_workspace.cpp
+  solvers/ddp/stage_pool.cpp
   solvers/ipopt/ipopt_solver.cpp
   solvers/nlopt/bilevel_solver.cpp
   solvers/nlopt/nlopt_status.cpp
@@ -137,7 +138,8 @@ add_library(ocpbench::solvers ALIAS ocp_solvers)
 set_target_properties(ocp_solvers PROPERTIES EXPORT_NAME solvers)
 target_include_directories(ocp_solvers PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/solvers>
                                               $<INSTALL_INTERFACE:include/ocpbench/solvers>)
-target_link_libraries(ocp_solvers PUBLIC ocp PRIVATE PkgConfig::IPOPT NLopt::nlopt SuiteSparse::ldl SuiteSparse::amd ocp_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(ocp_solvers PUBLIC ocp Threads::Threads PRIVATE PkgConfig::IPOPT NLopt::nlopt SuiteSparse::ldl SuiteSparse::amd ocp_warnings)
 
 # ---- closed-loop adaptive MPC (needs the solvers and the built-in tasks) ------------------------
 add_library(ocp_mpc solvers/mpc/adaptive_mpc.cpp solvers/mpc/ant_scenario.cpp solvers/mpc/cartpole_scenario.cpp

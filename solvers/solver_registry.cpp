@@ -69,6 +69,7 @@ void AddPddpSetters(Setters<Options>& s, const std::string& prefix, PddpOptions&
   d("regularization_factor", &PddpOptions::regularization_factor);
   d("armijo", &PddpOptions::armijo);
   i("max_line_search_steps", &PddpOptions::max_line_search_steps);
+  i("threads", &PddpOptions::threads);
   s[prefix + "verbose"] = [get](Options& o, const std::string& k, const std::string& v) { get(o).verbose = ParseBool(k, v); };
   s[prefix + "gauss_newton_fallback"] = [get](Options& o, const std::string& k, const std::string& v) {
     get(o).gauss_newton_fallback = ParseBool(k, v);

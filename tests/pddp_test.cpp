@@ -336,5 +336,38 @@ TEST(Pddp, SwitchedLqReachesThePublishedSwitchingTime) {
   EXPECT_NEAR(r.cost, c.reference_cost, 1e-3 * c.reference_cost);
 }
 
+// Derivatives on two threads change nothing: every stage is evaluated by the same code on one
+// thread or another, so the iterates are identical (to the last bit, asserted to 1e-14).
+TEST(Pddp, TwoDerivativeThreadsGiveTheSameSolve) {
+  struct Case {
+    const char* task;
+    bool optimize_parameters;
+    PddpOptions::SecondOrder order;
+  };
+  for (const Case& c : {Case{"cartpole", false, PddpOptions::SecondOrder::kFull},
+                        Case{"quadrotor", false, PddpOptions::SecondOrder::kGaussNewton},
+                        Case{"cartpole_estimation", true, PddpOptions::SecondOrder::kFull}}) {
+    SCOPED_TRACE(c.task);
+    const Problem problem = tasks::FindTask(c.task).make({});
+    PddpOptions options;
+    options.optimize_parameters = c.optimize_parameters;
+    options.second_order = c.order;
+    options.max_iterations = 30;
+    const SolveReport one = PddpSolver(problem, options).Solve();
+    options.threads = 2;
+    const SolveReport two = PddpSolver(problem, options).Solve();
+    ASSERT_TRUE(one.usable()) << one.FullReport();
+    EXPECT_EQ(one.status, two.status);
+    EXPECT_EQ(one.iterations, two.iterations);
+    EXPECT_NEAR(one.cost, two.cost, 1e-14 * std::abs(one.cost));
+    EXPECT_LE((one.controls - two.controls).cwiseAbs().maxCoeff(), 1e-14 * (1 + one.controls.cwiseAbs().maxCoeff()));
+  }
+  PddpOptions bad;
+  bad.threads = 0;
+  std::string why;
+  EXPECT_FALSE(bad.IsValid(&why));
+  EXPECT_NE(why.find("threads"), std::string::npos) << why;
+}
+
 }  // namespace
 }  // namespace ocp

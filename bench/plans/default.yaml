@@ -16,6 +16,14 @@ runs:
     solvers: [ddp, ilqr, ipopt-fixed-theta, sqp-fixed-theta]
   - task: quadrotor
     solvers: [ddp, ilqr, ipopt-fixed-theta, sqp-fixed-theta]
+  # The same with the per-stage derivatives on two threads (PddpOptions::threads), beside the
+  # one-thread rows above, which stay the headline (the baselines run on one thread).
+  - task: cartpole
+    solvers: [ddp, ilqr]
+    set: [ddp.threads=2, ilqr.threads=2]
+  - task: quadrotor
+    solvers: [ddp, ilqr]
+    set: [ddp.threads=2, ilqr.threads=2]
   # Time to solution against the horizon (scaling plot with fitted exponents).
   - task: cartpole
     horizons: [50, 100, 200, 400, 800]

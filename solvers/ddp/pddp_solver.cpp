@@ -38,6 +38,7 @@ bool PddpOptions::IsValid(std::string* why) const {
   if (!(regularization_factor > 1.0)) return fail("regularization_factor must be > 1");
   if (!(armijo > 0.0 && armijo < 1.0)) return fail("armijo must lie in (0, 1)");
   if (max_line_search_steps < 1) return fail("max_line_search_steps must be >= 1");
+  if (threads < 1 || threads > 256) return fail("threads = " + std::to_string(threads) + ": must be in [1, 256]");
   return true;
 }
 
@@ -74,6 +75,7 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
   const int T = p.horizon();
   const ShootingForm shooting(p);
   pddp::Workspace w(p, npo, use_dynamics_hessian);
+  pddp::StagePool pool(options_.threads);
   report.history.reserve(options_.max_iterations + 2);
 
   // Start: project the guess on the bounds and roll it out.
@@ -109,7 +111,7 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
   for (int iteration = 1;; ++iteration) {
     // Derivatives along the current trajectory and the reduced gradient: the stopping test.
     Clock::time_point phase = Clock::now();
-    pddp::EvaluateDerivatives(p, w);
+    pddp::EvaluateDerivatives(p, w, &pool);
     pddp::ReducedGradient(p, w);
     report.timing.derivatives_s += SecondsSince(phase);
     const double stationarity = shooting.ProjectedGradientNorm(w.U, w.theta, w.grad_U, w.grad_theta, npo > 0);

@@ -64,6 +64,10 @@ struct PddpOptions {
   bool gauss_newton_fallback = true;
   double armijo = 1e-4;                  // accept ε if actual/expected decrease ≥ this (in (0, 1))
   int max_line_search_steps = 30;        // ε = 1, ½, ¼, ... at most this many trials
+  // Threads, the calling one included, for the per-stage derivative evaluation (Jacobians and
+  // cost derivatives; the backward pass, which is sequential, and rollouts stay on the caller).
+  // 1: none started. The results do not depend on it; benchmarks quote 1 as the headline.
+  int threads = 1;
   bool verbose = false;                  // one line per iteration on stderr
   // Called after every accepted iteration with (iteration, cost, θ) — e.g. to record the mode
   // durations of a switching-time problem. Empty: not called. It must not throw.

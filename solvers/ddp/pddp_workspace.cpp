@@ -58,30 +58,39 @@ Workspace::Workspace(const Problem& p, int parameters_optimised, bool second_ord
   Quu_k.resize(nu);
 }
 
-void EvaluateDerivatives(const Problem& p, Workspace& w) {
+void EvaluateDerivatives(const Problem& p, Workspace& w, StagePool* pool) {
   const bool all = w.npo > 0;  // θ optimised: differentiate it too
-  for (int t = 0; t < w.T; ++t) {
-    const auto x = w.X.col(t), u = w.U.col(t);
-    if (all) {
-      p.dynamics(t).Jacobian(x, u, w.theta, w.f, w.jac[t]);
-    } else {
-      p.dynamics(t).JacobianWrtStateControl(x, u, w.theta, w.f, w.jac[t]);
-    }
-    const CostModel& cost = p.stage_cost(t);
-    if (w.cost_hess_fixed[t]) {
+  auto stages = [&](int begin, int end) {
+    thread_local Vector next;  // F's value, per thread (sized once per thread and nx)
+    next.resize(w.nx);
+    for (int t = begin; t < end; ++t) {
+      const auto x = w.X.col(t), u = w.U.col(t);
       if (all) {
-        cost.Gradient(x, u, w.theta, w.cost_grad[t]);
+        p.dynamics(t).Jacobian(x, u, w.theta, next, w.jac[t]);
       } else {
-        cost.GradientWrtStateControl(x, u, w.theta, w.cost_grad[t]);
+        p.dynamics(t).JacobianWrtStateControl(x, u, w.theta, next, w.jac[t]);
       }
-    } else {
-      if (all) {
-        cost.GradientAndHessian(x, u, w.theta, w.cost_grad[t], w.cost_hess[t]);
+      const CostModel& cost = p.stage_cost(t);
+      if (w.cost_hess_fixed[t]) {
+        if (all) {
+          cost.Gradient(x, u, w.theta, w.cost_grad[t]);
+        } else {
+          cost.GradientWrtStateControl(x, u, w.theta, w.cost_grad[t]);
+        }
       } else {
-        cost.GradientAndHessianWrtStateControl(x, u, w.theta, w.cost_grad[t], w.cost_hess[t]);
+        if (all) {
+          cost.GradientAndHessian(x, u, w.theta, w.cost_grad[t], w.cost_hess[t]);
+        } else {
+          cost.GradientAndHessianWrtStateControl(x, u, w.theta, w.cost_grad[t], w.cost_hess[t]);
+        }
+        w.cost_hess_fixed[t] = cost.HasConstantHessian();
       }
-      w.cost_hess_fixed[t] = cost.HasConstantHessian();
     }
+  };
+  if (pool != nullptr) {
+    pool->Run(w.T, stages);
+  } else {
+    stages(0, w.T);
   }
   const CostModel& terminal = p.terminal_cost();
   const auto xT = w.X.col(w.T);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "box_qp.h"
+#include "stage_pool.h"
 #include "ocp/problem.h"
 
 namespace ocp::pddp {
@@ -54,8 +55,8 @@ struct Workspace {
 };
 
 // Jacobians of F and gradients/Hessians of ℓ and Φ along (X, U, θ); constant cost Hessians
-// only at the first call.
-void EvaluateDerivatives(const Problem& problem, Workspace& w);
+// only at the first call. With a pool, the stages are split across its threads.
+void EvaluateDerivatives(const Problem& problem, Workspace& w, StagePool* pool = nullptr);
 // ∇_U J and ∇_θ J by the adjoint recursion on the stored derivatives.
 void ReducedGradient(const Problem& problem, Workspace& w);
 // One backward pass with regularisation mu: gains k, K, M, the parameter step m and the
