@@ -69,104 +69,101 @@ struct Discretized {
 };
 
 namespace autodiff_internal {
-// Seeds inputs [offset, offset + n) of a jet vector.
-template <class Jet, int n>
-void Seed(const double* values, int offset, std::array<Jet, n>& out) {
-  for (int i = 0; i < n; ++i) out[i] = Jet(values[i], offset + i);
-}
-// The same, but only directions below `directions` are seeded; the rest are constants.
-template <class Jet, int n>
-void SeedFirst(const double* values, int offset, int directions, std::array<Jet, n>& out) {
-  for (int i = 0; i < n; ++i) out[i] = offset + i < directions ? Jet(values[i], offset + i) : Jet(values[i]);
-}
-// Taped inputs: directions below `directions` are recorded, the rest are constants.
-template <int N, int n>
-void SeedTape(HessianTape<N>& tape, const double* values, int offset, int directions, std::array<TapedScalar<N>, n>& out) {
-  for (int i = 0; i < n; ++i) out[i] = offset + i < directions ? tape.Input(values[i], offset + i) : TapedScalar<N>(values[i]);
-}
-// hessian(i, j) = row i of the taped reverse sweep, for the recorded inputs of one block.
-template <int N, int n>
-void ReadHessianRows(const HessianTape<N>& tape, const std::array<TapedScalar<N>, n>& in, int offset, MatrixRef hessian) {
-  for (int i = 0; i < n; ++i) {
-    if (in[i].index >= 0) hessian.row(offset + i) = tape.HessianRow(in[i].index).transpose();
+// The three input blocks (x, u, p) of a kernel as scalars of type S. Seeded: the first ND
+// variables of z = (x, u, p) carry a direction each, the rest are constants.
+template <class S, int NX, int NU, int NP>
+struct Inputs {
+  std::array<S, NX> x;
+  std::array<S, NU> u;
+  std::array<S, NP> p;
+  template <class F>
+  auto Call(const F& f) const {
+    return f(x.data(), u.data(), p.data());
   }
+  template <class F, class Out>
+  void Call(const F& f, Out* out) const {
+    f(x.data(), u.data(), p.data(), out);
+  }
+};
+// Forward-mode jets (ceres::Jet or SecondOrderJet): variable i < ND is Jet(value, i).
+template <class Jet, int ND, int NX, int NU, int NP>
+Inputs<Jet, NX, NU, NP> SeedJets(const double* x, const double* u, const double* p) {
+  Inputs<Jet, NX, NU, NP> in;
+  for (int i = 0; i < NX; ++i) in.x[i] = i < ND ? Jet(x[i], i) : Jet(x[i]);
+  for (int i = 0; i < NU; ++i) in.u[i] = NX + i < ND ? Jet(u[i], NX + i) : Jet(u[i]);
+  for (int i = 0; i < NP; ++i) in.p[i] = NX + NU + i < ND ? Jet(p[i], NX + NU + i) : Jet(p[i]);
+  return in;
 }
-// The reverse sweep gives each row to round-off; the mean with its transpose is exactly symmetric.
-inline void Symmetrize(MatrixRef hessian) {
+// Taped inputs on a cleared tape: variable i < ND is recorded in direction i.
+template <int ND, int NX, int NU, int NP>
+Inputs<TapedScalar<ND>, NX, NU, NP> SeedTape(HessianTape<ND>& tape, const double* x, const double* u, const double* p) {
+  using S = TapedScalar<ND>;
+  tape.Clear();
+  Inputs<S, NX, NU, NP> in;
+  for (int i = 0; i < NX; ++i) in.x[i] = i < ND ? tape.Input(x[i], i) : S(x[i]);
+  for (int i = 0; i < NU; ++i) in.u[i] = NX + i < ND ? tape.Input(u[i], NX + i) : S(u[i]);
+  for (int i = 0; i < NP; ++i) in.p[i] = NX + NU + i < ND ? tape.Input(p[i], NX + NU + i) : S(p[i]);
+  return in;
+}
+// After a reverse sweep: hessian = the recorded inputs' rows, made exactly symmetric (the sweep
+// gives each row to round-off).
+template <int ND, int NX, int NU, int NP>
+void ReadHessian(const HessianTape<ND>& tape, const Inputs<TapedScalar<ND>, NX, NU, NP>& in, MatrixRef hessian) {
+  hessian.setZero();
+  auto rows = [&](const auto& block, int offset) {
+    for (std::size_t i = 0; i < block.size(); ++i) {
+      if (block[i].index >= 0) hessian.row(offset + static_cast<int>(i)) = tape.HessianRow(block[i].index).transpose();
+    }
+  };
+  rows(in.x, 0);
+  rows(in.u, NX);
+  rows(in.p, NX + NU);
   for (Eigen::Index i = 0; i < hessian.rows(); ++i) {
     for (Eigen::Index j = 0; j < i; ++j) hessian(i, j) = hessian(j, i) = 0.5 * (hessian(i, j) + hessian(j, i));
   }
 }
 
-// The evaluation kernels every adapter below uses, for a function f(x, u, p) → out[NO] (or a
-// scalar, NO = 0 meaning "returns T") of blocks of sizes NX, NU, NP, differentiated with respect to
-// the first ND variables of z = (x, u, p).
+// Below this many directions dense second-order jets beat the tape (O(N²) per operation, but
+// no recording): measured by bench/derivatives_benchmark, the two cost the same at N = 3.
+constexpr int kMinTapeDirections = 4;
+
+// The evaluation kernels every adapter below uses, for a function f(x, u, p, out[NO]) or a scalar
+// f(x, u, p) of blocks of sizes NX, NU, NP, differentiated with respect to the first ND variables.
 template <int ND, int NX, int NU, int NP, int NO, class F>
 void VectorJacobian(const F& f, const double* x, const double* u, const double* p, double* value,
                     MatrixRef jacobian) {
   using Jet = ceres::Jet<double, ND>;
-  std::array<Jet, NX> xj;
-  std::array<Jet, NU> uj;
-  std::array<Jet, NP> pj;
   std::array<Jet, NO> out;
-  SeedFirst<Jet, NX>(x, 0, ND, xj);
-  SeedFirst<Jet, NU>(u, NX, ND, uj);
-  SeedFirst<Jet, NP>(p, NX + NU, ND, pj);
-  f(xj.data(), uj.data(), pj.data(), out.data());
+  SeedJets<Jet, ND, NX, NU, NP>(x, u, p).Call(f, out.data());
   for (int i = 0; i < NO; ++i) {
     value[i] = out[i].a;
     jacobian.row(i) = out[i].v.transpose();
   }
 }
-// Below this many directions dense second-order jets beat the tape (O(N²) per operation, but
-// no recording): measured by bench/derivatives_benchmark, the two cost the same at N = 3.
-constexpr int kMinTapeDirections = 4;
-
+// hessian = Σ_i λ_i ∇²f_i.
 template <int ND, int NX, int NU, int NP, int NO, class F>
 void VectorWeightedHessian(const F& f, const double* x, const double* u, const double* p, const double* lambda,
                            MatrixRef hessian) {
   if constexpr (ND < kMinTapeDirections) {
     using Jet = SecondOrderJet<ND>;
-    std::array<Jet, NX> xj;
-    std::array<Jet, NU> uj;
-    std::array<Jet, NP> pj;
     std::array<Jet, NO> out;
-    SeedFirst<Jet, NX>(x, 0, ND, xj);
-    SeedFirst<Jet, NU>(u, NX, ND, uj);
-    SeedFirst<Jet, NP>(p, NX + NU, ND, pj);
-    f(xj.data(), uj.data(), pj.data(), out.data());
+    SeedJets<Jet, ND, NX, NU, NP>(x, u, p).Call(f, out.data());
     typename Jet::Hessian sum = Jet::Hessian::Zero();
     for (int i = 0; i < NO; ++i) sum += lambda[i] * out[i].h;
     hessian = sum;
   } else {
     HessianTape<ND>& tape = ThreadTape<ND>();
-    tape.Clear();
-    std::array<TapedScalar<ND>, NX> xj;
-    std::array<TapedScalar<ND>, NU> uj;
-    std::array<TapedScalar<ND>, NP> pj;
     std::array<TapedScalar<ND>, NO> out;
-    SeedTape<ND, NX>(tape, x, 0, ND, xj);
-    SeedTape<ND, NU>(tape, u, NX, ND, uj);
-    SeedTape<ND, NP>(tape, p, NX + NU, ND, pj);
-    f(xj.data(), uj.data(), pj.data(), out.data());
+    const auto in = SeedTape<ND, NX, NU, NP>(tape, x, u, p);
+    in.Call(f, out.data());
     tape.Reverse(out.data(), lambda, NO);
-    hessian.setZero();
-    ReadHessianRows<ND, NX>(tape, xj, 0, hessian);
-    ReadHessianRows<ND, NU>(tape, uj, NX, hessian);
-    ReadHessianRows<ND, NP>(tape, pj, NX + NU, hessian);
-    Symmetrize(hessian);
+    ReadHessian(tape, in, hessian);
   }
 }
 template <int ND, int NX, int NU, int NP, class F>
 double ScalarGradient(const F& f, const double* x, const double* u, const double* p, VectorRef gradient) {
   using Jet = ceres::Jet<double, ND>;
-  std::array<Jet, NX> xj;
-  std::array<Jet, NU> uj;
-  std::array<Jet, NP> pj;
-  SeedFirst<Jet, NX>(x, 0, ND, xj);
-  SeedFirst<Jet, NU>(u, NX, ND, uj);
-  SeedFirst<Jet, NP>(p, NX + NU, ND, pj);
-  const Jet value = f(xj.data(), uj.data(), pj.data());
+  const Jet value = SeedJets<Jet, ND, NX, NU, NP>(x, u, p).Call(f);
   gradient = value.v;
   return value.a;
 }
@@ -175,26 +172,14 @@ double ScalarGradientAndHessian(const F& f, const double* x, const double* u, co
                                 MatrixRef hessian) {
   if constexpr (ND < kMinTapeDirections) {
     using Jet = SecondOrderJet<ND>;
-    std::array<Jet, NX> xj;
-    std::array<Jet, NU> uj;
-    std::array<Jet, NP> pj;
-    SeedFirst<Jet, NX>(x, 0, ND, xj);
-    SeedFirst<Jet, NU>(u, NX, ND, uj);
-    SeedFirst<Jet, NP>(p, NX + NU, ND, pj);
-    const Jet value = f(xj.data(), uj.data(), pj.data());
+    const Jet value = SeedJets<Jet, ND, NX, NU, NP>(x, u, p).Call(f);
     gradient = value.v;
     hessian = value.h;
     return value.a;
   } else {
     HessianTape<ND>& tape = ThreadTape<ND>();
-    tape.Clear();
-    std::array<TapedScalar<ND>, NX> xj;
-    std::array<TapedScalar<ND>, NU> uj;
-    std::array<TapedScalar<ND>, NP> pj;
-    SeedTape<ND, NX>(tape, x, 0, ND, xj);
-    SeedTape<ND, NU>(tape, u, NX, ND, uj);
-    SeedTape<ND, NP>(tape, p, NX + NU, ND, pj);
-    const TapedScalar<ND> value = f(xj.data(), uj.data(), pj.data());
+    const auto in = SeedTape<ND, NX, NU, NP>(tape, x, u, p);
+    const TapedScalar<ND> value = in.Call(f);
     const double one = 1.0;
     tape.Reverse(&value, &one, 1);
     if (value.index >= 0) {
@@ -202,26 +187,16 @@ double ScalarGradientAndHessian(const F& f, const double* x, const double* u, co
     } else {
       gradient.setZero();
     }
-    hessian.setZero();
-    ReadHessianRows<ND, NX>(tape, xj, 0, hessian);
-    ReadHessianRows<ND, NU>(tape, uj, NX, hessian);
-    ReadHessianRows<ND, NP>(tape, pj, NX + NU, hessian);
-    Symmetrize(hessian);
+    ReadHessian(tape, in, hessian);
     return value.a;
   }
 }
-// The oracle: value, gradient and Hessian of a scalar by dense forward second-order jets.
+// The oracles: the same by dense forward second-order jets in every direction.
 template <int NX, int NU, int NP, class F>
 double ScalarHessianBySecondOrderJet(const F& f, const double* x, const double* u, const double* p,
                                      VectorRef gradient, MatrixRef hessian) {
   using Jet = SecondOrderJet<NX + NU + NP>;
-  std::array<Jet, NX> xj;
-  std::array<Jet, NU> uj;
-  std::array<Jet, NP> pj;
-  Seed<Jet, NX>(x, 0, xj);
-  Seed<Jet, NU>(u, NX, uj);
-  Seed<Jet, NP>(p, NX + NU, pj);
-  const Jet value = f(xj.data(), uj.data(), pj.data());
+  const Jet value = SeedJets<Jet, NX + NU + NP, NX, NU, NP>(x, u, p).Call(f);
   gradient = value.v;
   hessian = value.h;
   return value.a;
@@ -230,14 +205,8 @@ template <int NX, int NU, int NP, int NO, class F>
 void VectorWeightedHessianBySecondOrderJet(const F& f, const double* x, const double* u, const double* p,
                                            const double* lambda, MatrixRef hessian) {
   using Jet = SecondOrderJet<NX + NU + NP>;
-  std::array<Jet, NX> xj;
-  std::array<Jet, NU> uj;
-  std::array<Jet, NP> pj;
   std::array<Jet, NO> out;
-  Seed<Jet, NX>(x, 0, xj);
-  Seed<Jet, NU>(u, NX, uj);
-  Seed<Jet, NP>(p, NX + NU, pj);
-  f(xj.data(), uj.data(), pj.data(), out.data());
+  SeedJets<Jet, NX + NU + NP, NX, NU, NP>(x, u, p).Call(f, out.data());
   hessian.setZero();
   for (int i = 0; i < NO; ++i) hessian += lambda[i] * out[i].h;
 }
@@ -289,13 +258,8 @@ class AutoDiffDynamics final : public DynamicsModel {
   void SecondOrderDerivatives(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
                               VectorRef x_next, MatrixRef jacobian, MatrixRef hessians) const override {
     using Jet = SecondOrderJet<kNz>;
-    std::array<Jet, kNx> xj, out;
-    std::array<Jet, kNu> uj;
-    std::array<Jet, kNp> pj;
-    autodiff_internal::Seed<Jet, kNx>(x.data(), 0, xj);
-    autodiff_internal::Seed<Jet, kNu>(u.data(), kNx, uj);
-    autodiff_internal::Seed<Jet, kNp>(p.data(), kNx + kNu, pj);
-    map_(xj.data(), uj.data(), pj.data(), out.data());
+    std::array<Jet, kNx> out;
+    autodiff_internal::SeedJets<Jet, kNz, kNx, kNu, kNp>(x.data(), u.data(), p.data()).Call(map_, out.data());
     for (int i = 0; i < kNx; ++i) {
       x_next[i] = out[i].a;
       jacobian.row(i) = out[i].v.transpose();

@@ -27,6 +27,8 @@
 #include <limits>
 #include <vector>
 
+#include "ocp/elementary_derivatives.h"
+
 namespace ocp {
 
 template <int N>
@@ -233,6 +235,14 @@ TapedScalar<N> Chain(const TapedScalar<N>& f, const TapedScalar<N>& g, double va
   if (f.index < 0) return g.tape->Unary(g, value, dg, dgg);
   return f.tape->Binary(f, g, value, df, dg, dff, dfg, dgg);
 }
+template <int N>
+TapedScalar<N> Chain(const TapedScalar<N>& f, const elementary::Unary& d) {
+  return Chain(f, d.value, d.d1, d.d2);
+}
+template <int N>
+TapedScalar<N> Chain(const TapedScalar<N>& f, const TapedScalar<N>& g, const elementary::Binary& d) {
+  return Chain(f, g, d.value, d.da, d.db, d.daa, d.dab, d.dbb);
+}
 // α f + β g for two recorded scalars (one node, or none if they share one).
 template <int N>
 TapedScalar<N> Combine(const TapedScalar<N>& f, double alpha, const TapedScalar<N>& g, double beta) {
@@ -278,13 +288,11 @@ template <int N> TapedScalar<N> operator*(const TapedScalar<N>& f, const TapedSc
   if (f.index < 0) return tape_internal::Affine(g, f.a, 0.0);
   return f.tape->Mul(f, g);
 }
-// q = f/g: ∂f = 1/g, ∂g = -q/g, ∂ff = 0, ∂fg = -1/g², ∂gg = 2q/g².
 template <int N> TapedScalar<N> operator/(const TapedScalar<N>& f, const TapedScalar<N>& g) {
   if (g.index < 0) {
     return f.index < 0 ? TapedScalar<N>(f.a / g.a) : tape_internal::Affine(f, 1.0 / g.a, 0.0);
   }
-  const double inv = 1.0 / g.a, q = f.a * inv;
-  return tape_internal::Chain(f, g, q, inv, -q * inv, 0.0, -inv * inv, 2.0 * q * inv * inv);
+  return tape_internal::Chain(f, g, elementary::Divide(f.a, g.a));
 }
 // Mixed with double (the model writes `2.0 * x`, `x - 1`): through the implicit constant.
 template <int N> TapedScalar<N> operator+(const TapedScalar<N>& f, double s) { return f + TapedScalar<N>(s); }
@@ -310,79 +318,7 @@ OCP_TAPE_COMPARISON(!=)
 #undef OCP_TAPE_COMPARISON
 
 // ---- elementary functions (the set SecondOrderJet has; found by argument-dependent lookup) -----
-template <int N> TapedScalar<N> sin(const TapedScalar<N>& f) {
-  const double s = std::sin(f.a);
-  return tape_internal::Chain(f, s, std::cos(f.a), -s);
-}
-template <int N> TapedScalar<N> cos(const TapedScalar<N>& f) {
-  const double c = std::cos(f.a);
-  return tape_internal::Chain(f, c, -std::sin(f.a), -c);
-}
-template <int N> TapedScalar<N> tan(const TapedScalar<N>& f) {
-  const double t = std::tan(f.a), d = 1.0 + t * t;
-  return tape_internal::Chain(f, t, d, 2.0 * t * d);
-}
-template <int N> TapedScalar<N> asin(const TapedScalar<N>& f) {
-  const double w = 1.0 - f.a * f.a, d = 1.0 / std::sqrt(w);
-  return tape_internal::Chain(f, std::asin(f.a), d, f.a * d / w);
-}
-template <int N> TapedScalar<N> acos(const TapedScalar<N>& f) {
-  const double w = 1.0 - f.a * f.a, d = 1.0 / std::sqrt(w);
-  return tape_internal::Chain(f, std::acos(f.a), -d, -f.a * d / w);
-}
-template <int N> TapedScalar<N> atan(const TapedScalar<N>& f) {
-  const double d = 1.0 / (1.0 + f.a * f.a);
-  return tape_internal::Chain(f, std::atan(f.a), d, -2.0 * f.a * d * d);
-}
-template <int N> TapedScalar<N> sinh(const TapedScalar<N>& f) {
-  const double s = std::sinh(f.a);
-  return tape_internal::Chain(f, s, std::cosh(f.a), s);
-}
-template <int N> TapedScalar<N> cosh(const TapedScalar<N>& f) {
-  const double c = std::cosh(f.a);
-  return tape_internal::Chain(f, c, std::sinh(f.a), c);
-}
-template <int N> TapedScalar<N> tanh(const TapedScalar<N>& f) {
-  const double t = std::tanh(f.a), d = 1.0 - t * t;
-  return tape_internal::Chain(f, t, d, -2.0 * t * d);
-}
-template <int N> TapedScalar<N> exp(const TapedScalar<N>& f) {
-  const double e = std::exp(f.a);
-  return tape_internal::Chain(f, e, e, e);
-}
-template <int N> TapedScalar<N> log(const TapedScalar<N>& f) {
-  const double inv = 1.0 / f.a;
-  return tape_internal::Chain(f, std::log(f.a), inv, -inv * inv);
-}
-template <int N> TapedScalar<N> sqrt(const TapedScalar<N>& f) {
-  const double s = std::sqrt(f.a);
-  return tape_internal::Chain(f, s, 0.5 / s, -0.25 / (s * f.a));
-}
-template <int N> TapedScalar<N> abs(const TapedScalar<N>& f) { return f.a < 0.0 ? -f : f; }
-template <int N> TapedScalar<N> fabs(const TapedScalar<N>& f) { return abs(f); }
-template <int N> TapedScalar<N> pow(const TapedScalar<N>& f, double b) {
-  return tape_internal::Chain(f, std::pow(f.a, b), b * std::pow(f.a, b - 1.0), b * (b - 1.0) * std::pow(f.a, b - 2.0));
-}
-template <int N> TapedScalar<N> pow(double base, const TapedScalar<N>& g) {
-  const double value = std::pow(base, g.a), l = std::log(base);
-  return tape_internal::Chain(g, value, value * l, value * l * l);
-}
-template <int N> TapedScalar<N> pow(const TapedScalar<N>& f, const TapedScalar<N>& g) {
-  const double value = std::pow(f.a, g.a), l = std::log(f.a), fg1 = std::pow(f.a, g.a - 1.0);
-  return tape_internal::Chain(f, g, value, g.a * fg1, value * l, g.a * (g.a - 1.0) * std::pow(f.a, g.a - 2.0),
-                              fg1 * (1.0 + g.a * l), value * l * l);
-}
-template <int N> TapedScalar<N> atan2(const TapedScalar<N>& y, const TapedScalar<N>& x) {
-  const double r2 = x.a * x.a + y.a * y.a, inv2 = 1.0 / (r2 * r2);
-  return tape_internal::Chain(y, x, std::atan2(y.a, x.a), x.a / r2, -y.a / r2, -2.0 * x.a * y.a * inv2,
-                              (y.a * y.a - x.a * x.a) * inv2, 2.0 * x.a * y.a * inv2);
-}
-template <int N> TapedScalar<N> hypot(const TapedScalar<N>& x, const TapedScalar<N>& y) {
-  const double r = std::hypot(x.a, y.a), r3 = r * r * r;
-  return tape_internal::Chain(x, y, r, x.a / r, y.a / r, y.a * y.a / r3, -x.a * y.a / r3, x.a * x.a / r3);
-}
-template <int N> TapedScalar<N> fmax(const TapedScalar<N>& f, const TapedScalar<N>& g) { return f.a < g.a ? g : f; }
-template <int N> TapedScalar<N> fmin(const TapedScalar<N>& f, const TapedScalar<N>& g) { return g.a < f.a ? g : f; }
+OCP_ELEMENTARY_FUNCTIONS(TapedScalar, tape_internal)
 template <int N> bool isfinite(const TapedScalar<N>& f) { return std::isfinite(f.a); }
 
 }  // namespace ocp

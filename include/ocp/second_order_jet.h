@@ -20,6 +20,8 @@
 #include <limits>
 #include <ostream>
 
+#include "ocp/elementary_derivatives.h"
+
 namespace ocp {
 
 template <int N>
@@ -70,6 +72,14 @@ SecondOrderJet<N> Chain(const SecondOrderJet<N>& f, const SecondOrderJet<N>& g, 
         dfg * (cross + cross.transpose());
   return r;
 }
+template <int N>
+SecondOrderJet<N> Chain(const SecondOrderJet<N>& f, const elementary::Unary& d) {
+  return Chain(f, d.value, d.d1, d.d2);
+}
+template <int N>
+SecondOrderJet<N> Chain(const SecondOrderJet<N>& f, const SecondOrderJet<N>& g, const elementary::Binary& d) {
+  return Chain(f, g, d.value, d.da, d.db, d.daa, d.dab, d.dbb);
+}
 }  // namespace jet_internal
 
 // ---- arithmetic -------------------------------------------------------------------------
@@ -109,8 +119,7 @@ SecondOrderJet<N> operator/(const SecondOrderJet<N>& f, const SecondOrderJet<N>&
   return r;
 }
 template <int N> SecondOrderJet<N> operator/(double s, const SecondOrderJet<N>& g) {
-  const double inv = 1.0 / g.a;
-  return jet_internal::Chain(g, s * inv, -s * inv * inv, 2.0 * s * inv * inv * inv);
+  return jet_internal::Chain(g, elementary::Reciprocal(s, g.a));
 }
 
 // ---- comparisons (by value, as for ceres::Jet) --------------------------------------------
@@ -129,82 +138,7 @@ OCP_JET_COMPARISON(!=)
 #undef OCP_JET_COMPARISON
 
 // ---- elementary functions (found by argument-dependent lookup from model code) ------------
-template <int N> SecondOrderJet<N> sin(const SecondOrderJet<N>& f) {
-  const double s = std::sin(f.a);
-  return jet_internal::Chain(f, s, std::cos(f.a), -s);
-}
-template <int N> SecondOrderJet<N> cos(const SecondOrderJet<N>& f) {
-  const double c = std::cos(f.a);
-  return jet_internal::Chain(f, c, -std::sin(f.a), -c);
-}
-template <int N> SecondOrderJet<N> tan(const SecondOrderJet<N>& f) {
-  const double t = std::tan(f.a), d = 1.0 + t * t;
-  return jet_internal::Chain(f, t, d, 2.0 * t * d);
-}
-template <int N> SecondOrderJet<N> asin(const SecondOrderJet<N>& f) {
-  const double w = 1.0 - f.a * f.a, d = 1.0 / std::sqrt(w);
-  return jet_internal::Chain(f, std::asin(f.a), d, f.a * d / w);
-}
-template <int N> SecondOrderJet<N> acos(const SecondOrderJet<N>& f) {
-  const double w = 1.0 - f.a * f.a, d = 1.0 / std::sqrt(w);
-  return jet_internal::Chain(f, std::acos(f.a), -d, -f.a * d / w);
-}
-template <int N> SecondOrderJet<N> atan(const SecondOrderJet<N>& f) {
-  const double d = 1.0 / (1.0 + f.a * f.a);
-  return jet_internal::Chain(f, std::atan(f.a), d, -2.0 * f.a * d * d);
-}
-template <int N> SecondOrderJet<N> sinh(const SecondOrderJet<N>& f) {
-  const double s = std::sinh(f.a);
-  return jet_internal::Chain(f, s, std::cosh(f.a), s);
-}
-template <int N> SecondOrderJet<N> cosh(const SecondOrderJet<N>& f) {
-  const double c = std::cosh(f.a);
-  return jet_internal::Chain(f, c, std::sinh(f.a), c);
-}
-template <int N> SecondOrderJet<N> tanh(const SecondOrderJet<N>& f) {
-  const double t = std::tanh(f.a), d = 1.0 - t * t;
-  return jet_internal::Chain(f, t, d, -2.0 * t * d);
-}
-template <int N> SecondOrderJet<N> exp(const SecondOrderJet<N>& f) {
-  const double e = std::exp(f.a);
-  return jet_internal::Chain(f, e, e, e);
-}
-template <int N> SecondOrderJet<N> log(const SecondOrderJet<N>& f) {
-  const double inv = 1.0 / f.a;
-  return jet_internal::Chain(f, std::log(f.a), inv, -inv * inv);
-}
-template <int N> SecondOrderJet<N> sqrt(const SecondOrderJet<N>& f) {
-  const double s = std::sqrt(f.a);
-  return jet_internal::Chain(f, s, 0.5 / s, -0.25 / (s * f.a));
-}
-template <int N> SecondOrderJet<N> abs(const SecondOrderJet<N>& f) { return f.a < 0.0 ? -f : f; }
-template <int N> SecondOrderJet<N> fabs(const SecondOrderJet<N>& f) { return abs(f); }
-template <int N> SecondOrderJet<N> pow(const SecondOrderJet<N>& f, double b) {
-  return jet_internal::Chain(f, std::pow(f.a, b), b * std::pow(f.a, b - 1.0),
-                             b * (b - 1.0) * std::pow(f.a, b - 2.0));
-}
-template <int N> SecondOrderJet<N> pow(double base, const SecondOrderJet<N>& g) {
-  const double value = std::pow(base, g.a), l = std::log(base);
-  return jet_internal::Chain(g, value, value * l, value * l * l);
-}
-template <int N> SecondOrderJet<N> pow(const SecondOrderJet<N>& f, const SecondOrderJet<N>& g) {
-  // f^g with f > 0: ∂f = g f^(g-1), ∂g = f^g ln f, ∂ff = g(g-1) f^(g-2),
-  // ∂fg = f^(g-1)(1 + g ln f), ∂gg = f^g ln² f.
-  const double value = std::pow(f.a, g.a), l = std::log(f.a), fg1 = std::pow(f.a, g.a - 1.0);
-  return jet_internal::Chain(f, g, value, g.a * fg1, value * l, g.a * (g.a - 1.0) * std::pow(f.a, g.a - 2.0),
-                             fg1 * (1.0 + g.a * l), value * l * l);
-}
-template <int N> SecondOrderJet<N> atan2(const SecondOrderJet<N>& y, const SecondOrderJet<N>& x) {
-  const double r2 = x.a * x.a + y.a * y.a, inv2 = 1.0 / (r2 * r2);
-  return jet_internal::Chain(y, x, std::atan2(y.a, x.a), x.a / r2, -y.a / r2, -2.0 * x.a * y.a * inv2,
-                             (y.a * y.a - x.a * x.a) * inv2, 2.0 * x.a * y.a * inv2);
-}
-template <int N> SecondOrderJet<N> hypot(const SecondOrderJet<N>& x, const SecondOrderJet<N>& y) {
-  const double r = std::hypot(x.a, y.a), r3 = r * r * r;
-  return jet_internal::Chain(x, y, r, x.a / r, y.a / r, y.a * y.a / r3, -x.a * y.a / r3, x.a * x.a / r3);
-}
-template <int N> SecondOrderJet<N> fmax(const SecondOrderJet<N>& f, const SecondOrderJet<N>& g) { return f.a < g.a ? g : f; }
-template <int N> SecondOrderJet<N> fmin(const SecondOrderJet<N>& f, const SecondOrderJet<N>& g) { return g.a < f.a ? g : f; }
+OCP_ELEMENTARY_FUNCTIONS(SecondOrderJet, jet_internal)
 template <int N> bool isfinite(const SecondOrderJet<N>& f) {
   return std::isfinite(f.a) && f.v.allFinite() && f.h.allFinite();
 }
