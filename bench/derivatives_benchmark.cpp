@@ -12,43 +12,16 @@
 //   hessian_over_jacobian      hessian_tape_us / jacobian_us   (the target: ≤ 3)
 //   tape_speedup               hessian_jet_us / hessian_tape_us
 // Times are from one run on one machine: compare them within the table, never across machines.
-#include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <fstream>
-#include <functional>
 #include <iostream>
 #include <vector>
 
+#include "microbenchmark.h"
 #include "problems/registry.h"
 
-namespace {
-
-// Median µs per call of `f` over 7 batches, each long enough (≥ 2 ms) to swamp the clock.
-double MicrosecondsPerCall(const std::function<void()>& f) {
-  using Clock = std::chrono::steady_clock;
-  auto seconds = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
-  long calls = 1;
-  for (;;) {
-    const auto start = Clock::now();
-    for (long i = 0; i < calls; ++i) f();
-    if (seconds(start, Clock::now()) >= 2e-3 || calls > (1L << 28)) break;
-    calls *= 2;
-  }
-  std::vector<double> batches;
-  for (int b = 0; b < 7; ++b) {
-    const auto start = Clock::now();
-    for (long i = 0; i < calls; ++i) f();
-    batches.push_back(1e6 * seconds(start, Clock::now()) / static_cast<double>(calls));
-  }
-  std::nth_element(batches.begin(), batches.begin() + 3, batches.end());
-  return batches[3];
-}
-
-// Keeps the optimiser from dropping a result it thinks unused.
-void Use(const double* p) { asm volatile("" : : "r"(p) : "memory"); }
-
-}  // namespace
+using ocp::bench::MicrosecondsPerCall;
+using ocp::bench::Use;
 
 int main(int argc, char** argv) {
   if (argc != 2) {

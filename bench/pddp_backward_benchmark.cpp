@@ -1,7 +1,7 @@
 // One DDP/PDDP iteration's parts against its floor, per task, as a CSV table:
 //   build/bench/pddp_backward_benchmark results/pddp_backward_benchmark.csv
 // For cartpole, quadrotor and acrobot at T = 100, θ held fixed (DDP) and co-optimised (PDDP),
-// along the rollout of the task's initial guess, µs per call (median of 7 batches of ≥ 5 ms);
+// along the rollout of the task's initial guess, µs per call (median of 7 batches of ≥ 2 ms);
 // mu_gn, mu_full: the regularisation at which each backward pass completes there:
 //   derivatives_us       first-order derivatives of every stage (EvaluateDerivatives)
 //   backward_gn_us       a Gauss-Newton backward pass (iLQR / PDDP-GN)
@@ -17,42 +17,22 @@
 //   backward_over_riccati  backward_gn_us / riccati_floor_us (target: ≤ 2)
 #include <Eigen/Cholesky>
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <fstream>
-#include <functional>
 #include <iostream>
 #include <vector>
 
 #include "ddp/pddp_workspace.h"
 #include "ocp/shooting_form.h"
+#include "microbenchmark.h"
 #include "problems/registry.h"
 
 namespace {
 
+using ocp::bench::MicrosecondsPerCall;
+using ocp::bench::Use;
+
 constexpr int kT = 100;
-
-double MicrosecondsPerCall(const std::function<void()>& f) {
-  using Clock = std::chrono::steady_clock;
-  auto seconds = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
-  long calls = 1;
-  for (;;) {
-    const auto start = Clock::now();
-    for (long i = 0; i < calls; ++i) f();
-    if (seconds(start, Clock::now()) >= 5e-3) break;
-    calls *= 2;
-  }
-  std::vector<double> batches;
-  for (int b = 0; b < 7; ++b) {
-    const auto start = Clock::now();
-    for (long i = 0; i < calls; ++i) f();
-    batches.push_back(1e6 * seconds(start, Clock::now()) / static_cast<double>(calls));
-  }
-  std::nth_element(batches.begin(), batches.begin() + 3, batches.end());
-  return batches[3];
-}
-
-void Use(const void* p) { asm volatile("" : : "r"(p) : "memory"); }
 
 // The floor: V_T = Φ_yy; per stage Q = ℓ_zz + Gᵀ V G with G = [[F_x F_u F_θ]; [0 0 I]],
 // K = -Q_uu⁻¹ Q_uy, V = Q_yy + Q_uyᵀ K; all fixed-size (y = (x, θ optimised)).
