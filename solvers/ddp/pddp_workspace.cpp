@@ -58,33 +58,40 @@ Workspace::Workspace(const Problem& p, int parameters_optimised, bool second_ord
   Quu_k.resize(nu);
 }
 
+namespace {
+// ∇ℓ (and ∇²ℓ unless it is constant and already known) over z, or over (x, u) with θ fixed.
+void CostDerivatives(const CostModel& cost, bool with_theta, const ConstVectorRef& x, const ConstVectorRef& u,
+                     const ConstVectorRef& theta, VectorRef gradient, MatrixRef hessian, char& hessian_known) {
+  if (hessian_known) {
+    if (with_theta) {
+      cost.Gradient(x, u, theta, gradient);
+    } else {
+      cost.GradientWrtStateControl(x, u, theta, gradient);
+    }
+    return;
+  }
+  if (with_theta) {
+    cost.GradientAndHessian(x, u, theta, gradient, hessian);
+  } else {
+    cost.GradientAndHessianWrtStateControl(x, u, theta, gradient, hessian);
+  }
+  hessian_known = cost.HasConstantHessian();
+}
+}  // namespace
+
 void EvaluateDerivatives(const Problem& p, Workspace& w, StagePool* pool) {
-  const bool all = w.npo > 0;  // θ optimised: differentiate it too
+  const bool with_theta = w.npo > 0;  // θ optimised: differentiate it too
   auto stages = [&](int begin, int end) {
     thread_local Vector next;  // F's value, per thread (sized once per thread and nx)
     next.resize(w.nx);
     for (int t = begin; t < end; ++t) {
       const auto x = w.X.col(t), u = w.U.col(t);
-      if (all) {
+      if (with_theta) {
         p.dynamics(t).Jacobian(x, u, w.theta, next, w.jac[t]);
       } else {
         p.dynamics(t).JacobianWrtStateControl(x, u, w.theta, next, w.jac[t]);
       }
-      const CostModel& cost = p.stage_cost(t);
-      if (w.cost_hess_fixed[t]) {
-        if (all) {
-          cost.Gradient(x, u, w.theta, w.cost_grad[t]);
-        } else {
-          cost.GradientWrtStateControl(x, u, w.theta, w.cost_grad[t]);
-        }
-      } else {
-        if (all) {
-          cost.GradientAndHessian(x, u, w.theta, w.cost_grad[t], w.cost_hess[t]);
-        } else {
-          cost.GradientAndHessianWrtStateControl(x, u, w.theta, w.cost_grad[t], w.cost_hess[t]);
-        }
-        w.cost_hess_fixed[t] = cost.HasConstantHessian();
-      }
+      CostDerivatives(p.stage_cost(t), with_theta, x, u, w.theta, w.cost_grad[t], w.cost_hess[t], w.cost_hess_fixed[t]);
     }
   };
   if (pool != nullptr) {
@@ -92,22 +99,8 @@ void EvaluateDerivatives(const Problem& p, Workspace& w, StagePool* pool) {
   } else {
     stages(0, w.T);
   }
-  const CostModel& terminal = p.terminal_cost();
-  const auto xT = w.X.col(w.T);
-  if (w.terminal_hess_fixed) {
-    if (all) {
-      terminal.Gradient(xT, Vector(), w.theta, w.terminal_grad);
-    } else {
-      terminal.GradientWrtStateControl(xT, Vector(), w.theta, w.terminal_grad);
-    }
-  } else {
-    if (all) {
-      terminal.GradientAndHessian(xT, Vector(), w.theta, w.terminal_grad, w.terminal_hess);
-    } else {
-      terminal.GradientAndHessianWrtStateControl(xT, Vector(), w.theta, w.terminal_grad, w.terminal_hess);
-    }
-    w.terminal_hess_fixed = terminal.HasConstantHessian();
-  }
+  CostDerivatives(p.terminal_cost(), with_theta, w.X.col(w.T), Vector(), w.theta, w.terminal_grad, w.terminal_hess,
+                  w.terminal_hess_fixed);
 }
 
 void ReducedGradient(const Problem& p, Workspace& w) {

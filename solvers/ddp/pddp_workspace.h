@@ -34,7 +34,7 @@ struct Workspace {
   std::vector<Vector> cost_grad;  // ∇ℓ_t over the nd directions
   std::vector<Matrix> cost_hess;  // ∇²ℓ_t, nd × nd
   std::vector<char> cost_hess_fixed;  // ∇²ℓ_t is constant (CostModel::HasConstantHessian) and already computed
-  bool terminal_hess_fixed = false;   // the same for Φ
+  char terminal_hess_fixed = 0;       // the same for Φ
   Vector terminal_grad;           // ∇Φ over (x, θ optimised)
   Matrix terminal_hess;           // ∇²Φ, (nx + npo)²
   Matrix dyn_hess;                // V'_x·F_zz at the stage the backward pass is at, nd × nd
