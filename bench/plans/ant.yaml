@@ -11,3 +11,7 @@ runs:
   - task: ant
     solvers: [ddp, pddp, ipopt]
     set: [ipopt.exact_hessian=false, ipopt.max_iterations=100]
+  # Finite-difference Jacobians through MuJoCo are where derivative threads pay (PddpOptions::threads).
+  - task: ant
+    solvers: [ddp]
+    set: [ddp.threads=2]

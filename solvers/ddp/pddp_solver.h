@@ -67,6 +67,10 @@ struct PddpOptions {
   // Threads, the calling one included, for the per-stage derivative evaluation (Jacobians and
   // cost derivatives; the backward pass, which is sequential, and rollouts stay on the caller).
   // 1: none started. The results do not depend on it; benchmarks quote 1 as the headline.
+  // It pays where a stage's derivatives are expensive (finite differences of a physics engine:
+  // the MuJoCo ant's iteration 2.3× faster on 2 threads); on autodiff models of a few µs per
+  // stage the hand-over and the Jacobians' move between caches cost more than it saves
+  // (results/default_summary.md: cartpole, quadrotor slower on 2 threads).
   int threads = 1;
   bool verbose = false;                  // one line per iteration on stderr
   // Called after every accepted iteration with (iteration, cost, θ) — e.g. to record the mode
