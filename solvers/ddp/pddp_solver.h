@@ -68,7 +68,7 @@ struct PddpOptions {
   // cost derivatives; the backward pass, which is sequential, and rollouts stay on the caller).
   // 1: none started. The results do not depend on it; benchmarks quote 1 as the headline.
   // It pays where a stage's derivatives are expensive (finite differences of a physics engine:
-  // the MuJoCo ant's iteration 2.3× faster on 2 threads); on autodiff models of a few µs per
+  // the MuJoCo ant's derivatives 1.4–2× faster on 2 threads); on autodiff models of a few µs per
   // stage the hand-over and the Jacobians' move between caches cost more than it saves
   // (results/default_summary.md: cartpole, quadrotor slower on 2 threads).
   int threads = 1;
