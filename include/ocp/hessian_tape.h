@@ -27,6 +27,7 @@
 #include <limits>
 #include <vector>
 
+#include "ocp/derivative_scalar_support.h"
 #include "ocp/elementary_derivatives.h"
 
 namespace ocp {
@@ -84,8 +85,8 @@ class HessianTape {
   // Gradient(j) = ∂s/∂z_j and HessianRow(j) = ∂²s/∂z_j∂z (row j of ∇²s over the N directions).
   void Reverse(const TapedScalar<N>* outputs, const double* weights, int count) {
     const std::size_t n = static_cast<std::size_t>(size_);
-    if (adjoint_values_.size() < values_.size()) {  // grows with the forward buffers, then stays
-      adjoint_values_.resize(values_.size());
+    if (adjoint_values_.size() < nodes_.size()) {  // grows with the forward buffers, then stays
+      adjoint_values_.resize(nodes_.size());
       adjoint_tangents_.resize(tangents_.size());
     }
     std::fill(adjoint_values_.begin(), adjoint_values_.begin() + n, 0.0);
@@ -192,14 +193,12 @@ class HessianTape {
     s.index = size_++;
     s.tape = this;
     nodes_[s.index] = node;
-    values_[s.index] = value;
     return s;
   }
   // Doubles the buffers (the only allocation: a thread's first evaluations of its largest model).
   void Grow() {
     const std::size_t capacity = std::max<std::size_t>(256, 2 * nodes_.size());
     nodes_.resize(capacity);
-    values_.resize(capacity);
     tangents_.resize(capacity * N);
   }
   TangentMap WritableTangent(int index) { return TangentMap(tangents_.data() + std::size_t(index) * N); }
@@ -208,7 +207,7 @@ class HessianTape {
   int size_ = 0;                                           // nodes recorded (buffers hold more)
   std::size_t binary_size_ = 0;                            // partials used in binary_partials_
   std::vector<Node> nodes_;
-  std::vector<double> values_, tangents_;                  // forward sweep: value and N tangents per node
+  std::vector<double> tangents_;                           // forward sweep: N tangents per node (values live in the scalars)
   std::vector<double> binary_partials_;                    // five partials per kBinary node
   std::vector<double> adjoint_values_, adjoint_tangents_;  // reverse sweep
 };
@@ -305,17 +304,7 @@ template <int N> TapedScalar<N> operator/(const TapedScalar<N>& f, double s) { r
 template <int N> TapedScalar<N> operator/(double s, const TapedScalar<N>& f) { return TapedScalar<N>(s) / f; }
 
 // ---- comparisons (by value, as for ceres::Jet) ------------------------------------------------
-#define OCP_TAPE_COMPARISON(op)                                                                       \
-  template <int N> bool operator op(const TapedScalar<N>& f, const TapedScalar<N>& g) { return f.a op g.a; } \
-  template <int N> bool operator op(const TapedScalar<N>& f, double s) { return f.a op s; }               \
-  template <int N> bool operator op(double s, const TapedScalar<N>& g) { return s op g.a; }
-OCP_TAPE_COMPARISON(<)
-OCP_TAPE_COMPARISON(<=)
-OCP_TAPE_COMPARISON(>)
-OCP_TAPE_COMPARISON(>=)
-OCP_TAPE_COMPARISON(==)
-OCP_TAPE_COMPARISON(!=)
-#undef OCP_TAPE_COMPARISON
+OCP_COMPARISONS_BY_VALUE(TapedScalar)
 
 // ---- elementary functions (the set SecondOrderJet has; found by argument-dependent lookup) -----
 OCP_ELEMENTARY_FUNCTIONS(TapedScalar, tape_internal)
@@ -323,27 +312,5 @@ template <int N> bool isfinite(const TapedScalar<N>& f) { return std::isfinite(f
 
 }  // namespace ocp
 
-namespace Eigen {
 // Lets model code hold TapedScalar in fixed-size Eigen vectors and matrices.
-template <int N>
-struct NumTraits<ocp::TapedScalar<N>> : GenericNumTraits<ocp::TapedScalar<N>> {
-  using Real = ocp::TapedScalar<N>;
-  using NonInteger = ocp::TapedScalar<N>;
-  using Nested = ocp::TapedScalar<N>;
-  using Literal = double;
-  enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 1, ReadCost = 2, AddCost = 3 * N, MulCost = 5 * N };
-  static Real epsilon() { return Real(std::numeric_limits<double>::epsilon()); }
-  static Real dummy_precision() { return Real(1e-12); }
-  static Real highest() { return Real(std::numeric_limits<double>::max()); }
-  static Real lowest() { return Real(std::numeric_limits<double>::lowest()); }
-  static int digits10() { return NumTraits<double>::digits10(); }
-};
-template <int N, typename BinaryOp>
-struct ScalarBinaryOpTraits<ocp::TapedScalar<N>, double, BinaryOp> {
-  using ReturnType = ocp::TapedScalar<N>;
-};
-template <int N, typename BinaryOp>
-struct ScalarBinaryOpTraits<double, ocp::TapedScalar<N>, BinaryOp> {
-  using ReturnType = ocp::TapedScalar<N>;
-};
-}  // namespace Eigen
+OCP_EIGEN_SCALAR_TRAITS(ocp::TapedScalar, 2, 3 * N, 5 * N)

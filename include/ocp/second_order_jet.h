@@ -20,6 +20,7 @@
 #include <limits>
 #include <ostream>
 
+#include "ocp/derivative_scalar_support.h"
 #include "ocp/elementary_derivatives.h"
 
 namespace ocp {
@@ -123,19 +124,7 @@ template <int N> SecondOrderJet<N> operator/(double s, const SecondOrderJet<N>& 
 }
 
 // ---- comparisons (by value, as for ceres::Jet) --------------------------------------------
-#define OCP_JET_COMPARISON(op)                                                                 \
-  template <int N> bool operator op(const SecondOrderJet<N>& f, const SecondOrderJet<N>& g) { \
-    return f.a op g.a;                                                                         \
-  }                                                                                            \
-  template <int N> bool operator op(const SecondOrderJet<N>& f, double s) { return f.a op s; } \
-  template <int N> bool operator op(double s, const SecondOrderJet<N>& g) { return s op g.a; }
-OCP_JET_COMPARISON(<)
-OCP_JET_COMPARISON(<=)
-OCP_JET_COMPARISON(>)
-OCP_JET_COMPARISON(>=)
-OCP_JET_COMPARISON(==)
-OCP_JET_COMPARISON(!=)
-#undef OCP_JET_COMPARISON
+OCP_COMPARISONS_BY_VALUE(SecondOrderJet)
 
 // ---- elementary functions (found by argument-dependent lookup from model code) ------------
 OCP_ELEMENTARY_FUNCTIONS(SecondOrderJet, jet_internal)
@@ -149,30 +138,5 @@ template <int N> std::ostream& operator<<(std::ostream& os, const SecondOrderJet
 
 }  // namespace ocp
 
-namespace Eigen {
 // Lets model code hold SecondOrderJet in fixed-size Eigen vectors and matrices.
-template <int N>
-struct NumTraits<ocp::SecondOrderJet<N>> : GenericNumTraits<ocp::SecondOrderJet<N>> {
-  using Real = ocp::SecondOrderJet<N>;
-  using NonInteger = ocp::SecondOrderJet<N>;
-  using Nested = ocp::SecondOrderJet<N>;
-  using Literal = double;
-  enum {
-    IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 1,
-    ReadCost = 1 + N + N * N, AddCost = 1 + N + N * N, MulCost = 3 * (1 + N + N * N)
-  };
-  static Real epsilon() { return Real(std::numeric_limits<double>::epsilon()); }
-  static Real dummy_precision() { return Real(1e-12); }
-  static Real highest() { return Real(std::numeric_limits<double>::max()); }
-  static Real lowest() { return Real(std::numeric_limits<double>::lowest()); }
-  static int digits10() { return NumTraits<double>::digits10(); }
-};
-template <int N, typename BinaryOp>
-struct ScalarBinaryOpTraits<ocp::SecondOrderJet<N>, double, BinaryOp> {
-  using ReturnType = ocp::SecondOrderJet<N>;
-};
-template <int N, typename BinaryOp>
-struct ScalarBinaryOpTraits<double, ocp::SecondOrderJet<N>, BinaryOp> {
-  using ReturnType = ocp::SecondOrderJet<N>;
-};
-}  // namespace Eigen
+OCP_EIGEN_SCALAR_TRAITS(ocp::SecondOrderJet, 1 + N + N * N, 1 + N + N * N, 3 * (1 + N + N * N))
