@@ -153,6 +153,15 @@ Problem::Problem(ProblemDefinition definition) : def_(std::move(definition)) {
     }
     if (!def_.initial_controls.allFinite()) throw InvalidProblemError("initial_controls", "has non-finite entries");
   }
+  if (def_.initial_states.size() > 0) {
+    if (def_.initial_states.rows() != nx_ || def_.initial_states.cols() != horizon + 1) {
+      throw InvalidProblemError("initial_states", "is " + std::to_string(def_.initial_states.rows()) + " x " +
+                                                      std::to_string(def_.initial_states.cols()) +
+                                                      ", expected nx x (T+1) = " + std::to_string(nx_) + " x " +
+                                                      std::to_string(horizon + 1));
+    }
+    if (!def_.initial_states.allFinite()) throw InvalidProblemError("initial_states", "has non-finite entries");
+  }
   if (!(std::isfinite(def_.time_step) && def_.time_step >= 0.0)) {
     throw InvalidProblemError("time_step", "must be finite and >= 0, got " + Str(def_.time_step));
   }

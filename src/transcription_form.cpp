@@ -151,6 +151,15 @@ void TranscriptionForm::Unpack(const ConstVectorRef& z, Matrix& X, Matrix& U, Ve
   theta = z.segment(theta_offset(), np_);
 }
 
+bool TranscriptionForm::InitialGuess(const Matrix& U, const ConstVectorRef& theta, const Matrix& X, Vector& z) const {
+  if (X.size() == 0) return InitialGuess(U, theta, z);
+  if (X.rows() != nx_ || X.cols() != horizon_ + 1 || !X.allFinite()) return false;
+  Matrix states = X;
+  problem_.InitialState(theta, states.col(0));
+  z = Pack(states, U, theta);
+  return true;
+}
+
 bool TranscriptionForm::InitialGuess(const Matrix& U, const ConstVectorRef& theta, Vector& z) const {
   Matrix X;
   if (!ShootingForm(problem_).Rollout(U, theta, X)) return false;

@@ -60,6 +60,10 @@ struct ProblemDefinition {
   std::vector<Bounds> stage_control_bounds;           // optional per-stage override; empty or size T
   Bounds state_bounds;                                // bounds on x_1..x_T; empty = unbounded
   Matrix initial_controls;                            // nu × T initial guess; empty = zeros projected on the bounds
+  // Optional nx × (T+1) state guess for the solvers whose states are variables (multiple
+  // shooting, transcription); x_0 is replaced by the initial state. Empty = the rollout of
+  // initial_controls (what single shooting always uses).
+  Matrix initial_states;
   double time_step = 0.0;                             // seconds per stage, for plots and reports (0: not a timed task)
 };
 
@@ -109,6 +113,8 @@ class Problem {
   const Bounds& state_bounds() const { return def_.state_bounds; }
   // The nu × T initial control guess.
   const Matrix& initial_controls() const { return def_.initial_controls; }
+  // The nx × (T+1) state guess, or empty (see ProblemDefinition::initial_states).
+  const Matrix& initial_states() const { return def_.initial_states; }
 
   // The stored definition (after defaults were filled in).
   const ProblemDefinition& definition() const { return def_; }

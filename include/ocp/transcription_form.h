@@ -48,6 +48,9 @@ class TranscriptionForm {
   // z from a rollout of U with θ (the same start a shooting solver gets); returns false if the
   // rollout is not finite.
   bool InitialGuess(const Matrix& U, const ConstVectorRef& theta, Vector& z) const;
+  // The same from a state guess X (nx × (T+1); x_0 replaced by the initial state) instead of
+  // the rollout; an empty X means the rollout. False if X has the wrong size or is not finite.
+  bool InitialGuess(const Matrix& U, const ConstVectorRef& theta, const Matrix& X, Vector& z) const;
 
   double Objective(const double* z) const;
   void ObjectiveGradient(const double* z, double* gradient) const;

@@ -187,9 +187,11 @@ bool IpoptOptions::IsValid(std::string* why) const {
 
 IpoptSolver::IpoptSolver(Problem problem, IpoptOptions options) : problem_(std::move(problem)), options_(std::move(options)) {}
 
-SolveReport IpoptSolver::Solve() { return Solve(problem_.initial_controls(), problem_.nominal_theta()); }
+SolveReport IpoptSolver::Solve() { return Solve(problem_.initial_controls(), problem_.nominal_theta(), problem_.initial_states());
+}
 
-SolveReport IpoptSolver::Solve(const Matrix& initial_controls, const Vector& initial_theta) {
+SolveReport IpoptSolver::Solve(const Matrix& initial_controls, const Vector& initial_theta,
+                              const Matrix& initial_states) {
   const Clock::time_point start = Clock::now();
   SolveReport report;
   report.solver = options_.exact_hessian ? "ipopt" : "ipopt-lbfgs";
@@ -198,9 +200,10 @@ SolveReport IpoptSolver::Solve(const Matrix& initial_controls, const Vector& ini
   if (!ValidateSolveInputs(options_, problem_, initial_controls, initial_theta, report)) return report;
   const TranscriptionForm form(problem_);
   Vector z0;
-  if (!form.InitialGuess(initial_controls, initial_theta, z0)) {
-    report.status = SolveStatus::kDiverged;
-    report.reason = "initial rollout is not finite";
+  if (!form.InitialGuess(initial_controls, initial_theta, initial_states, z0)) {
+    report.status = initial_states.size() > 0 ? SolveStatus::kInvalidProblem : SolveStatus::kDiverged;
+    report.reason = initial_states.size() > 0 ? "initial guess: X is not a finite nx x (T+1) matrix"
+                                             : "initial rollout is not finite";
     return report;
   }
   report.initial_cost = form.Objective(z0.data());

@@ -38,7 +38,10 @@ class IpoptSolver {
   // From a rollout of the problem's initial controls with its nominal θ.
   SolveReport Solve();
   // From a rollout of the given controls and parameters.
-  SolveReport Solve(const Matrix& initial_controls, const Vector& initial_theta);
+  // From (U, θ) and a state guess X (empty: the rollout of U); Solve() passes the problem's
+  // initial_states.
+  SolveReport Solve(const Matrix& initial_controls, const Vector& initial_theta,
+                    const Matrix& initial_states = Matrix());
 
   const Problem& problem() const { return problem_; }
 

@@ -7,6 +7,7 @@
 #include <numeric>
 #include <tuple>
 
+#include "../filter_line_search.h"
 #include "ocp/initial_guess.h"
 #include "ocp/shooting_form.h"
 #include "ocp/timing.h"
@@ -134,9 +135,11 @@ bool SqpOptions::IsValid(std::string* why) const {
 
 SqpSolver::SqpSolver(Problem problem, SqpOptions options) : problem_(std::move(problem)), options_(options) {}
 
-SolveReport SqpSolver::Solve() { return Solve(problem_.initial_controls(), problem_.nominal_theta()); }
+SolveReport SqpSolver::Solve() { return Solve(problem_.initial_controls(), problem_.nominal_theta(), problem_.initial_states());
+}
 
-SolveReport SqpSolver::Solve(const Matrix& initial_controls, const Vector& initial_theta) {
+SolveReport SqpSolver::Solve(const Matrix& initial_controls, const Vector& initial_theta,
+                              const Matrix& initial_states) {
   const Clock::time_point start = Clock::now();
   SolveReport report;
   report.solver = options_.optimize_parameters ? "sqp" : "sqp-fixed-theta";
@@ -145,9 +148,10 @@ SolveReport SqpSolver::Solve(const Matrix& initial_controls, const Vector& initi
   const TranscriptionForm form(problem_);
   const int n = form.num_variables(), m = form.num_constraints();
   Vector z;
-  if (!form.InitialGuess(initial_controls, initial_theta, z)) {
-    report.status = SolveStatus::kDiverged;
-    report.reason = "initial rollout is not finite";
+  if (!form.InitialGuess(initial_controls, initial_theta, initial_states, z)) {
+    report.status = initial_states.size() > 0 ? SolveStatus::kInvalidProblem : SolveStatus::kDiverged;
+    report.reason = initial_states.size() > 0 ? "initial guess: X is not a finite nx x (T+1) matrix"
+                                             : "initial rollout is not finite";
     return report;
   }
   report.initial_cost = form.Objective(z.data());
@@ -194,8 +198,8 @@ SolveReport SqpSolver::Solve(const Matrix& initial_controls, const Vector& initi
   Vector Jt_l(n), Wd(n), Jd(m), rhs(n + m), d(n), y(m), ql(n), qu(n), dd(n), dql(n), dqu(n), sl(n), su(n), diag(n);
   // Predictor directions and the line search's saved iterate, sized once (no allocation per iteration).
   Vector dd_aff(n), dql_aff(n), dqu_aff(n), z_old(n), lambda_old(m), zl_old(n), zu_old(n);
-  double delta = 0.0, f = 0.0, theta_max = kInf;
-  std::vector<std::pair<double, double>> filter_;  // (f, θ) pairs that later iterates must not be dominated by
+  double delta = 0.0, f = 0.0;
+  FilterLineSearch filter;
   double eval_s = 0.0, factor_s = 0.0, line_s = 0.0;
 
   auto evaluate = [&](const Vector& at, bool with_hessian) {
@@ -349,19 +353,15 @@ SolveReport SqpSolver::Solve(const Matrix& initial_controls, const Vector& initi
     }
     if (!qp_ok) return finish(SolveStatus::kNumericalFailure, "QP subproblem did not converge (delta = " + std::to_string(delta) + ")");
 
-    // ---- filter line search (Wächter & Biegler 2006, the rule Ipopt uses) ----
-    // A trial point must not be dominated by the filter; it must either decrease f by Armijo
-    // when d is a descent direction and the iterate is nearly feasible (f-type step), or cut
-    // θ = ‖c‖₁ or f by a margin of θ (h-type step, which adds the current point to the filter).
+    // ---- filter line search (Wächter & Biegler 2006, the rule Ipopt uses; filter_line_search.h) ----
     const auto ls = Clock::now();
     const double theta_now = c.lpNorm<1>(), slope = g.dot(d);
-    if (iteration == 0) theta_max = 1e4 * std::max(1.0, theta_now);  // fixed once, as Ipopt's θ_max
+    if (iteration == 0) filter.Reset(theta_now);  // h_max, h_min fixed once, as Ipopt's
     z_old = z;
     lambda_old = lambda;
     zl_old = zl;
     zu_old = zu;
     const double f_old = f;
-    constexpr double kGammaTheta = 1e-5, kGammaPhi = 1e-5, kEta = 1e-4;
     const double alpha_min = 1e-12;
     double alpha = 1.0;
     bool accepted = false, f_type = false;
@@ -371,25 +371,15 @@ SolveReport SqpSolver::Solve(const Matrix& initial_controls, const Vector& initi
       const double f_trial = form.Objective(z.data());
       form.Constraints(z.data(), c.data());
       eval_s += SecondsSince(te);
-      const double theta_trial = c.lpNorm<1>();
-      if (std::isfinite(f_trial) && c.allFinite() && theta_trial <= theta_max) {
-        bool dominated = false;
-        for (const auto& [ft, tt] : filter_) dominated = dominated || (theta_trial >= (1.0 - kGammaTheta) * tt && f_trial >= ft - kGammaPhi * tt);
-        if (!dominated) {
-          const bool switching = slope < 0.0 && alpha * std::pow(-slope, 2.3) > std::pow(theta_now, 1.1);
-          if (switching && theta_now <= 1e-4 * std::max(1.0, theta_max / 1e4)) {
-            f_type = f_trial <= f_old + kEta * alpha * slope;
-            accepted = f_type;
-          } else {
-            accepted = theta_trial <= (1.0 - kGammaTheta) * theta_now || f_trial <= f_old - kGammaPhi * theta_now;
-          }
-        }
-      }
+      const double theta_trial = c.allFinite() ? c.lpNorm<1>() : kInf;
+      const FilterLineSearch::Verdict verdict = filter.Judge(f_old, theta_now, slope, alpha, f_trial, theta_trial);
+      accepted = verdict != FilterLineSearch::Verdict::kRejected;
+      f_type = verdict == FilterLineSearch::Verdict::kFType;
       if (accepted) break;
       alpha *= 0.5;
     }
     if (accepted) {
-      if (!f_type) filter_.emplace_back(f_old - kGammaPhi * theta_now, (1.0 - kGammaTheta) * theta_now);
+      if (!f_type) filter.Add(f_old, theta_now);
       lambda = lambda_old + alpha * (y - lambda_old);
       zl = zl_old + alpha * (ql - zl_old);
       zu = zu_old + alpha * (qu - zu_old);

@@ -38,7 +38,10 @@ class SqpSolver {
  public:
   explicit SqpSolver(Problem problem, SqpOptions options = {});
   SolveReport Solve();
-  SolveReport Solve(const Matrix& initial_controls, const Vector& initial_theta);
+  // From (U, θ) and a state guess X (empty: the rollout of U); Solve() passes the problem's
+  // initial_states.
+  SolveReport Solve(const Matrix& initial_controls, const Vector& initial_theta,
+                    const Matrix& initial_states = Matrix());
 
  private:
   Problem problem_;

@@ -1,0 +1,49 @@
+// The filter acceptance test of Wächter & Biegler (2006), the rule Ipopt uses, shared by the
+// SQP and the multiple-shooting DDP family. A point is a pair (f, h): the objective and the
+// constraint violation h = ‖c‖₁ (the SQP's constraints, or the shooting gaps). A trial must not
+// be dominated by the filter; it must either decrease f by Armijo when the step is a descent
+// direction and the iterate is nearly feasible (f-type step), or cut h or f by a margin of h
+// (h-type step, which adds the current point to the filter). Unlike a penalty merit, no weight
+// between f and h has to be guessed: large infeasible steps are taken while they pay.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+namespace ocp {
+
+class FilterLineSearch {
+ public:
+  enum class Verdict { kRejected, kFType, kHType };
+
+  // Empties the filter; h_max = 1e4·max(1, h_0) bounds the violation any trial may have, and
+  // h_min = 1e-4·max(1, h_0) is the violation below which f-type steps are allowed (Ipopt's rule).
+  void Reset(double initial_violation) {
+    entries_.clear();
+    const double base = std::max(1.0, initial_violation);
+    h_max_ = 1e4 * base;
+    h_min_ = 1e-4 * base;
+  }
+
+  // The verdict on a trial (f_trial, h_trial) at step α from (f, h), where slope = ∇f·d.
+  Verdict Judge(double f, double h, double slope, double alpha, double f_trial, double h_trial) const {
+    if (!std::isfinite(f_trial) || !std::isfinite(h_trial) || h_trial > h_max_) return Verdict::kRejected;
+    for (const auto& [fe, he] : entries_)
+      if (h_trial >= (1.0 - kGammaH) * he && f_trial >= fe - kGammaF * he) return Verdict::kRejected;
+    const bool switching = slope < 0.0 && alpha * std::pow(-slope, 2.3) > std::pow(h, 1.1);
+    if (switching && h <= h_min_) return f_trial <= f + kEta * alpha * slope ? Verdict::kFType : Verdict::kRejected;
+    return h_trial <= (1.0 - kGammaH) * h || f_trial <= f - kGammaF * h ? Verdict::kHType : Verdict::kRejected;
+  }
+
+  // After an accepted h-type step from (f, h): that point, with its margins, joins the filter.
+  void Add(double f, double h) { entries_.emplace_back(f - kGammaF * h, (1.0 - kGammaH) * h); }
+
+ private:
+  static constexpr double kGammaH = 1e-5, kGammaF = 1e-5, kEta = 1e-4;
+  std::vector<std::pair<double, double>> entries_;
+  double h_max_ = 1e4, h_min_ = 1e-4;
+};
+
+}  // namespace ocp
