@@ -61,6 +61,7 @@ void AddPddpSetters(Setters<Options>& s, const std::string& prefix, PddpOptions&
     s[prefix + name] = [get, field](Options& o, const std::string& k, const std::string& v) { get(o).*field = ParseInt(k, v); };
   };
   i("max_iterations", &PddpOptions::max_iterations);
+  d("feasibility_tolerance", &PddpOptions::feasibility_tolerance);
   d("gradient_tolerance", &PddpOptions::gradient_tolerance);
   d("cost_tolerance", &PddpOptions::cost_tolerance);
   d("initial_regularization", &PddpOptions::initial_regularization);
@@ -71,6 +72,9 @@ void AddPddpSetters(Setters<Options>& s, const std::string& prefix, PddpOptions&
   i("max_line_search_steps", &PddpOptions::max_line_search_steps);
   i("threads", &PddpOptions::threads);
   s[prefix + "verbose"] = [get](Options& o, const std::string& k, const std::string& v) { get(o).verbose = ParseBool(k, v); };
+  s[prefix + "linear_update"] = [get](Options& o, const std::string& k, const std::string& v) {
+    get(o).linear_update = ParseBool(k, v);
+  };
   s[prefix + "gauss_newton_fallback"] = [get](Options& o, const std::string& k, const std::string& v) {
     get(o).gauss_newton_fallback = ParseBool(k, v);
   };
@@ -150,9 +154,11 @@ std::vector<std::string> Names(const Setters<Options>& setters) {
   return names;
 }
 
-// The DDP family's options for a base name (ddp, ilqr, pddp, pddp-gn).
-PddpOptions DdpFamily(const std::string& base) {
+// The DDP family's options for a base name (ddp, ilqr, pddp, pddp-gn, each with -ms).
+PddpOptions DdpFamily(const std::string& name) {
   PddpOptions o;
+  o.multiple_shooting = EndsWith(name, "-ms");
+  const std::string base = Strip(name, "-ms");
   o.optimize_parameters = base == "pddp" || base == "pddp-gn";
   if (base == "ilqr" || base == "pddp-gn") o.second_order = PddpOptions::SecondOrder::kGaussNewton;
   return o;
@@ -215,6 +221,8 @@ const std::vector<SolverInfo>& AllSolvers() {
         {"pddp-gn", "shooting", "PDDP with Gauss-Newton dynamics terms"},
     };
     for (const std::string base : {"ddp", "ilqr", "pddp", "pddp-gn"})
+      s.push_back({base + "-ms", "shooting", base + " by multiple shooting: states free, gaps closed along the iterations"});
+    for (const std::string base : {"ddp", "ilqr", "pddp", "pddp-gn", "ddp-ms", "ilqr-ms", "pddp-ms", "pddp-gn-ms"})
       s.push_back({base + "-al", "shooting", base + " in an augmented-Lagrangian loop (terminal equalities, state bounds, path inequalities)"});
     s.push_back({"ipopt", "transcription", "Ipopt 3.11 (MUMPS) on the transcription, exact sparse Hessian"});
     s.push_back({"ipopt-fixed-theta", "transcription", "Ipopt with theta held at its initial value"});

@@ -21,6 +21,9 @@ bool Run(const Problem& p, double mu, Workspace& w) {
   VecY Vy = Eigen::Map<const VecY>(w.terminal_grad.data());
   MatYY Vyy = Eigen::Map<const MatYY>(w.terminal_hess.data());
   for (int t = w.T - 1; t >= 0; --t) {
+    if (w.multiple_shooting) {  // V' around F(x_t, u_t, θ) = x_{t+1} + d_t
+      Vy.noalias() += Vyy.template leftCols<NX>() * Eigen::Map<const Eigen::Matrix<double, NX, 1>>(w.gaps.col(t).data());
+    }
     // Q expansion: Q_z = ℓ_z + F_zᵀ V'_x (+ V'_θ), Q_zz = ℓ_zz + F_zᵀ V'_xx F_z + the θ blocks (+ V'_x·F_zz).
     const Eigen::Map<const MatXZ> Fz(w.jac[t].data());
     VecZ Qz = Eigen::Map<const VecZ>(w.cost_grad[t].data());

@@ -5,12 +5,15 @@
 #include <limits>
 
 #include "pddp_workspace.h"
+#include "../filter_line_search.h"
 #include "ocp/initial_guess.h"
 #include "ocp/shooting_form.h"
 #include "ocp/timing.h"
 
 namespace ocp {
 namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // A number for a reason string (%g: keeps tiny values readable).
 std::string Num(double v) {
@@ -38,6 +41,7 @@ bool PddpOptions::IsValid(std::string* why) const {
   if (!(regularization_factor > 1.0)) return fail("regularization_factor must be > 1");
   if (!(armijo > 0.0 && armijo < 1.0)) return fail("armijo must lie in (0, 1)");
   if (max_line_search_steps < 1) return fail("max_line_search_steps must be >= 1");
+  if (!(feasibility_tolerance > 0.0)) return fail("feasibility_tolerance must be > 0");
   if (threads < 1 || threads > 256) return fail("threads = " + std::to_string(threads) + ": must be in [1, 256]");
   return true;
 }
@@ -47,19 +51,49 @@ PddpSolver::PddpSolver(Problem problem, PddpOptions options)
 
 std::string PddpSolver::name() const {
   const bool full = options_.second_order == PddpOptions::SecondOrder::kFull;
-  if (options_.optimize_parameters && problem_.np() > 0) return full ? "pddp" : "pddp-gn";
-  return full ? "ddp" : "ilqr";
+  const std::string shooting = options_.multiple_shooting ? "-ms" : "";
+  if (options_.optimize_parameters && problem_.np() > 0) return (full ? "pddp" : "pddp-gn") + shooting;
+  return (full ? "ddp" : "ilqr") + shooting;
 }
 
-SolveReport PddpSolver::Solve() { return Solve(problem_.initial_controls(), problem_.nominal_theta()); }
+SolveReport PddpSolver::Solve() {
+  return Solve(problem_.initial_controls(), problem_.nominal_theta(), problem_.initial_states());
+}
 
 SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& initial_theta) {
+  return Solve(initial_controls, initial_theta, Matrix());
+}
+
+namespace {
+// max_t ‖F(x_t, u_t, θ) - x_{t+1}‖∞ (0 for a rollout).
+double MaxGap(const Problem& p, const Matrix& X, const Matrix& U, const Vector& theta) {
+  Vector next(p.nx());
+  double gap = 0.0;
+  for (int t = 0; t < p.horizon(); ++t) {
+    p.dynamics(t).Evaluate(X.col(t), U.col(t), theta, next);
+    gap = std::max(gap, (next - X.col(t + 1)).cwiseAbs().maxCoeff());
+  }
+  return gap;
+}
+}  // namespace
+
+SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& initial_theta,
+                              const Matrix& initial_states) {
   const Clock::time_point start = Clock::now();
   SolveReport report;
   report.solver = name();
   report.derivative_source = DerivativeSourceName(problem_.dynamics(0).derivative_source());
   if (!ValidateSolveInputs(options_, problem_, initial_controls, initial_theta, report)) return report;
   const Problem& p = problem_;
+  const bool multiple = options_.multiple_shooting;
+  if (multiple && initial_states.size() > 0 &&
+      (initial_states.rows() != p.nx() || initial_states.cols() != p.horizon() + 1 || !initial_states.allFinite())) {
+    report.status = SolveStatus::kInvalidProblem;
+    report.reason = "initial guess: X must be a finite nx x (T+1) = " + std::to_string(p.nx()) + " x " +
+                    std::to_string(p.horizon() + 1) + " matrix, got " + std::to_string(initial_states.rows()) +
+                    " x " + std::to_string(initial_states.cols());
+    return report;
+  }
 
   if (const std::string constraints = p.ConstraintsBeyondBoxes(); !constraints.empty()) {
     report.status = SolveStatus::kInvalidProblem;
@@ -75,6 +109,7 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
   const int T = p.horizon();
   const ShootingForm shooting(p);
   pddp::Workspace w(p, npo, use_dynamics_hessian);
+  w.multiple_shooting = multiple;
   pddp::StagePool pool(options_.threads);
   report.history.reserve(options_.max_iterations + 2);
 
@@ -98,15 +133,23 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
     report.states = w.X;
     report.controls = w.U;
     report.max_bound_violation = shooting.InequalityViolation(w.X, w.U, w.theta);
+    if (multiple) report.max_defect = MaxGap(p, w.X, w.U, w.theta);
     report.timing.total_s = SecondsSince(start);
     return report;
   };
-  if (!shooting.Rollout(w.U, w.theta, w.X)) return finish(SolveStatus::kDiverged, "initial rollout is not finite");
+  if (multiple && initial_states.size() > 0) {
+    w.X = initial_states;
+    p.InitialState(w.theta, w.X.col(0));
+  } else if (!shooting.Rollout(w.U, w.theta, w.X)) {
+    return finish(SolveStatus::kDiverged, "initial rollout is not finite");
+  }
   cost = shooting.Cost(w.X, w.U, w.theta);
   report.initial_cost = cost;
   if (!std::isfinite(cost)) return finish(SolveStatus::kDiverged, "initial cost is not finite");
 
   double mu = options_.initial_regularization;
+  FilterLineSearch filter;  // multiple shooting's line search over (J, Σ‖d_t‖₁) while gaps are open
+  bool filter_started = false;
   int roundoff_steps = 0;  // consecutive full steps accepted at the round-off level
   for (int iteration = 1;; ++iteration) {
     // Derivatives along the current trajectory and the reduced gradient: the stopping test.
@@ -117,12 +160,16 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
     const double stationarity = shooting.ProjectedGradientNorm(w.U, w.theta, w.grad_U, w.grad_theta, npo > 0);
     report.stationarity = stationarity;
     const double scale = std::max(1.0, std::abs(cost));
+    const double infeasibility = multiple && T > 0 ? w.gaps.cwiseAbs().maxCoeff() : 0.0;
+    const bool feasible =
+        infeasibility <= options_.feasibility_tolerance * std::max(1.0, w.X.cwiseAbs().maxCoeff());
     if (report.history.empty()) {
-      report.history.push_back({0, SecondsSince(start), cost, 0.0, stationarity, 0.0, mu});
+      report.history.push_back({0, SecondsSince(start), cost, infeasibility, stationarity, 0.0, mu});
     } else {
       report.history.back().stationarity = stationarity;
+      report.history.back().infeasibility = infeasibility;
     }
-    if (stationarity <= options_.gradient_tolerance * scale) {
+    if (stationarity <= options_.gradient_tolerance * scale && feasible) {
       return finish(SolveStatus::kConverged,
                     "projected gradient " + Num(stationarity) + " <= gradient_tolerance * max(1, |J|)");
     }
@@ -150,25 +197,47 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
     }
     report.timing.backward_s += SecondsSince(phase);
 
+    // Multiple shooting with gaps open: the filter decides, on J's slope along the step and the
+    // gaps' ℓ1 norm h. Once the gaps are closed (to feasibility_tolerance) the iteration is
+    // single shooting's, Armijo on the expected decrease (TrialPoint leaves no gap to close).
+    const bool use_filter = multiple && (!feasible || options_.linear_update);
+    double slope = 0.0, gap_l1 = 0.0;
+    if (use_filter) {
+      slope = pddp::LinearStep(p, w);
+      gap_l1 = w.gaps.lpNorm<1>();
+      if (!filter_started) filter.Reset(gap_l1);
+      filter_started = true;
+    }
+
     // Near the optimum the predicted decrease can fall below the round-off of J while the
     // Newton step still reduces the gradient: such steps are taken if they do not raise J by
     // more than round-off, a few times in a row at most; the gradient test decides.
     const double roundoff = 100.0 * std::numeric_limits<double>::epsilon() * scale;
-    const double predicted = -(w.expected_linear + w.expected_quadratic);
+    const double predicted = use_filter ? kInf : -(w.expected_linear + w.expected_quadratic);
     const bool below_roundoff = predicted <= roundoff;
 
-    // Forward pass with backtracking on ε: accept when the actual decrease is at least
-    // armijo × the expected one.
+    // Line search with backtracking on ε: single shooting accepts when J's actual decrease is at
+    // least armijo × the expected one; multiple shooting asks the filter (filter_line_search.h).
     phase = Clock::now();
-    double step = 1.0, new_cost = std::numeric_limits<double>::infinity();
-    bool accepted = false;
+    double step = 1.0, new_cost = kInf;
+    bool accepted = false, h_type = false;
     for (int trial = 0; trial < options_.max_line_search_steps && !accepted; ++trial) {
       if (trial > 0) step *= 0.5;
-      new_cost = pddp::ForwardPass(p, step, w);
-      if (!std::isfinite(new_cost)) continue;
-      const double expected = step * w.expected_linear + step * step * w.expected_quadratic;
-      const double actual = new_cost - cost;
-      accepted = expected < 0.0 ? actual <= options_.armijo * expected : actual < 0.0;
+      double actual = 0.0, trial_gaps = kInf;
+      if (use_filter) {
+        new_cost = options_.linear_update ? pddp::LinearTrialPoint(p, step, w, &trial_gaps)
+                                          : pddp::TrialPoint(p, step, w, &trial_gaps);
+        actual = new_cost - cost;
+        const FilterLineSearch::Verdict verdict = filter.Judge(cost, gap_l1, slope, step, new_cost, trial_gaps);
+        accepted = verdict != FilterLineSearch::Verdict::kRejected;
+        h_type = verdict == FilterLineSearch::Verdict::kHType;
+      } else {
+        new_cost = multiple ? pddp::TrialPoint(p, step, w, &trial_gaps) : pddp::ForwardPass(p, step, w);
+        if (!std::isfinite(new_cost)) continue;
+        actual = new_cost - cost;
+        const double expected = step * w.expected_linear + step * step * w.expected_quadratic;
+        accepted = expected < 0.0 ? actual <= options_.armijo * expected : actual < 0.0;
+      }
       if (!accepted && below_roundoff && step == 1.0 && actual <= roundoff && roundoff_steps < 3) {
         accepted = true;  // a full step at the round-off level (see above)
       }
@@ -177,6 +246,7 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
     report.timing.forward_s += SecondsSince(phase);
 
     if (accepted) {
+      if (h_type) filter.Add(cost, gap_l1);
       const double change = cost - new_cost;
       w.X.swap(w.X_trial);
       w.U.swap(w.U_trial);
@@ -195,11 +265,12 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
       report.history.push_back({iteration, SecondsSince(start), cost, 0.0, 0.0, step, mu});
       if (options_.iteration_callback) options_.iteration_callback(iteration, cost, w.theta);
       if (options_.verbose) {
-        std::fprintf(stderr, "%s it %4d cost %.10e step %.3g reg %.1e\n", report.solver.c_str(), iteration, cost, step,
-                     mu);
+        std::fprintf(stderr, "%s it %4d cost %.10e gaps %.1e step %.3g reg %.1e\n", report.solver.c_str(), iteration,
+                     cost, infeasibility, step, mu);
       }
       // (Round-off-level steps say nothing about convergence; the gradient test judges them.)
-      if (step == 1.0 && !below_roundoff && change < options_.cost_tolerance * std::max(1.0, std::abs(cost))) {
+      if (step == 1.0 && !below_roundoff && (!multiple || feasible) &&
+          change < options_.cost_tolerance * std::max(1.0, std::abs(cost))) {
         return finish(SolveStatus::kConverged, "relative cost change below cost_tolerance after a full step");
       }
     } else {

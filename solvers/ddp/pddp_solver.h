@@ -50,6 +50,23 @@ struct PddpOptions {
   SecondOrder second_order = SecondOrder::kFull;
   // Optimise θ with U (PDDP). False holds θ at its initial value: plain DDP / iLQR.
   bool optimize_parameters = true;
+  // Multiple shooting (the -ms solvers): the states are variables of their own and the gaps
+  // d_t = F(x_t, u_t, θ) - x_{t+1} close along the iterations. The backward pass expands V'
+  // around F(x_t, u_t, θ); the step is propagated on the linearised dynamics (so with full steps
+  // the linearised gaps close at once: the step of an SQP whose QP is solved by the Riccati
+  // sweep); the line search is the SQP's filter over (J, Σ‖d_t‖₁) (filter_line_search.h), so
+  // large infeasible steps are taken while they pay. False: single shooting (the rollout of U
+  // is the state trajectory, no gaps).
+  bool multiple_shooting = false;
+  // Multiple shooting's update. False (default): the feasibility-driven rollout of Crocoddyl's
+  // FDDP, x⁺_{t+1} = F(x⁺_t, u⁺_t, θ⁺) - (1 - ε) d_t: a full step closes every gap, and from
+  // the rollout of U the iterates are single shooting's. True: the linear update of direct
+  // multiple shooting, (X, U, θ) + ε δ with δ propagated on the linearised dynamics, which keeps
+  // a state guess's shape (the rollout replaces it at the first full step); the filter then
+  // decides every step (the gaps are second order in the step, not closed).
+  bool linear_update = false;
+  // Multiple shooting: converged also needs max_t ‖d_t‖∞ ≤ this · max(1, ‖X‖∞).
+  double feasibility_tolerance = 1e-9;
   int max_iterations = 500;           // outer iterations (one backward + one forward pass each)
   // Converged when the projected reduced gradient ‖(U,θ) - P((U,θ) - ∇J)‖∞ ≤ this · max(1, |J|).
   double gradient_tolerance = 1e-9;
@@ -89,8 +106,11 @@ class PddpSolver {
   SolveReport Solve();
   // Solves from a given (U, θ) (warm start, e.g. the previous MPC solution shifted).
   SolveReport Solve(const Matrix& initial_controls, const Vector& initial_theta);
+  // Multiple shooting may start from a state trajectory too (nx × (T+1); x_0 is replaced by
+  // x_0(θ)); empty: the rollout of the controls. Single shooting ignores it.
+  SolveReport Solve(const Matrix& initial_controls, const Vector& initial_theta, const Matrix& initial_states);
 
-  // "pddp", "pddp-gn", "ddp" or "ilqr" from the options.
+  // "pddp", "pddp-gn", "ddp" or "ilqr" from the options, with "-ms" for multiple shooting.
   std::string name() const;
   const Problem& problem() const { return problem_; }
   const PddpOptions& options() const { return options_; }

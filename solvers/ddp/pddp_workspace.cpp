@@ -18,6 +18,9 @@ Workspace::Workspace(const Problem& p, int parameters_optimised, bool second_ord
   theta.resize(np);
   theta_trial.resize(np);
   jac.assign(T, Matrix(nx, nd));
+  gaps = Matrix::Zero(nx, T);
+  dX.resize(nx, T + 1);
+  dU.resize(nu, T);
   cost_grad.assign(T, Vector(nd));
   cost_hess.assign(T, Matrix(nd, nd));
   cost_hess_fixed.assign(T, 0);
@@ -91,6 +94,7 @@ void EvaluateDerivatives(const Problem& p, Workspace& w, StagePool* pool) {
       } else {
         p.dynamics(t).JacobianWrtStateControl(x, u, w.theta, next, w.jac[t]);
       }
+      if (w.multiple_shooting) w.gaps.col(t) = next - w.X.col(t + 1);
       CostDerivatives(p.stage_cost(t), with_theta, x, u, w.theta, w.cost_grad[t], w.cost_hess[t], w.cost_hess_fixed[t]);
     }
   };
@@ -278,6 +282,9 @@ bool BackwardPass(const Problem& p, double mu, Workspace& w) {
   w.Vyy.bottomLeftCorner(npo, nx) = w.terminal_hess.block(nx, 0, npo, nx);
   w.Vyy.bottomRightCorner(npo, npo) = w.terminal_hess.block(nx, nx, npo, npo);
   for (int t = w.T - 1; t >= 0; --t) {
+    if (w.multiple_shooting) {  // V' around F(x_t, u_t, θ) = x_{t+1} + d_t
+      w.Vy.noalias() += w.Vyy.leftCols(nx) * w.gaps.col(t);
+    }
     ExpandQ(p, t, w);
     if (!ComputeGains(p, t, mu, w)) return false;
     UpdateValue(t, w);
@@ -308,6 +315,97 @@ double ForwardPass(const Problem& p, double step, Workspace& w) {
   }
   cost += p.terminal_cost().Evaluate(w.X_trial.col(T), Vector(), w.theta_trial);
   return std::isfinite(cost) ? cost : std::numeric_limits<double>::infinity();
+}
+
+double LinearStep(const Problem& p, Workspace& w) {
+  const int nx = w.nx, nu = w.nu, npo = w.npo, T = w.T;
+  w.dtheta = w.theta.head(npo) + w.m;
+  w.dtheta = w.dtheta.cwiseMax(p.theta_bounds().lower.head(npo)).cwiseMin(p.theta_bounds().upper.head(npo)) -
+             w.theta.head(npo);
+  w.dX.col(0).setZero();
+  if (npo > 0 && p.has_parametric_initial_state()) {
+    p.initial_state_model().Jacobian(w.theta, w.f, w.x0_jac);
+    w.dX.col(0).noalias() = w.x0_jac.leftCols(npo) * w.dtheta;
+  }
+  double derivative = 0.0;
+  for (int t = 0; t < T; ++t) {
+    auto du = w.dU.col(t);
+    du = w.k[t];
+    du.noalias() += w.K[t] * w.dX.col(t);
+    du.noalias() += w.M[t] * w.dtheta;
+    const Bounds& b = p.control_bounds(t);
+    du = (w.U.col(t) + du).cwiseMax(b.lower).cwiseMin(b.upper) - w.U.col(t);
+    const Matrix& Fz = w.jac[t];
+    auto next = w.dX.col(t + 1);
+    next = w.gaps.col(t);
+    next.noalias() += Fz.leftCols(nx) * w.dX.col(t);
+    next.noalias() += Fz.middleCols(nx, nu) * du;
+    const Vector& g = w.cost_grad[t];
+    derivative += g.head(nx).dot(w.dX.col(t)) + g.segment(nx, nu).dot(du);
+    if (npo > 0) {
+      next.noalias() += Fz.rightCols(npo) * w.dtheta;
+      derivative += g.tail(npo).dot(w.dtheta);
+    }
+  }
+  derivative += w.terminal_grad.head(nx).dot(w.dX.col(T));
+  if (npo > 0) derivative += w.terminal_grad.tail(npo).dot(w.dtheta);
+  return derivative;
+}
+
+double TrialPoint(const Problem& p, double step, Workspace& w, double* gap_l1) {
+  const int npo = w.npo, T = w.T;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  *gap_l1 = kInf;
+  w.theta_trial = w.theta;
+  w.theta_trial.head(npo) += step * w.m;
+  w.theta_trial = w.theta_trial.cwiseMax(p.theta_bounds().lower).cwiseMin(p.theta_bounds().upper);
+  w.dtheta = w.theta_trial.head(npo) - w.theta.head(npo);
+  p.InitialState(w.theta_trial, w.X_trial.col(0));
+  if (!w.X_trial.col(0).allFinite()) return kInf;
+  double cost = 0.0;
+  for (int t = 0; t < T; ++t) {
+    w.dx = w.X_trial.col(t) - w.X.col(t);
+    auto u = w.U_trial.col(t);
+    u = w.U.col(t) + step * w.k[t];
+    u.noalias() += w.K[t] * w.dx;
+    u.noalias() += w.M[t] * w.dtheta;
+    const Bounds& b = p.control_bounds(t);
+    u = u.cwiseMax(b.lower).cwiseMin(b.upper);
+    cost += p.stage_cost(t).Evaluate(w.X_trial.col(t), u, w.theta_trial);
+    auto next = w.X_trial.col(t + 1);
+    p.dynamics(t).Evaluate(w.X_trial.col(t), u, w.theta_trial, next);
+    next -= (1.0 - step) * w.gaps.col(t);  // the gap left open: (1 - ε) d_t
+    if (!next.allFinite()) return kInf;
+  }
+  cost += p.terminal_cost().Evaluate(w.X_trial.col(T), Vector(), w.theta_trial);
+  if (!std::isfinite(cost)) return kInf;
+  *gap_l1 = (1.0 - step) * w.gaps.lpNorm<1>();
+  return cost;
+}
+
+double LinearTrialPoint(const Problem& p, double step, Workspace& w, double* gap_l1) {
+  const int npo = w.npo, T = w.T;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  *gap_l1 = kInf;
+  w.theta_trial = w.theta;
+  w.theta_trial.head(npo) += step * w.dtheta;
+  w.theta_trial = w.theta_trial.cwiseMax(p.theta_bounds().lower).cwiseMin(p.theta_bounds().upper);
+  p.InitialState(w.theta_trial, w.X_trial.col(0));
+  w.X_trial.rightCols(T) = w.X.rightCols(T) + step * w.dX.rightCols(T);
+  double cost = 0.0, gaps = 0.0;
+  for (int t = 0; t < T; ++t) {
+    auto u = w.U_trial.col(t);
+    u = w.U.col(t) + step * w.dU.col(t);
+    const Bounds& b = p.control_bounds(t);
+    u = u.cwiseMax(b.lower).cwiseMin(b.upper);
+    cost += p.stage_cost(t).Evaluate(w.X_trial.col(t), u, w.theta_trial);
+    p.dynamics(t).Evaluate(w.X_trial.col(t), u, w.theta_trial, w.f);
+    gaps += (w.f - w.X_trial.col(t + 1)).lpNorm<1>();
+  }
+  cost += p.terminal_cost().Evaluate(w.X_trial.col(T), Vector(), w.theta_trial);
+  if (!std::isfinite(cost) || !std::isfinite(gaps) || !w.X_trial.allFinite()) return kInf;
+  *gap_l1 = gaps;
+  return cost;
 }
 
 }  // namespace ocp::pddp

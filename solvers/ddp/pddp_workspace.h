@@ -25,12 +25,18 @@ struct Workspace {
   // Run the backward pass on compile-time sizes where (nx, nu, npo) is one of the built-in
   // instantiations (backward_pass_fixed.h); false: always the dynamic-size steps (tests compare them).
   bool fixed_size_kernels = true;
+  // Multiple shooting: X is a variable of its own, the gaps d_t = F(x_t, u_t, θ) - x_{t+1} may be
+  // nonzero, and the backward pass expands V' around F(x_t, u_t, θ) instead of x_{t+1}
+  // (V'_y ← V'_y + V'_yx d_t). Set before EvaluateDerivatives, which then fills gaps.
+  bool multiple_shooting = false;
 
   int nx, nu, np, npo, nd, T;
   Matrix X, X_trial;          // states nx × (T+1): current and line-search trial
   Matrix U, U_trial;          // controls nu × T
   Vector theta, theta_trial;  // parameters np
   std::vector<Matrix> jac;        // [F_x F_u (F_θ)] per stage, nx × nd
+  Matrix gaps;                    // multiple shooting: d_t = F(x_t, u_t, θ) - x_{t+1}, nx × T
+  Matrix dX, dU;                  // multiple shooting: the full linear step (δX, δU), nx × (T+1), nu × T
   std::vector<Vector> cost_grad;  // ∇ℓ_t over the nd directions
   std::vector<Matrix> cost_hess;  // ∇²ℓ_t, nd × nd
   std::vector<char> cost_hess_fixed;  // ∇²ℓ_t is constant (CostModel::HasConstantHessian) and already computed
@@ -76,5 +82,20 @@ bool ParameterStep(const Problem& problem, double mu, Workspace& w);
 // Rolls out θ⁺ = θ + εm, u⁺ = clamp(ū + εk + Kδx + Mδθ) into the trial buffers and returns the
 // trial cost (+∞ if the rollout is not finite).
 double ForwardPass(const Problem& problem, double step, Workspace& w);
+
+// Multiple shooting. The full step of the last backward pass on the linearised dynamics:
+// δθ = m (within the bounds), δx_0 = ∂x_0/∂θ δθ, δu_t = k_t + K_t δx_t + M_t δθ (within the
+// control bounds), δx_{t+1} = F_z δz_t + d_t, into w.dX, w.dU, w.dtheta; returns the cost's
+// directional derivative ∇J·δ, which is also the slope of TrialPoint's curve at ε = 0.
+double LinearStep(const Problem& problem, Workspace& w);
+// The feasibility-driven rollout (Crocoddyl's FDDP): θ⁺ = θ̄ + εm, u_t⁺ = clamp(ū_t + εk_t + K_t δx_t
+// + M_t δθ), x_{t+1}⁺ = F(x_t⁺, u_t⁺, θ⁺) - (1 - ε) d_t, so a full step closes every gap and a
+// partial one leaves (1 - ε) of each. Writes the trial buffers; returns the trial cost and sets
+// *gap_l1 = (1 - ε) Σ_t ‖d_t‖₁ (+∞ for both if something is not finite).
+double TrialPoint(const Problem& problem, double step, Workspace& w, double* gap_l1);
+// The linear update instead (direct multiple shooting, the SQP's step): (X, U, θ) + ε(δX, δU, δθ)
+// from LinearStep (controls and θ within their bounds, x_0 = x_0(θ)), which keeps a state guess's
+// shape where the rollout above would replace it; *gap_l1 = Σ_t ‖F(x_t, u_t, θ) - x_{t+1}‖₁ there.
+double LinearTrialPoint(const Problem& problem, double step, Workspace& w, double* gap_l1);
 
 }  // namespace ocp::pddp
