@@ -64,6 +64,7 @@ void AddPddpSetters(Setters<Options>& s, const std::string& prefix, PddpOptions&
   d("feasibility_tolerance", &PddpOptions::feasibility_tolerance);
   d("gradient_tolerance", &PddpOptions::gradient_tolerance);
   d("cost_tolerance", &PddpOptions::cost_tolerance);
+  d("decrement_tolerance", &PddpOptions::decrement_tolerance);
   d("initial_regularization", &PddpOptions::initial_regularization);
   d("min_regularization", &PddpOptions::min_regularization);
   d("max_regularization", &PddpOptions::max_regularization);

@@ -24,7 +24,8 @@ std::string VariantName(const SolverSettings& settings) {
 // Whether the solver optimises θ: free, fixed, or none (np = 0).
 std::string ThetaMode(const std::string& solver, const Problem& p) {
   if (p.np() == 0) return "none";
-  const bool fixed = solver == "ddp" || solver == "ilqr" || solver == "ddp-al" || solver == "ilqr-al" ||
+  // ddp and ilqr, with their -ms and -al forms, hold θ; so do the -fixed-theta baselines.
+  const bool fixed = solver.rfind("ddp", 0) == 0 || solver.rfind("ilqr", 0) == 0 ||
                      solver.find("-fixed-theta") != std::string::npos;
   return fixed ? "fixed" : "free";
 }

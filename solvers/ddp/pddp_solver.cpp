@@ -34,6 +34,7 @@ bool PddpOptions::IsValid(std::string* why) const {
   if (max_iterations < 0) return fail("max_iterations = " + std::to_string(max_iterations) + ": must be >= 0");
   if (!(gradient_tolerance >= 0.0)) return fail("gradient_tolerance must be >= 0");
   if (!(cost_tolerance >= 0.0)) return fail("cost_tolerance must be >= 0");
+  if (!(decrement_tolerance >= 0.0)) return fail("decrement_tolerance must be >= 0");
   if (!(initial_regularization >= 0.0) || !std::isfinite(initial_regularization))
     return fail("initial_regularization must be finite and >= 0");
   if (!(min_regularization > 0.0)) return fail("min_regularization must be > 0");
@@ -197,6 +198,18 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
     }
     report.timing.backward_s += SecondsSince(phase);
 
+    // The Newton decrement: with μ = μ_θ = 0 the predicted decrease -ΔJ(1) = ½ Σ Q_uᵀQ_uu⁻¹Q_u
+    // (+ the θ term, projected on the bounds) is what the exact Newton step would still remove
+    // from J. It is affine invariant, so unlike the gradient it is not inflated by the scaling
+    // that unstable or long rollouts give their optimum (gradients of 10 at J's round-off).
+    const double decrement = -(w.expected_linear + w.expected_quadratic);
+    const bool exact_newton = mu == 0.0 && (npo == 0 || w.theta_regularization == 0.0);
+    if (feasible && exact_newton && decrement >= 0.0 && decrement <= options_.decrement_tolerance * scale) {
+      return finish(SolveStatus::kConverged, "Newton decrement " + Num(decrement) +
+                                                 " <= decrement_tolerance * max(1, |J|) (projected gradient " +
+                                                 Num(stationarity) + ")");
+    }
+
     // Multiple shooting with gaps open: the filter decides, on J's slope along the step and the
     // gaps' ℓ1 norm h. Once the gaps are closed (to feasibility_tolerance) the iteration is
     // single shooting's, Armijo on the expected decrease (TrialPoint leaves no gap to close).
@@ -278,7 +291,9 @@ SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& init
       if (below_roundoff) {
         const std::string detail = "no decrease above round-off of J is possible (predicted " + Num(predicted) +
                                    "); projected gradient " + Num(stationarity);
-        if (stationarity <= std::sqrt(options_.gradient_tolerance) * scale) {
+        // Acceptable if the gradient is nearly small enough, or if the model was the exact Newton
+        // one at a feasible point: then J is optimal to its round-off, whatever the gradient says.
+        if (stationarity <= std::sqrt(options_.gradient_tolerance) * scale || (feasible && exact_newton)) {
           return finish(SolveStatus::kConverged, "acceptable: " + detail);
         }
         return finish(SolveStatus::kNumericalFailure, detail);

@@ -30,9 +30,11 @@
 // per-output Hessians stored); a retry with more regularisation evaluates it again, since V'_x
 // changed. With θ held fixed (DDP, iLQR) no derivative is taken with respect to θ, and constant
 // cost Hessians (CostModel::HasConstantHessian) are computed once per solve.
-// Stopping: projected gradient (converged); predicted decrease below round-off of J with the
-// line search failing (converged "acceptable" if the gradient is within √gradient_tolerance,
-// else numerical failure); cost change below cost_tolerance after a full step; max_iterations.
+// Stopping: projected gradient, or the Newton decrement with μ = 0 (converged); predicted
+// decrease below round-off of J with the line search failing (converged "acceptable" if the
+// gradient is within √gradient_tolerance or the model was the exact Newton one, else numerical
+// failure); cost change below cost_tolerance after a full step; max_iterations. Multiple
+// shooting also needs its gaps closed to feasibility_tolerance.
 #pragma once
 
 #include <functional>
@@ -70,6 +72,11 @@ struct PddpOptions {
   int max_iterations = 500;           // outer iterations (one backward + one forward pass each)
   // Converged when the projected reduced gradient ‖(U,θ) - P((U,θ) - ∇J)‖∞ ≤ this · max(1, |J|).
   double gradient_tolerance = 1e-9;
+  // Also converged when the Newton decrement (the decrease the exact, unregularised Newton step
+  // predicts, ½ gᵀH⁻¹g on the free set) is ≤ this · max(1, |J|) at a feasible point: a test not
+  // fooled by the scaling of unstable or long rollouts, whose gradient can stay at 10 while J
+  // is optimal to its round-off.
+  double decrement_tolerance = 1e-20;
   // Also converged when an accepted full iteration changes J by less than this · max(1, |J|).
   double cost_tolerance = 1e-15;
   double initial_regularization = 0.0;   // μ at the start (0: exact Newton steps until a failure asks for more)
