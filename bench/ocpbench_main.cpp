@@ -8,7 +8,7 @@
 //   ocpbench solve --task NAME --solver NAME [--horizon T] [--set solver.option=value ...] [--full]
 //   ocpbench run --task a,b --solver x,y [--horizon 50,100] [--repeats 5] --out results/x.csv
 //                [--history h.csv] [--trajectories t.csv] [--set solver.option=value ...]
-//                [--integrator rk4] [--shard K/N] [--no-warmup] [-q]
+//                [--integrator rk4] [--init task|continuation] [--shard K/N] [--no-warmup] [-q]
 //   ocpbench plan bench/plans/default.yaml [--shard K/N] [-q]
 //   ocpbench merge a.csv b.csv ... -o all.csv
 //
@@ -162,7 +162,7 @@ int main(int argc, char** argv) {
   auto* list = app.add_subcommand("list", "list the built-in tasks and solvers");
 
   auto* check = app.add_subcommand("check", "check a task's derivatives against finite differences");
-  std::string task = "cartpole", integrator = "rk4";
+  std::string task = "cartpole", integrator = "rk4", init = "task";
   check->add_option("--task", task, "task name (see `ocpbench list`)")->capture_default_str();
   check->add_option("--integrator", integrator, "euler or rk4")->capture_default_str();
 
@@ -190,6 +190,8 @@ int main(int argc, char** argv) {
   run->add_option("--trajectories", trajectories, "states/controls CSV (optional)");
   run->add_option("--set", sets, "solver.option=value (repeatable)");
   run->add_option("--integrator", integrator, "euler or rk4")->capture_default_str();
+  run->add_option("--init", init, "initialisation strategy: task (the task's guess) or continuation (coarse grids first)")
+      ->capture_default_str();
   run->add_option("--shard", shard, "K/N: run the K-th of N slices");
   run->add_flag("--no-warmup", no_warmup, "skip the untimed warm-up solve");
   run->add_flag("-q,--quiet", quiet, "no progress on stderr");
@@ -239,6 +241,7 @@ int main(int argc, char** argv) {
         entry.horizons = horizons;
         entry.solvers = SplitCommas(solvers_text);
         entry.integrator = integrator;
+        entry.init = init;
         for (const std::string& s : sets) {
           const auto setting = ocp::bench::ParseSetting(s);
           bool used = false;

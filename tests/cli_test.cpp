@@ -8,8 +8,10 @@
 #include <set>
 
 #include "cli/benchmark_plan.h"
+#include "cli/initialization.h"
 #include "cli/plan_runner.h"
 #include "cli/results_csv.h"
+#include "problems/registry.h"
 
 namespace ocp::bench {
 namespace {
@@ -112,6 +114,46 @@ TEST(Cli, ExpansionValidatesTasksSolversAndOptions) {
     for (const Case& c : SelectShard(cases, {k, 4})) seen.insert(c.solver + std::to_string(c.horizon));
   EXPECT_EQ(seen.size(), 9u);
   EXPECT_EQ(std::set<std::string>(seen.begin(), seen.end()).size(), 9u);
+}
+
+TEST(Cli, InitialisationStrategies) {
+  EXPECT_NE(ErrorOf([] { ExpandPlan(PlanWith("  - task: lqr\n    solvers: [ddp]\n    init: random\n")); })
+                .find("unknown initialisation 'random' (known: task, continuation)"),
+            std::string::npos);
+  const auto cases = ExpandPlan(PlanWith("  - task: lqr\n    solvers: [ddp, sqp]\n    init: continuation\n"
+                                         "    set: [sqp.tolerance=1e-9]\n"));
+  ASSERT_EQ(cases.size(), 2u);
+  EXPECT_EQ(cases[0].init, Initialization::kContinuation);
+  EXPECT_EQ(cases[0].variant, "init=continuation");
+  EXPECT_EQ(cases[1].variant, "tolerance=1e-9;init=continuation");
+
+  // Grids halve down to the minimum, coarsest first; too short a horizon is one grid.
+  EXPECT_EQ(ContinuationHorizons(800), (std::vector<int>{50, 100, 200, 400, 800}));
+  EXPECT_EQ(ContinuationHorizons(99), (std::vector<int>{99}));
+  EXPECT_EQ(ContinuationHorizons(100), (std::vector<int>{50, 100}));
+
+  // Resampling: controls piecewise constant in time, states linear, θ carried.
+  const tasks::TaskInfo& task = tasks::FindTask("pendulum");
+  const Problem coarse = task.make({2, Integrator::kRK4}), fine = task.make({4, Integrator::kRK4});
+  SolveReport r;
+  r.controls = (Matrix(1, 2) << 0.5, -0.25).finished();
+  r.states = (Matrix(2, 3) << 0, 1, 2, 10, 20, 30).finished();
+  r.theta = coarse.nominal_theta() * 1.1;
+  const Problem seeded = ResampledStart(fine, r);
+  EXPECT_EQ(seeded.initial_controls(), (Matrix(1, 4) << 0.5, 0.5, -0.25, -0.25).finished());
+  EXPECT_EQ(seeded.initial_states(), (Matrix(2, 5) << 0, 0.5, 1, 1.5, 2, 10, 15, 20, 25, 30).finished());
+  EXPECT_EQ(seeded.nominal_theta(), r.theta);
+
+  // End to end: the report sums the grids' iterations and says which grids ran.
+  const Problem p = task.make({100, Integrator::kRK4});
+  const SolveReport plain = SolveWithInitialization("pendulum", {100, Integrator::kRK4}, p, "ilqr", {}, Initialization::kTask);
+  const SolveReport continued =
+      SolveWithInitialization("pendulum", {100, Integrator::kRK4}, p, "ilqr", {}, Initialization::kContinuation);
+  ASSERT_EQ(plain.status, SolveStatus::kConverged);
+  ASSERT_EQ(continued.status, SolveStatus::kConverged) << continued.reason;
+  EXPECT_NE(continued.reason.find("[continuation T=50: converged in "), std::string::npos) << continued.reason;
+  EXPECT_EQ(continued.history.back().iteration, continued.iterations);
+  EXPECT_NEAR(continued.cost, plain.cost, 1e-8 * plain.cost);
 }
 
 std::string TempPath(const std::string& name) {

@@ -125,6 +125,8 @@ BenchmarkPlan ParsePlan(const std::string& text, const std::string& source) {
       entry.solvers = parser.List(key, value);
     } else if (key == "integrator") {
       entry.integrator = value;
+    } else if (key == "init") {
+      entry.init = value;
     } else if (key == "set") {
       for (const std::string& s : parser.List(key, value)) {
         try {
@@ -134,7 +136,7 @@ BenchmarkPlan ParsePlan(const std::string& text, const std::string& source) {
         }
       }
     } else {
-      parser.Fail("unknown run key '" + key + "' (known: task, horizon(s), solver(s), integrator, set)");
+      parser.Fail("unknown run key '" + key + "' (known: task, horizon(s), solver(s), integrator, init, set)");
     }
   }
   parser.SetLine(number);

@@ -12,6 +12,7 @@
 //       horizons: [50, 100]      # or horizon: 100; omitted: the task's default
 //       solvers: [ddp, ipopt-fixed-theta]
 //       integrator: rk4          # optional
+//       init: continuation       # optional: initialisation strategy (initialization.h), default task
 //       set: [ipopt-fixed-theta.tolerance=1e-10]   # optional: solver.option=value
 //
 // Only these keys, `key: value` lines, `- ` list items under `runs:` and flow lists `[a, b]`;
@@ -35,6 +36,7 @@ struct PlanEntry {
   std::vector<int> horizons;  // empty: the task's default (0)
   std::vector<std::string> solvers;
   std::string integrator = "rk4";
+  std::string init = "task";  // initialisation strategy (initialization.h): task or continuation
   // (solver, option=value) pairs from "solver.option=value".
   std::vector<std::pair<std::string, std::pair<std::string, std::string>>> settings;
 };

@@ -67,9 +67,11 @@ std::vector<Case> ExpandPlan(const BenchmarkPlan& plan) {
   for (size_t r = 0; r < plan.runs.size(); ++r) {
     const PlanEntry& entry = plan.runs[r];
     const std::string where = "run " + std::to_string(r + 1) + " (" + entry.task + "): ";
+    Initialization init = Initialization::kTask;
     try {
       tasks::FindTask(entry.task);
       ParseIntegrator(entry.integrator);
+      init = ParseInitialization(entry.init);
     } catch (const std::exception& e) {
       throw PlanError(where + e.what());
     }
@@ -88,7 +90,10 @@ std::vector<Case> ExpandPlan(const BenchmarkPlan& plan) {
         } catch (const std::exception& e) {
           throw PlanError(where + e.what());
         }
+        c.init = init;
         c.variant = VariantName(c.settings);
+        if (init != Initialization::kTask)  // the CSV records the strategy with the settings
+          c.variant = (c.settings.empty() ? "" : c.variant + ";") + "init=" + InitializationName(init);
         cases.push_back(std::move(c));
       }
     }
@@ -134,14 +139,16 @@ RunOutput RunPlan(const BenchmarkPlan& plan, const std::vector<Case>& cases, boo
   const int total = static_cast<int>(cases.size());
   for (int k = 0; k < total; ++k) {
     const Case& c = cases[k];
-    const Problem problem = tasks::FindTask(c.task).make({c.horizon, ParseIntegrator(c.integrator)});
+    const tasks::TaskOptions task_options{c.horizon, ParseIntegrator(c.integrator)};
+    const Problem problem = tasks::FindTask(c.task).make(task_options);
+    auto solve = [&] { return SolveWithInitialization(c.task, task_options, problem, c.solver, c.settings, c.init); };
     RunContext context{c.task,         c.variant,         FindSolver(c.solver).form,
                        c.solver,       c.integrator,      ThetaMode(c.solver, problem),
                        problem.horizon(), problem.nx(),   problem.nu(),
                        problem.np(),   0};
-    if (plan.warmup) RunSolver(c.solver, problem, c.settings);
+    if (plan.warmup) solve();
     for (int repeat = 0; repeat < plan.repeats; ++repeat) {
-      const SolveReport report = RunSolver(c.solver, problem, c.settings);
+      const SolveReport report = solve();
       context.repeat = repeat;
       output.rows.push_back(MakeResultRow(context, report));
       if (!report.usable()) ++output.unusable;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "benchmark_plan.h"
+#include "initialization.h"
 #include "results_csv.h"
 #include "solver_registry.h"
 
@@ -24,6 +25,7 @@ struct Case {
   std::string task, solver, integrator, variant;
   int horizon = 0;  // 0: the task's default
   SolverSettings settings;
+  Initialization init = Initialization::kTask;
   // Whether the history and trajectory tables record this case: only a task's smallest horizon
   // in the plan (what the convergence and trajectory plots show), to keep the tables small.
   bool record_details = true;

@@ -50,7 +50,7 @@ struct SolveReport {
   int fallback_iterations = 0;             // iterations run with a weaker model than asked (full PDDP: Gauss-Newton terms)
   double cost = std::numeric_limits<double>::quiet_NaN();
   double initial_cost = std::numeric_limits<double>::quiet_NaN();
-  double max_defect = 0.0;                  // max |x_{t+1} - F_t| (0 for shooting: the rollout is exact)
+  double max_defect = 0.0;                  // max |x_{t+1} - F_t| (0 for single shooting: the rollout is exact)
   double max_bound_violation = 0.0;         // max violation of the inequalities: u, x, θ bounds and g_t ≤ 0
   double stationarity = std::numeric_limits<double>::quiet_NaN();  // final projected gradient ∞-norm
   std::string derivative_source;            // automatic / finite-difference / analytic
