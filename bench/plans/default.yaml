@@ -16,6 +16,20 @@ runs:
     solvers: [ddp, ilqr, ipopt-fixed-theta, sqp-fixed-theta]
   - task: quadrotor
     solvers: [ddp, ilqr, ipopt-fixed-theta, sqp-fixed-theta]
+  # Multiple shooting with the linear update (direct multiple shooting's step) from the same
+  # guess; the default feasibility-driven update repeats single shooting's iterates from a rollout.
+  - task: pendulum
+    solvers: [ddp-ms, ilqr-ms]
+    set: [ddp-ms.linear_update=true, ilqr-ms.linear_update=true]
+  - task: cartpole
+    solvers: [ddp-ms, ilqr-ms]
+    set: [ddp-ms.linear_update=true, ilqr-ms.linear_update=true]
+  - task: acrobot
+    solvers: [ddp-ms, ilqr-ms]
+    set: [ddp-ms.linear_update=true, ilqr-ms.linear_update=true]
+  - task: quadrotor
+    solvers: [ddp-ms, ilqr-ms]
+    set: [ddp-ms.linear_update=true, ilqr-ms.linear_update=true]
   # The same with the per-stage derivatives on two threads (PddpOptions::threads), beside the
   # one-thread rows above, which stay the headline (the baselines run on one thread).
   - task: cartpole
@@ -28,7 +42,26 @@ runs:
   - task: cartpole
     horizons: [50, 100, 200, 400, 800]
     solvers: [ddp, ilqr, ipopt-fixed-theta, sqp-fixed-theta]
+  # Grid continuation (initialization.h) at the longest horizon, every solver from the same
+  # coarse-to-fine protocol; iterations and times are summed over the grids.
+  - task: cartpole
+    horizon: 800
+    init: continuation
+    solvers: [ddp, ilqr, ilqr-ms, ipopt-fixed-theta, sqp-fixed-theta]
+  - task: acrobot
+    horizon: 800
+    init: continuation
+    solvers: [ddp, ilqr, ilqr-ms, ipopt-fixed-theta, sqp-fixed-theta]
+  - task: acrobot
+    horizon: 800
+    solvers: [ddp, ilqr, ipopt-fixed-theta, sqp-fixed-theta]
   # Parameters as decision variables: PDDP against the one-NLP and the bilevel alternatives.
+  # The cart-pole with its masses and length free (the optimum has them at their lower bounds:
+  # a tiny, fast pole, whose rollout is badly conditioned for single shooting).
+  - task: cartpole
+    horizon: 100
+    solvers: [pddp, pddp-gn, pddp-gn-ms, ipopt, sqp]
+    set: [pddp-gn-ms.linear_update=true]
   - task: cartpole_estimation
     solvers: [pddp, pddp-gn, ipopt, sqp, slsqp, lbfgs, bilevel-lbfgs, bilevel-bobyqa]
   - task: switched_lq
