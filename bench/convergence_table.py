@@ -29,10 +29,10 @@ def cell(row):
     variant = "" if row["variant"] == "default" else " [" + row["variant"] + "]"
     status = MARK.get(row["status"], row["status"])
     text = f'{row["solver"]}{variant}: {row["iterations_median"]} {status}'
-    try:
-        gap, cost = float(row["cost_gap"]), float(row["cost"])
-        if row["status"] == "converged" and gap > 1e-6 * max(1.0, abs(cost - gap)):
-            text += f" (J +{gap:.3g}: another minimum)"
+    try:  # cost_gap = (J - J_best) / max(1, |J_best|) over the group's converged runs
+        gap = float(row["cost_gap"])
+        if row["status"] == "converged" and gap > 1e-6:
+            text += f" (cost gap {gap:.3g}: another minimum)"
     except ValueError:
         pass
     return text
@@ -58,7 +58,7 @@ def main():
         lines.append(f"| {task} | {horizon} | " + " | ".join(cells) + " |")
     legend = ("Iterations are medians over the repeats; ok = converged, max-it = iteration limit, "
               "FAIL = numerical failure. 'another minimum' marks a converged run whose cost is above "
-              "the best of its task and horizon by more than 1e-6 relative. With init=continuation "
+              "the best of its task, horizon and θ mode by more than 1e-6 · max(1, |J_best|). With init=continuation "
               "the iterations are summed over the grids.\n")
     with open(args.out, "w") as f:
         f.write(legend + "\n" + "\n".join(lines) + "\n")
