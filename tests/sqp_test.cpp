@@ -43,9 +43,9 @@ TEST(Sqp, LqrReachesTheDdpRiccatiOptimum) {
   std::printf("lqr: SQP %d iterations\n", r.iterations);
 }
 
-// The acrobot is left out: from rest, this SQP's multipliers and inertia regularisation blow up
-// within ten iterations (no restoration phase), while DDP and Ipopt converge (see the note of
-// the transcription issue).
+// The acrobot is left out: at T = 100 from rest, this SQP's multipliers and inertia
+// regularisation blow up and its restarts do not recover (no restoration phase), while DDP and
+// Ipopt converge.
 TEST(Sqp, SwingUpsAgreeWithDdpAndIpoptFromTheSameStart) {
   for (const std::string task : {"pendulum", "cartpole", "quadrotor"}) {
     const Problem p = tasks::FindTask(task).make({});
@@ -91,6 +91,36 @@ TEST(Sqp, SwitchedLqReachesThePublishedSwitchTimeAndAgreesWithPddp) {
   EXPECT_NEAR(sqp.cost, c.reference_cost, 1e-3 * c.reference_cost);
   EXPECT_NEAR(sqp.theta[0], pddp.theta[0], 1e-6);
   EXPECT_NEAR(sqp.cost, pddp.cost, 1e-6 * pddp.cost);
+}
+
+// The acrobot swing-up at T = 150 from rest: within a dozen iterations the multipliers grow with
+// the nonconvex Hessian (dual infeasibility ~1e6) and the QP or line search fails. A restart
+// (multipliers and filter reset at the current iterate) carries the SQP on to the optimum that
+// DDP and Ipopt reach from the same start.
+TEST(Sqp, RestartRecoversTheAcrobotSwingUpThatDdpAndIpoptReach) {
+  tasks::TaskOptions options;
+  options.horizon = 150;
+  const Problem p = tasks::FindTask("acrobot").make(options);
+  SqpOptions no_restart = FixedTheta();
+  no_restart.max_restarts = 0;
+  const SolveReport failed = SqpSolver(p, no_restart).Solve();
+  EXPECT_EQ(failed.status, SolveStatus::kNumericalFailure) << failed.reason;
+  const SolveReport sqp = SqpSolver(p, FixedTheta()).Solve();
+  ASSERT_EQ(sqp.status, SolveStatus::kConverged) << sqp.FullReport();
+  EXPECT_NE(sqp.reason.find("restart"), std::string::npos) << sqp.reason;
+  const SolveReport ddp = PddpSolver(p, Ddp()).Solve();
+  ASSERT_EQ(ddp.status, SolveStatus::kConverged) << ddp.reason;
+  IpoptOptions io;
+  io.optimize_parameters = false;
+  io.tolerance = 1e-10;
+  const SolveReport ipopt = IpoptSolver(p, io).Solve();
+  ASSERT_EQ(ipopt.status, SolveStatus::kConverged) << ipopt.reason;
+  std::printf("acrobot T=150: SQP %.10f (%d it, %s), DDP %.10f, Ipopt %.10f\n", sqp.cost, sqp.iterations,
+              sqp.reason.c_str(), ddp.cost, ipopt.cost);
+  EXPECT_NEAR(sqp.cost, ddp.cost, 1e-6 * ddp.cost);
+  EXPECT_NEAR(sqp.cost, ipopt.cost, 1e-6 * ipopt.cost);
+  EXPECT_LT((sqp.controls - ddp.controls).cwiseAbs().maxCoeff(), 1e-3);
+  EXPECT_LT(sqp.max_defect, 1e-8);
 }
 
 TEST(Sqp, BadInputBecomesAStatus) {

@@ -37,7 +37,6 @@ class IpoptSolver {
   explicit IpoptSolver(Problem problem, IpoptOptions options = {});
   // From a rollout of the problem's initial controls with its nominal θ.
   SolveReport Solve();
-  // From a rollout of the given controls and parameters.
   // From (U, θ) and a state guess X (empty: the rollout of U); Solve() passes the problem's
   // initial_states.
   SolveReport Solve(const Matrix& initial_controls, const Vector& initial_theta,

@@ -19,6 +19,13 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// A number for a reason string (%g keeps tiny values readable).
+std::string Num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
 // The KKT matrix [W + D, Jᵀ; J, -εI] of a TranscriptionForm as a full symmetric CSC pattern,
 // with, for every Hessian / Jacobian / diagonal entry of the form, its position(s) in the values.
 class KktMatrix {
@@ -130,6 +137,7 @@ bool SqpOptions::IsValid(std::string* why) const {
   if (max_qp_iterations < 1) return fail("max_qp_iterations must be >= 1");
   if (!(kkt_regularization > 0.0)) return fail("kkt_regularization must be > 0");
   if (!(bound_push > 0.0 && bound_push < 0.5)) return fail("bound_push must lie in (0, 0.5)");
+  if (max_restarts < 0) return fail("max_restarts must be >= 0");
   return true;
 }
 
@@ -167,17 +175,22 @@ SolveReport SqpSolver::Solve(const Matrix& initial_controls, const Vector& initi
     if (lo[i] == hi[i]) fixed[i] = true;
     has_lo[i] = !fixed[i] && std::isfinite(lo[i]);
     has_hi[i] = !fixed[i] && std::isfinite(hi[i]);
-    const double push_lo = has_lo[i] ? options_.bound_push * std::max(1.0, std::abs(lo[i])) : 0.0;
-    const double push_hi = has_hi[i] ? options_.bound_push * std::max(1.0, std::abs(hi[i])) : 0.0;
-    if (has_lo[i] && has_hi[i]) {
-      const double room = 0.25 * (hi[i] - lo[i]);
-      z[i] = std::clamp(z[i], lo[i] + std::min(push_lo, room), hi[i] - std::min(push_hi, room));
-    } else if (has_lo[i]) {
-      z[i] = std::max(z[i], lo[i] + push_lo);
-    } else if (has_hi[i]) {
-      z[i] = std::min(z[i], hi[i] - push_hi);
-    }
   }
+  auto push_inside = [&](Vector& at) {
+    for (int i = 0; i < n; ++i) {
+      const double push_lo = has_lo[i] ? options_.bound_push * std::max(1.0, std::abs(lo[i])) : 0.0;
+      const double push_hi = has_hi[i] ? options_.bound_push * std::max(1.0, std::abs(hi[i])) : 0.0;
+      if (has_lo[i] && has_hi[i]) {
+        const double room = 0.25 * (hi[i] - lo[i]);
+        at[i] = std::clamp(at[i], lo[i] + std::min(push_lo, room), hi[i] - std::min(push_hi, room));
+      } else if (has_lo[i]) {
+        at[i] = std::max(at[i], lo[i] + push_lo);
+      } else if (has_hi[i]) {
+        at[i] = std::min(at[i], hi[i] - push_hi);
+      }
+    }
+  };
+  push_inside(z);
 
   KktMatrix kkt(form);
   std::vector<double> hess(form.hessian_nonzeros()), jac(form.jacobian_nonzeros());
@@ -227,15 +240,40 @@ SolveReport SqpSolver::Solve(const Matrix& initial_controls, const Vector& initi
     const double s_c = std::max(100.0, (zl.lpNorm<1>() + zu.lpNorm<1>()) / n) / 100.0;
     return std::max({stat / s_d, c.lpNorm<Eigen::Infinity>(), compl_ / s_c});
   };
+  int restarts = 0;
   auto finish = [&](SolveStatus status, const std::string& reason) {
     report.status = status;
     report.reason = reason;
+    if (restarts > 0)
+      report.reason += " (" + std::to_string(restarts) + (restarts == 1 ? " restart" : " restarts") +
+                       ": multipliers and filter reset)";
     form.Unpack(z, report.states, report.controls, report.theta);
     report.cost = form.Objective(z.data());
     report.max_defect = form.MaxDefect(z.data());
     report.max_bound_violation = ShootingForm(problem_).InequalityViolation(report.states, report.controls, report.theta);
     report.timing = {eval_s, factor_s, line_s, SecondsSince(start)};
     return report;
+  };
+
+  // Restart where the QP or the line search fails: the multipliers (λ = 0, bound multipliers 1,
+  // as at the start), the Hessian shift and the filter start afresh at the current iterate. A
+  // failure there typically follows multipliers that grew with a nonconvex Hessian (the
+  // acrobot: dual infeasibility 1e2 → 7e5 in six iterations); with λ = 0 the next Hessian is the
+  // cost's. At most max_restarts times; each is counted in the reason. (A rollout of the
+  // current controls, open loop or under LQR feedback toward the states, was measured as a
+  // restoration instead and did worse on the acrobot: the rolled-out swing-ups cost 1e3–1e4.)
+  auto restart = [&] {
+    if (restarts >= options_.max_restarts) return false;
+    lambda.setZero();
+    for (int i = 0; i < n; ++i) {
+      zl[i] = has_lo[i] ? 1.0 : 0.0;
+      zu[i] = has_hi[i] ? 1.0 : 0.0;
+    }
+    delta = 0.0;
+    evaluate(z, true);
+    filter.Reset(c.lpNorm<1>());
+    ++restarts;
+    return true;
   };
 
   evaluate(z, true);
@@ -258,6 +296,7 @@ SolveReport SqpSolver::Solve(const Matrix& initial_controls, const Vector& initi
     // ---- QP by primal-dual interior point, with inertia-correcting δ ----
     mask_fixed();
     bool qp_ok = false;
+    double qp_primal = kInf, qp_dual = kInf, qp_complementarity = kInf;  // the QP's last residuals
     for (int attempt = 0; attempt < 30 && !qp_ok; ++attempt) {
       d.setZero();
       y = lambda;
@@ -280,6 +319,9 @@ SolveReport SqpSolver::Solve(const Matrix& initial_controls, const Vector& initi
           if (!fixed[i]) r_dual = std::max(r_dual, std::abs(Wd[i] + delta * d[i] + g[i] + Jt_l[i] - ql[i] + qu[i]));
         }
         avg = count > 0 ? avg / count : 0.0;
+        qp_primal = r_primal;
+        qp_dual = r_dual;
+        qp_complementarity = avg;
         const double qp_tol = 0.01 * std::min(1e-2, std::max(options_.tolerance, 0.1 * error));
         const double dual_scale = std::max(1.0, g.lpNorm<Eigen::Infinity>());
         if (r_dual <= qp_tol * dual_scale && r_primal <= qp_tol && avg <= qp_tol) {
@@ -351,7 +393,14 @@ SolveReport SqpSolver::Solve(const Matrix& initial_controls, const Vector& initi
       }
       if (!qp_ok) break;
     }
-    if (!qp_ok) return finish(SolveStatus::kNumericalFailure, "QP subproblem did not converge (delta = " + std::to_string(delta) + ")");
+    if (!qp_ok) {
+      if (restart()) continue;
+      return finish(SolveStatus::kNumericalFailure,
+                    "QP subproblem did not converge: last primal residual " + Num(qp_primal) + ", dual residual " +
+                        Num(qp_dual) + ", complementarity " + Num(qp_complementarity) +
+                        (delta > 1e20 ? ", inertia not corrected by delta up to 1e20" : "") + " (Hessian shift delta " +
+                        Num(delta) + ")");
+    }
 
     // ---- filter line search (Wächter & Biegler 2006, the rule Ipopt uses; filter_line_search.h) ----
     const auto ls = Clock::now();
@@ -391,7 +440,8 @@ SolveReport SqpSolver::Solve(const Matrix& initial_controls, const Vector& initi
       zl = zl_old;
       zu = zu_old;
       f = f_old;
-      return finish(SolveStatus::kNumericalFailure, "filter line search failed (step below 1e-12; no restoration phase)");
+      if (restart()) continue;
+      return finish(SolveStatus::kNumericalFailure, "filter line search failed (step below 1e-12)");
     }
     report.history.back().step = alpha;
     evaluate(z, true);

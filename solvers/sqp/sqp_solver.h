@@ -8,8 +8,10 @@
 // are factorised by SparseLdl (AMD + LDLᵀ, symbolic analysis once per solve). Inertia: the
 // factorisation must show n positive and m negative pivots, else δ grows (×10 from 1e-8,
 // Ipopt-style) and the QP restarts, so every QP is convex on the null space of J.
-// Globalisation: the filter line search of Wächter & Biegler (2006) on (f, ‖c‖₁), without a
-// feasibility restoration phase (a failed line search is reported as a numerical failure).
+// Globalisation: the filter line search of Wächter & Biegler (2006) on (f, ‖c‖₁)
+// (solvers/filter_line_search.h), without a feasibility restoration phase: a failed QP or line
+// search restarts the multipliers and the filter at the current iterate (at most max_restarts
+// times, counted in the reason), then is reported as a numerical failure.
 // Stopping: Ipopt's KKT error with its scaling s_d (s_max = 100) on stationarity
 // ∇f + Jᵀλ - ζ_lo + ζ_hi, primal infeasibility ‖c‖∞ and complementarity, below tolerance.
 #pragma once
@@ -29,6 +31,9 @@ struct SqpOptions {
   double kkt_regularization = 1e-10;  // ε of the -εI block (keeps LDLᵀ quasi-definite)
   double bound_push = 1e-2;         // start strictly inside bounds by this (relative, as Ipopt's bound_push)
   bool optimize_parameters = true;  // false: θ held at its initial value
+  // Restarts (multipliers and filter reset at the current iterate, see sqp_solver.cpp) before
+  // a failed QP or line search is final.
+  int max_restarts = 3;
   bool verbose = false;             // one line per iteration on stderr
 
   bool IsValid(std::string* why) const;
