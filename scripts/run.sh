@@ -13,9 +13,10 @@ mkdir -p results/plots
   --trajectories results/default_trajectories.csv --out results/plots
 # The MuJoCo ant as a benchmark task (if this build has MuJoCo: `ocpbench list` shows it).
 if ./build/bench/ocpbench list | grep -q '^  ant '; then ./build/bench/ocpbench plan bench/plans/ant.yaml; fi
-# The convergence table (README): iterations and status of every solver family per task.
+# The convergence table (results/convergence.md, and its copy in the README): iterations and
+# status of every solver family per task.
 /usr/bin/python3 bench/convergence_table.py results/default_summary.csv \
-  $([ -f results/ant_summary.csv ] && echo results/ant_summary.csv) --out results/convergence.md
+  $([ -f results/ant_summary.csv ] && echo results/ant_summary.csv) --out results/convergence.md --readme README.md
 # Switching-time tasks in physical time, with the durations over the iterations.
 ./build/bench/sto_report results
 /usr/bin/python3 bench/plot_sto.py results results/plots

@@ -39,14 +39,15 @@ std::string Run(const std::string& command) {
   return out;
 }
 
-// The source tree's commit, "-dirty" if tracked files outside results/ differ from it (the run
-// rewrites results/ itself); "unknown" without git. Read once.
+// The source tree's commit, "-dirty" if tracked files other than results/ and README.md differ
+// from it (the main job rewrites results/ and the README's convergence table itself); "unknown"
+// without git. Read once.
 const std::string& GitRevision() {
   static const std::string revision = [] {
     const std::string git = "git -C \"" OCPBENCH_SOURCE_DIR "\" ";
     const std::string head = Run(git + "rev-parse --short HEAD 2>/dev/null");
     if (head.empty()) return std::string("unknown");
-    const std::string changes = Run(git + "status --porcelain --untracked-files=no -- . ':(exclude)results' 2>/dev/null");
+    const std::string changes = Run(git + "status --porcelain --untracked-files=no -- . ':(exclude)results' ':(exclude)README.md' 2>/dev/null");
     return head + (changes.empty() ? "" : "-dirty");
   }();
   return revision;
