@@ -199,7 +199,9 @@ void ValidateEstimationWindow(const EstimationWindow& w) {
   Require(w.theta_guess.size() == np && w.theta_guess.allFinite(), "theta_guess", "size np, finite");
   Require(w.x0_guess.size() == 0 || (w.x0_guess.size() == nx && w.x0_guess.allFinite()), "x0_guess",
           "empty or size nx, finite");
-  Require(w.theta_bounds.size() == 0 || w.theta_bounds.size() == np, "theta_bounds", "empty or size np");
+  // Both sides empty (unbounded) or a box as the Problem's bounds are checked: one side alone,
+  // NaN, lower > upper or a side no value satisfies is named here (it crashed the Ceres clamp).
+  if (w.theta_bounds.lower.size() != 0 || w.theta_bounds.upper.size() != 0) ValidateBounds("theta_bounds", np, w.theta_bounds);
 }
 
 LeastSquaresForm::LeastSquaresForm(EstimationWindow window) : window_(std::move(window)) {

@@ -28,25 +28,32 @@ void CheckFinite(const std::string& field, const Vector& v) {
   }
 }
 
-// Fills an empty Bounds with ±inf and checks a given one: sizes, no NaN, lower ≤ upper.
+// Fills an empty Bounds with ±inf and checks a given one (ValidateBounds).
 void NormalizeBounds(const std::string& field, int n, Bounds& b) {
   if (b.lower.size() == 0 && b.upper.size() == 0) {
     b = Bounds::Unbounded(n);
     return;
   }
+  ValidateBounds(field, n, b);
+}
+
+}  // namespace
+
+void ValidateBounds(const std::string& field, int n, const Bounds& b) {
   CheckSize(field + ".lower", b.lower.size(), n, "its dimension");
   CheckSize(field + ".upper", b.upper.size(), n, "its dimension");
+  constexpr double kInf = std::numeric_limits<double>::infinity();
   for (int i = 0; i < n; ++i) {
     if (std::isnan(b.lower[i])) throw InvalidProblemError(Indexed(field + ".lower", i), "is NaN");
     if (std::isnan(b.upper[i])) throw InvalidProblemError(Indexed(field + ".upper", i), "is NaN");
+    if (b.lower[i] == kInf) throw InvalidProblemError(Indexed(field + ".lower", i), "is +inf: no value satisfies it");
+    if (b.upper[i] == -kInf) throw InvalidProblemError(Indexed(field + ".upper", i), "is -inf: no value satisfies it");
     if (b.lower[i] > b.upper[i]) {
       throw InvalidProblemError(Indexed(field, i), "lower bound " + Str(b.lower[i]) +
                                                        " exceeds upper bound " + Str(b.upper[i]));
     }
   }
 }
-
-}  // namespace
 
 Bounds Bounds::Unbounded(int n) {
   const double inf = std::numeric_limits<double>::infinity();

@@ -148,6 +148,20 @@ TEST(LeastSquares, BadWindowsNameTheField) {
   w = PendulumWindow(0.0, 1);
   w.process_weight.setZero();
   EXPECT_EQ(field_of(w), "process_weight");
+  // θ bounds are checked as the Problem's: one side alone (the Ceres clamp read the empty side
+  // and crashed), lower > upper, NaN, a side no value satisfies.
+  const int np = static_cast<int>(w.theta_guess.size());
+  w = PendulumWindow(0.0, 1);
+  w.theta_bounds.lower = Vector::Zero(np);
+  w.theta_bounds.upper = Vector();
+  EXPECT_EQ(field_of(w), "theta_bounds.upper");
+  w.theta_bounds.upper = Vector::Constant(np, -1.0);
+  EXPECT_EQ(field_of(w), "theta_bounds[0]");
+  w.theta_bounds.upper = Vector::Constant(np, NAN);
+  EXPECT_EQ(field_of(w), "theta_bounds.upper[0]");
+  w.theta_bounds.lower = Vector::Constant(np, INFINITY);
+  w.theta_bounds.upper = Vector::Constant(np, INFINITY);
+  EXPECT_EQ(field_of(w), "theta_bounds.lower[0]");
   CeresEstimatorOptions bad;
   bad.linear_solver = "magic";
   EXPECT_EQ(CeresEstimator(LeastSquaresForm(PendulumWindow(0.0, 1)), bad).Solve().status, SolveStatus::kInvalidOptions);

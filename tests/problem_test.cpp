@@ -143,6 +143,15 @@ TEST(Problem, InconsistentBoundsAreRejected) {
   ExpectRejected(
       [](ProblemDefinition& d) { d.theta_bounds = Bounds::Box(Vector::Constant(3, 2.0), Vector::Constant(3, 3.0)); },
       "theta[0]");  // nominal θ = 1 lies outside [2, 3]
+  // Sides no value satisfies (Ipopt and the SQP "converged" with an infinite bound violation).
+  ExpectRejected(
+      [](ProblemDefinition& d) {
+        d.state_bounds = Bounds::Box(Vector::Constant(2, INFINITY), Vector::Constant(2, INFINITY));
+      },
+      "state_bounds.lower[0]");
+  ExpectRejected(
+      [](ProblemDefinition& d) { d.control_bounds = Bounds::Box(Vector::Constant(1, -INFINITY), Vector::Constant(1, -INFINITY)); },
+      "control_bounds.upper[0]");
 }
 
 TEST(Problem, BoundsReportViolation) {

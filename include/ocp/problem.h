@@ -38,6 +38,11 @@ struct Bounds {
   int size() const { return static_cast<int>(lower.size()); }
 };
 
+// Throws InvalidProblemError naming `field` unless b is a box some value satisfies: lower and
+// upper both of size n, no NaN, lower ≤ upper, lower < +∞ and upper > -∞. (Problem and the
+// estimation window check their bounds with it; an empty pair is for the caller to allow.)
+void ValidateBounds(const std::string& field, int n, const Bounds& b);
+
 // One stage t: its dynamics F_t, stage cost ℓ_t and optional path inequalities g_t (a mode per
 // stage, so multi-mode tasks fit; a time-varying constraint is one model per stage).
 struct Stage {
