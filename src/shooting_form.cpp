@@ -5,9 +5,12 @@
 
 namespace ocp {
 namespace {
+// NaN if any entry of z or g is not finite: a NaN or infinite derivative must not vanish in
+// the projection (or in std::max) and pass as stationarity 0.
 double ProjectedStepNorm(const ConstVectorRef& z, const ConstVectorRef& g, const Bounds& b) {
   double worst = 0.0;
   for (int i = 0; i < z.size(); ++i) {
+    if (!std::isfinite(z[i]) || !std::isfinite(g[i])) return std::numeric_limits<double>::quiet_NaN();
     const double projected = std::min(std::max(z[i] - g[i], b.lower[i]), b.upper[i]);
     worst = std::max(worst, std::abs(z[i] - projected));
   }
@@ -66,9 +69,15 @@ double ShootingForm::ProjectedGradientNorm(const Matrix& U, const ConstVectorRef
                                            const ConstVectorRef& grad_theta, bool include_theta) const {
   double worst = 0.0;
   for (int t = 0; t < problem_.horizon(); ++t) {
-    worst = std::max(worst, ProjectedStepNorm(U.col(t), grad_U.col(t), problem_.control_bounds(t)));
+    const double norm = ProjectedStepNorm(U.col(t), grad_U.col(t), problem_.control_bounds(t));
+    if (std::isnan(norm)) return norm;
+    worst = std::max(worst, norm);
   }
-  if (include_theta) worst = std::max(worst, ProjectedStepNorm(theta, grad_theta, problem_.theta_bounds()));
+  if (include_theta) {
+    const double norm = ProjectedStepNorm(theta, grad_theta, problem_.theta_bounds());
+    if (std::isnan(norm)) return norm;
+    worst = std::max(worst, norm);
+  }
   return worst;
 }
 

@@ -1,5 +1,6 @@
 #include "ocp/solve_report.h"
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -16,6 +17,32 @@ std::string SolveStatusName(SolveStatus status) {
     case SolveStatus::kNotRun: return "not_run";
   }
   return "unknown";
+}
+
+namespace {
+template <class M>
+bool AllFinite(const M& m) { return m.size() == 0 || m.allFinite(); }
+}  // namespace
+
+void ApplyStatusRule(SolveReport* report) {
+  if (!report->usable()) return;
+  std::string broken;
+  SolveStatus status = SolveStatus::kDiverged;
+  if (!std::isfinite(report->cost)) {
+    broken = "the cost is not finite";
+  } else if (!AllFinite(report->states) || !AllFinite(report->controls) || !AllFinite(report->theta)) {
+    broken = "the iterate (states, controls or theta) is not finite";
+  } else if (report->status == SolveStatus::kConverged) {
+    status = SolveStatus::kNumericalFailure;
+    if (!std::isfinite(report->stationarity)) {
+      broken = "the stationarity measure is not finite";
+    } else if (!std::isfinite(report->max_defect) || !std::isfinite(report->max_bound_violation)) {
+      broken = "the defect or bound violation is not finite";
+    }
+  }
+  if (broken.empty()) return;
+  report->reason = "not " + SolveStatusName(report->status) + ": " + broken + " (solver: " + report->reason + ")";
+  report->status = status;
 }
 
 std::string SolveReport::BriefReport() const {

@@ -23,7 +23,8 @@ class ShootingForm {
   // Returns NaN (gradients untouched) if the rollout diverges.
   double ReducedGradient(const Matrix& U, const ConstVectorRef& theta, Matrix& grad_U, Vector& grad_theta) const;
   // ‖z - P(z - ∇J)‖∞ over (U, θ) with P the projection on the bounds: the first-order
-  // optimality measure of a box-constrained problem (0 exactly at a KKT point).
+  // optimality measure of a box-constrained problem (0 exactly at a KKT point); NaN if an
+  // entry of the iterate or the gradient is not finite.
   double ProjectedGradientNorm(const Matrix& U, const ConstVectorRef& theta, const Matrix& grad_U,
                                const ConstVectorRef& grad_theta, bool include_theta) const;
   // Largest violation of the inequalities: control, state (x_1..x_T) and parameter bounds and

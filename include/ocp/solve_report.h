@@ -68,4 +68,12 @@ struct SolveReport {
   std::string FullReport() const;
 };
 
+// The status rule, applied in one place by every solver to the report it returns, so that no
+// solver can call a non-finite result a solution: a `converged` or `max_iterations` report needs
+// a finite cost and a finite iterate (states, controls, θ), else it becomes `diverged`; a
+// `converged` one also needs a finite stationarity, defect and bound violation, else it becomes
+// `numerical_failure`. The reason names the rule that failed, then the solver's own words.
+// (Whether the solver's convergence test itself is sound is each solver's job.)
+void ApplyStatusRule(SolveReport* report);
+
 }  // namespace ocp

@@ -184,6 +184,12 @@ SolveReport CeresEstimator::Solve() const {
 }
 
 SolveReport CeresEstimator::Solve(const Matrix& states, const Vector& theta_start) const {
+  SolveReport report = SolveUnchecked(states, theta_start);
+  ApplyStatusRule(&report);  // solve_report.h: one rule for every solver's status
+  return report;
+}
+
+SolveReport CeresEstimator::SolveUnchecked(const Matrix& states, const Vector& theta_start) const {
   const Clock::time_point start = Clock::now();
   SolveReport report;
   report.solver = options_.formulation == CeresEstimatorOptions::Formulation::kSingleShooting ? "ceres-shooting" : "ceres";

@@ -56,6 +56,7 @@ class CeresEstimator {
   SolveReport Solve(const Matrix& states, const Vector& theta) const;
 
  private:
+  SolveReport SolveUnchecked(const Matrix& states, const Vector& theta_start) const;  // Solve() without ApplyStatusRule
   LeastSquaresForm form_;
   CeresEstimatorOptions options_;
 };

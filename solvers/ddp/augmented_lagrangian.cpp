@@ -47,6 +47,12 @@ std::string AugmentedLagrangianSolver::name() const { return PddpSolver(problem_
 SolveReport AugmentedLagrangianSolver::Solve() { return Solve(problem_.initial_controls(), problem_.nominal_theta()); }
 
 SolveReport AugmentedLagrangianSolver::Solve(const Matrix& initial_controls, const Vector& initial_theta) {
+  SolveReport report = SolveUnchecked(initial_controls, initial_theta);
+  ApplyStatusRule(&report);  // solve_report.h: one rule for every solver's status
+  return report;
+}
+
+SolveReport AugmentedLagrangianSolver::SolveUnchecked(const Matrix& initial_controls, const Vector& initial_theta) {
   const Clock::time_point start = Clock::now();
   SolveReport report;
   report.solver = name();

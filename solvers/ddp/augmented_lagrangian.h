@@ -50,6 +50,7 @@ class AugmentedLagrangianSolver {
   std::string name() const;
 
  private:
+  SolveReport SolveUnchecked(const Matrix& initial_controls, const Vector& initial_theta);  // Solve() without ApplyStatusRule
   Problem problem_;
   AugmentedLagrangianOptions options_;
 };

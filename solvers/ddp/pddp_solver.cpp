@@ -78,8 +78,13 @@ double MaxGap(const Problem& p, const Matrix& X, const Matrix& U, const Vector& 
 }
 }  // namespace
 
-SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& initial_theta,
-                              const Matrix& initial_states) {
+SolveReport PddpSolver::Solve(const Matrix& initial_controls, const Vector& initial_theta, const Matrix& initial_states) {
+  SolveReport report = SolveUnchecked(initial_controls, initial_theta, initial_states);
+  ApplyStatusRule(&report);  // solve_report.h: one rule for every solver's status
+  return report;
+}
+
+SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vector& initial_theta, const Matrix& initial_states) {
   const Clock::time_point start = Clock::now();
   SolveReport report;
   report.solver = name();

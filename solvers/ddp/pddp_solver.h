@@ -123,6 +123,7 @@ class PddpSolver {
   const PddpOptions& options() const { return options_; }
 
  private:
+  SolveReport SolveUnchecked(const Matrix& initial_controls, const Vector& initial_theta, const Matrix& initial_states);  // Solve() without ApplyStatusRule
   Problem problem_;
   PddpOptions options_;
 };

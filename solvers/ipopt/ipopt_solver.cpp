@@ -192,6 +192,13 @@ SolveReport IpoptSolver::Solve() { return Solve(problem_.initial_controls(), pro
 
 SolveReport IpoptSolver::Solve(const Matrix& initial_controls, const Vector& initial_theta,
                               const Matrix& initial_states) {
+  SolveReport report = SolveUnchecked(initial_controls, initial_theta, initial_states);
+  ApplyStatusRule(&report);  // solve_report.h: one rule for every solver's status
+  return report;
+}
+
+SolveReport IpoptSolver::SolveUnchecked(const Matrix& initial_controls, const Vector& initial_theta,
+                                  const Matrix& initial_states) {
   const Clock::time_point start = Clock::now();
   SolveReport report;
   report.solver = options_.exact_hessian ? "ipopt" : "ipopt-lbfgs";

@@ -45,6 +45,8 @@ class IpoptSolver {
   const Problem& problem() const { return problem_; }
 
  private:
+  SolveReport SolveUnchecked(const Matrix& initial_controls, const Vector& initial_theta,
+                             const Matrix& initial_states);  // Solve() without ApplyStatusRule
   Problem problem_;
   IpoptOptions options_;
 };

@@ -65,6 +65,12 @@ double BilevelSolver::OptimalCost(const Vector& theta, Matrix& controls, Vector*
 SolveReport BilevelSolver::Solve() { return Solve(problem_.initial_controls(), problem_.nominal_theta()); }
 
 SolveReport BilevelSolver::Solve(const Matrix& initial_controls, const Vector& initial_theta) {
+  SolveReport report = SolveUnchecked(initial_controls, initial_theta);
+  ApplyStatusRule(&report);  // solve_report.h: one rule for every solver's status
+  return report;
+}
+
+SolveReport BilevelSolver::SolveUnchecked(const Matrix& initial_controls, const Vector& initial_theta) {
   const Clock::time_point start = Clock::now();
   SolveReport report;
   report.solver = name();

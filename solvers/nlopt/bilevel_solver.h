@@ -46,6 +46,7 @@ class BilevelSolver {
                      int* inner_iterations = nullptr) const;
 
  private:
+  SolveReport SolveUnchecked(const Matrix& initial_controls, const Vector& initial_theta);  // Solve() without ApplyStatusRule
   Problem problem_;
   BilevelOptions options_;
 };

@@ -42,6 +42,7 @@ class NloptReducedSolver {
   std::string name() const;
 
  private:
+  SolveReport SolveUnchecked(const Matrix& initial_controls, const Vector& initial_theta);  // Solve() without ApplyStatusRule
   Problem problem_;
   NloptReducedOptions options_;
 };

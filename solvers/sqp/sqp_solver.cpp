@@ -148,6 +148,13 @@ SolveReport SqpSolver::Solve() { return Solve(problem_.initial_controls(), probl
 
 SolveReport SqpSolver::Solve(const Matrix& initial_controls, const Vector& initial_theta,
                               const Matrix& initial_states) {
+  SolveReport report = SolveUnchecked(initial_controls, initial_theta, initial_states);
+  ApplyStatusRule(&report);  // solve_report.h: one rule for every solver's status
+  return report;
+}
+
+SolveReport SqpSolver::SolveUnchecked(const Matrix& initial_controls, const Vector& initial_theta,
+                                  const Matrix& initial_states) {
   const Clock::time_point start = Clock::now();
   SolveReport report;
   report.solver = options_.optimize_parameters ? "sqp" : "sqp-fixed-theta";

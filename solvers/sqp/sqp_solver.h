@@ -49,6 +49,8 @@ class SqpSolver {
                     const Matrix& initial_states = Matrix());
 
  private:
+  SolveReport SolveUnchecked(const Matrix& initial_controls, const Vector& initial_theta,
+                             const Matrix& initial_states);  // Solve() without ApplyStatusRule
   Problem problem_;
   SqpOptions options_;
 };

@@ -1,0 +1,95 @@
+// The status rule (ApplyStatusRule, solve_report.h): no solver reports a non-finite result as a
+// solution. First the rule on hand-made reports, then every registered solver on a problem whose
+// cost is NaN everywhere (NLopt's solvers called that "converged" with cost -nan before).
+#include "ocp/solve_report.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ocp/autodiff.h"
+#include "problems/lqr.h"
+#include "solver_registry.h"
+
+namespace ocp {
+namespace {
+
+SolveReport Finite(SolveStatus status) {
+  SolveReport r;
+  r.status = status;
+  r.reason = "the solver's test held";
+  r.cost = 1.0;
+  r.stationarity = 1e-9;
+  r.states = Matrix::Zero(2, 3);
+  r.controls = Matrix::Zero(1, 2);
+  r.theta = Vector::Zero(1);
+  return r;
+}
+
+TEST(StatusRule, FiniteReportsKeepTheirStatus) {
+  for (SolveStatus s : {SolveStatus::kConverged, SolveStatus::kMaxIterations, SolveStatus::kNumericalFailure}) {
+    SolveReport r = Finite(s);
+    ApplyStatusRule(&r);
+    EXPECT_EQ(r.status, s);
+    EXPECT_EQ(r.reason, "the solver's test held");
+  }
+  SolveReport unstationary = Finite(SolveStatus::kMaxIterations);
+  unstationary.stationarity = NAN;  // an iteration limit needs no stationarity measure
+  ApplyStatusRule(&unstationary);
+  EXPECT_EQ(unstationary.status, SolveStatus::kMaxIterations);
+}
+
+TEST(StatusRule, NonFiniteResultsAreNeverSolutions) {
+  SolveReport r = Finite(SolveStatus::kConverged);
+  r.cost = NAN;
+  ApplyStatusRule(&r);
+  EXPECT_EQ(r.status, SolveStatus::kDiverged);
+  EXPECT_NE(r.reason.find("cost is not finite"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("the solver's test held"), std::string::npos) << r.reason;
+
+  r = Finite(SolveStatus::kMaxIterations);
+  r.controls(0, 1) = INFINITY;
+  ApplyStatusRule(&r);
+  EXPECT_EQ(r.status, SolveStatus::kDiverged);
+  EXPECT_NE(r.reason.find("iterate"), std::string::npos) << r.reason;
+
+  r = Finite(SolveStatus::kConverged);
+  r.theta[0] = NAN;
+  ApplyStatusRule(&r);
+  EXPECT_EQ(r.status, SolveStatus::kDiverged);
+
+  r = Finite(SolveStatus::kConverged);
+  r.stationarity = INFINITY;
+  ApplyStatusRule(&r);
+  EXPECT_EQ(r.status, SolveStatus::kNumericalFailure);
+  EXPECT_NE(r.reason.find("stationarity"), std::string::npos) << r.reason;
+
+  r = Finite(SolveStatus::kConverged);
+  r.max_bound_violation = INFINITY;
+  ApplyStatusRule(&r);
+  EXPECT_EQ(r.status, SolveStatus::kNumericalFailure);
+}
+
+// ℓ = √(-1 - x₀²): NaN at every point, with NaN derivatives.
+struct NanStageCost {
+  static constexpr int kNx = 4, kNu = 2, kNp = 1;
+  template <class T>
+  T operator()(const T* x, const T* u, const T* /*p*/) const {
+    using std::sqrt;
+    return sqrt(-1.0 - x[0] * x[0]) + 0.0 * u[0];
+  }
+};
+
+TEST(StatusRule, NoSolverConvergesOnACostThatIsNaNEverywhere) {
+  ProblemDefinition def = tasks::MakeLqr().definition();
+  for (Stage& stage : def.stages) stage.cost = MakeAutoDiffStageCost(NanStageCost{});
+  const Problem p(def);
+  for (const SolverInfo& info : AllSolvers()) {
+    const SolveReport r = RunSolver(info.name, p, {});
+    EXPECT_FALSE(r.usable()) << info.name << ": " << SolveStatusName(r.status) << ", " << r.reason;
+    EXPECT_FALSE(r.reason.empty()) << info.name;
+  }
+}
+
+}  // namespace
+}  // namespace ocp
