@@ -91,5 +91,27 @@ TEST(StatusRule, NoSolverConvergesOnACostThatIsNaNEverywhere) {
   }
 }
 
+// From U = 1e150 on the LQR (J ≈ 1e301): a relative test must not call the start a solution.
+// Every solver either reaches the optimum (what DDP finds from the task's guess with θ fixed,
+// PDDP with θ free) or does not say converged.
+TEST(StatusRule, AnAbsurdGuessIsNotASolution) {
+  const Problem reference = tasks::MakeLqr();
+  const double fixed_theta = RunSolver("ddp", reference, {}).cost;
+  const double free_theta = RunSolver("pddp", reference, {}).cost;
+  ProblemDefinition def = reference.definition();
+  def.initial_controls = Matrix::Constant(reference.nu(), reference.horizon(), 1e150);
+  const Problem p(def);
+  for (const SolverInfo& info : AllSolvers()) {
+    const SolveReport r = RunSolver(info.name, p, {});
+    std::printf("%-22s %-18s %3d it  cost %.6g  %s\n", info.name.c_str(), SolveStatusName(r.status).c_str(),
+                r.iterations, r.cost, r.reason.c_str());
+    if (r.status == SolveStatus::kConverged) {
+      const bool at_an_optimum = std::abs(r.cost - fixed_theta) <= 1e-4 * fixed_theta ||
+                                 std::abs(r.cost - free_theta) <= 1e-4 * free_theta;
+      EXPECT_TRUE(at_an_optimum) << info.name << ": cost " << r.cost << ", " << r.reason;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace ocp

@@ -175,12 +175,18 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
       report.history.back().stationarity = stationarity;
       report.history.back().infeasibility = infeasibility;
     }
-    if (stationarity <= options_.gradient_tolerance * scale && feasible) {
-      return finish(SolveStatus::kConverged,
-                    "projected gradient " + Num(stationarity) + " <= gradient_tolerance * max(1, |J|)");
+    // The gradient test is relative to |J|, so that scaling the cost does not change it; by
+    // itself it is fooled by a scaled iterate (from U = 1e150, J = 1e301 and a gradient of 1e150
+    // pass it). So it is confirmed by the Newton decrement of the backward pass below: where the
+    // step would still remove more than √gradient_tolerance of J, the iteration goes on.
+    const bool gradient_small = stationarity <= options_.gradient_tolerance * scale && feasible;
+    auto gradient_reason = [&] {  // built only when returned (no allocation inside an iteration)
+      return "projected gradient " + Num(stationarity) + " <= gradient_tolerance * max(1, |J|)";
+    };
+    if (!gradient_small) {
+      if (iteration > options_.max_iterations) break;
+      report.iterations = iteration;
     }
-    if (iteration > options_.max_iterations) break;
-    report.iterations = iteration;
 
     // Backward pass, with μ raised until every Q_uu (and W_θθ) is positive definite; in full
     // second order, past max_regularization, once more from μ = 0 with Gauss-Newton terms.
@@ -197,6 +203,7 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
           continue;
         }
         report.timing.backward_s += SecondsSince(phase);
+        if (gradient_small) return finish(SolveStatus::kConverged, gradient_reason() + " (no decrement: Q_uu indefinite)");
         return finish(SolveStatus::kNumericalFailure,
                       "Q_uu or W_theta_theta not positive definite even with regularization " + Num(mu));
       }
@@ -209,6 +216,11 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
     // that unstable or long rollouts give their optimum (gradients of 10 at J's round-off).
     const double decrement = -(w.expected_linear + w.expected_quadratic);
     const bool exact_newton = mu == 0.0 && (npo == 0 || w.theta_regularization == 0.0);
+    if (gradient_small) {
+      if (!(decrement > std::sqrt(options_.gradient_tolerance) * scale)) return finish(SolveStatus::kConverged, gradient_reason());
+      if (iteration > options_.max_iterations) break;
+      report.iterations = iteration;
+    }
     if (feasible && exact_newton && decrement >= 0.0 && decrement <= options_.decrement_tolerance * scale) {
       return finish(SolveStatus::kConverged, "Newton decrement " + Num(decrement) +
                                                  " <= decrement_tolerance * max(1, |J|) (projected gradient " +

@@ -30,7 +30,8 @@
 // per-output Hessians stored); a retry with more regularisation evaluates it again, since V'_x
 // changed. With θ held fixed (DDP, iLQR) no derivative is taken with respect to θ, and constant
 // cost Hessians (CostModel::HasConstantHessian) are computed once per solve.
-// Stopping: projected gradient, or the Newton decrement with μ = 0 (converged); predicted
+// Stopping: projected gradient (confirmed by a Newton decrement below √gradient_tolerance · |J|,
+// so that a scaled iterate cannot pass it), or the Newton decrement with μ = 0 (converged); predicted
 // decrease below round-off of J with the line search failing (converged "acceptable" if the
 // gradient is within √gradient_tolerance or the model was the exact Newton one, else numerical
 // failure); cost change below cost_tolerance after a full step; max_iterations. Multiple
@@ -70,7 +71,8 @@ struct PddpOptions {
   // Multiple shooting: converged also needs max_t ‖d_t‖∞ ≤ this · max(1, ‖X‖∞).
   double feasibility_tolerance = 1e-9;
   int max_iterations = 500;           // outer iterations (one backward + one forward pass each)
-  // Converged when the projected reduced gradient ‖(U,θ) - P((U,θ) - ∇J)‖∞ ≤ this · max(1, |J|).
+  // Converged when the projected reduced gradient ‖(U,θ) - P((U,θ) - ∇J)‖∞ ≤ this · max(1, |J|)
+  // and the step's predicted decrease (the backward pass's) is ≤ √this · max(1, |J|).
   double gradient_tolerance = 1e-9;
   // Also converged when the Newton decrement (the decrease the exact, unregularised Newton step
   // predicts, ½ gᵀH⁻¹g on the free set) is ≤ this · max(1, |J|) at a feasible point: a test not

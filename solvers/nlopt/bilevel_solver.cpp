@@ -163,7 +163,7 @@ SolveReport BilevelSolver::SolveUnchecked(const Matrix& initial_controls, const 
     report.reason = stop_reason;
   } else {
     nlopt_support::SetStatus(outcome, ThetaProjectedGradient(theta, best_gradient, p.theta_bounds()),
-                             options_.gradient_tolerance * std::max(1.0, std::abs(J)), report);
+                             nlopt_support::GradientThreshold(options_.gradient_tolerance, J, theta), report);
   }
   return report;
 }

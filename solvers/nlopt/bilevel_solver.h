@@ -8,7 +8,7 @@
 // Outer algorithms: LD_LBFGS, LD_SLSQP (gradient-based), LN_BOBYQA (derivative-free).
 // An inner solve that does not converge stops the outer loop (NLopt forced stop) with its reason:
 // its J* and envelope gradient would be wrong. Converged when the outer projected gradient
-// ‖θ − P(θ − dJ*/dθ)‖∞ ≤ gradient_tolerance · max(1, |J*|).
+// ‖θ − P(θ − dJ*/dθ)‖∞ ≤ gradient_tolerance · max(1, |J*|) and the companion test of GradientThreshold (nlopt_status.h).
 #pragma once
 
 #include <string>

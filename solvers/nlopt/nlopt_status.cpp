@@ -1,5 +1,6 @@
 #include "nlopt_status.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <new>
@@ -32,6 +33,7 @@ Outcome Guarded(const std::function<nlopt::result()>& body) {
     outcome.message = "NLopt: " + ResultName(outcome.result);
   } catch (const nlopt::roundoff_limited&) {
     outcome.error_status = SolveStatus::kNumericalFailure;
+    outcome.roundoff_limited = true;
     outcome.message = "NLopt: roundoff-limited (no further progress possible in floating point)";
   } catch (const nlopt::forced_stop&) {
     outcome.error_status = SolveStatus::kNumericalFailure;
@@ -69,11 +71,17 @@ Outcome Minimize(const MinimizeSettings& s, const std::function<double(const dou
   });
 }
 
+double GradientThreshold(double tolerance, double cost, const Eigen::VectorXd& z) {
+  const double scale = std::max(1.0, std::abs(cost));
+  const double n = std::max<double>(1.0, static_cast<double>(z.size()));
+  return std::min(tolerance * scale, std::sqrt(tolerance) * scale / (std::sqrt(n) * std::max(1.0, z.norm())));
+}
+
 void SetStatus(const Outcome& outcome, double stationarity, double threshold, SolveReport& report) {
   char gradient_text[96];
   std::snprintf(gradient_text, sizeof gradient_text, "projected gradient %.3g %s %.3g", stationarity,
                 stationarity <= threshold ? "<=" : ">", threshold);
-  if (stationarity <= threshold && (outcome.returned || outcome.error_status == SolveStatus::kNumericalFailure)) {
+  if (stationarity <= threshold && (outcome.returned || outcome.roundoff_limited)) {
     report.status = SolveStatus::kConverged;
     report.reason = std::string(gradient_text) + " (" + outcome.message + ")";
   } else if (!outcome.returned) {

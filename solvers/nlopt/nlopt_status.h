@@ -19,6 +19,7 @@ struct Outcome {
   bool returned = false;            // false: NLopt threw
   nlopt::result result = nlopt::FAILURE;
   SolveStatus error_status = SolveStatus::kNotRun;  // for a throw: the status it maps to
+  bool roundoff_limited = false;    // the throw was nlopt::roundoff_limited (a stop, not an error)
   std::string message;              // code name, or the exception's kind and what()
 };
 
@@ -42,10 +43,19 @@ struct MinimizeSettings {
 Outcome Minimize(const MinimizeSettings& settings, const std::function<double(const double*, double*)>& objective,
                  std::vector<double>& z);
 
+// The threshold on the projected gradient's ∞-norm g: tolerance · max(1, |J|), and also
+// √tolerance · max(1, |J|) / (√n · max(1, ‖z‖₂)), i.e. the linear model's change over a step of
+// the iterate's own size (≤ √n · g · ‖z‖₂) is a small part of J. The first alone lets a far
+// iterate pass (from z = 1e150, J = 1e301 with a gradient of 1e152); far from the optimum of a
+// convex J, gᵀ(z - z*) ≥ J - J* keeps the second from passing, while at an optimum it is far
+// looser than the first.
+double GradientThreshold(double tolerance, double cost, const Eigen::VectorXd& z);
+
 // Sets report.status and report.reason from how NLopt ended and the final first-order test
-// (stationarity ≤ threshold): converged if the test passes (NLopt's own reason is kept in the
-// text, and a round-off stop is fine); else NLopt's exception status, MAXEVAL → max iterations,
-// and any other stop (ftol, xtol, ...) → numerical failure, naming both.
+// (stationarity ≤ threshold): converged if the test passes and NLopt returned or stopped on
+// round-off (NLopt's own reason is kept in the text); NLopt's failures (exceptions, forced
+// stops) are never converted into convergence: they keep their status, MAXEVAL → max
+// iterations, and any other stop (ftol, xtol, ...) → numerical failure, naming both.
 void SetStatus(const Outcome& outcome, double stationarity, double threshold, SolveReport& report);
 
 }  // namespace ocp::nlopt_support

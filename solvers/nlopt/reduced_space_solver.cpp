@@ -132,8 +132,11 @@ SolveReport NloptReducedSolver::SolveUnchecked(const Matrix& initial_controls, c
   report.cost = shooting.ReducedGradient(U, theta, grad_U, grad_theta);
   report.stationarity = shooting.ProjectedGradientNorm(U, theta, grad_U, grad_theta, np > 0);
   report.max_bound_violation = shooting.InequalityViolation(X, U, theta);
-  nlopt_support::SetStatus(outcome, report.stationarity,
-                           options_.gradient_tolerance * std::max(1.0, std::abs(report.cost)), report);
+  nlopt_support::SetStatus(
+      outcome, report.stationarity,
+      nlopt_support::GradientThreshold(options_.gradient_tolerance, report.cost,
+                                       Eigen::Map<const Eigen::VectorXd>(z.data(), static_cast<Eigen::Index>(z.size()))),
+      report);
   return report;
 }
 

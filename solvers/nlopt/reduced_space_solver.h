@@ -8,7 +8,9 @@
 //   mma   — LD_MMA (Svanberg's method of moving asymptotes).
 // NLopt has no iteration count: `iterations` and `function_evaluations` are objective-and-
 // gradient evaluations. Converged only when the projected gradient ‖z − P(z − ∇J)‖∞ is at most
-// gradient_tolerance · max(1, |J|) at the end, whatever NLopt's own stop reason; otherwise
+// gradient_tolerance · max(1, |J|) at the end, with a companion test against far iterates
+// (GradientThreshold, nlopt_status.h), and NLopt did not
+// fail (a round-off stop is no failure); otherwise
 // MAXEVAL is max_iterations and a stop on ftol/xtol is a numerical failure with both reasons.
 #pragma once
 
