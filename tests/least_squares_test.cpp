@@ -124,6 +124,22 @@ TEST(LeastSquares, AlphaPineneReachesThePublishedSumOfSquares) {
   for (int i = 0; i < 5; ++i) EXPECT_NEAR(pddp.theta[i], ceres.theta[i], 1e-5 * c.reference_theta[i]) << i;
 }
 
+// Ceres' "convergence" on a step or cost change below tolerance is not a minimum by itself:
+// stopped early on loose tolerances, the noisy window's fit is a numerical failure that says so
+// (MINPACK's cosine test fails and the residual is not zero); with the defaults it converges.
+TEST(LeastSquares, CeresStopsOnStepOrCostChangeAreCheckedForStationarity) {
+  const LeastSquaresForm form(PendulumWindow(0.01, 7));
+  for (const char* which : {"parameter", "function"}) {
+    CeresEstimatorOptions loose;
+    (std::string(which) == "parameter" ? loose.parameter_tolerance : loose.function_tolerance) = 0.9;
+    const SolveReport stalled = CeresEstimator(form, loose).Solve();
+    EXPECT_EQ(stalled.status, SolveStatus::kNumericalFailure) << which << ": " << stalled.reason;
+    EXPECT_NE(stalled.reason.find("away from a minimum"), std::string::npos) << stalled.reason;
+  }
+  const SolveReport fit = CeresEstimator(form).Solve();
+  EXPECT_EQ(fit.status, SolveStatus::kConverged) << fit.reason;
+}
+
 TEST(LeastSquares, BadWindowsNameTheField) {
   auto field_of = [](const EstimationWindow& w) {
     try {

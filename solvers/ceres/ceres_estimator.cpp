@@ -2,7 +2,12 @@
 
 #include <ceres/ceres.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
 #include <memory>
+#include <vector>
 
 #include "ocp/timing.h"
 
@@ -164,6 +169,10 @@ bool CeresEstimatorOptions::IsValid(std::string* why) const {
   if (max_iterations < 1) return fail("max_iterations must be >= 1");
   if (!(function_tolerance >= 0.0 && gradient_tolerance >= 0.0 && parameter_tolerance >= 0.0))
     return fail("tolerances must be >= 0");
+  if (!(stationarity_tolerance > 0.0 && std::isfinite(stationarity_tolerance)))
+    return fail("stationarity_tolerance must be finite and > 0");
+  if (!(zero_residual_tolerance >= 0.0 && zero_residual_tolerance < 1.0))
+    return fail("zero_residual_tolerance must lie in [0, 1)");
   ceres::LinearSolverType type;
   std::string upper = linear_solver;
   for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
@@ -182,6 +191,44 @@ SolveReport CeresEstimator::Solve() const {
   const Vector x0 = w.x0_guess.size() ? w.x0_guess : w.arrival_state;
   return Solve(form_.Rollout(x0, w.theta_guess), w.theta_guess);
 }
+
+namespace {
+// MINPACK's gtol measure at the solution: the largest cosine between the residual r and a
+// column J_j of its Jacobian, |J_jᵀ r| / (‖J_j‖ ‖r‖), over the parameters free to move (one at a
+// bound with the gradient pushing it outward is not counted). 0 at a zero residual. Unlike the
+// gradient it does not scale with the residuals or the parameters, and it is 0 at a Gauss-Newton
+// fixed point even when the Jacobian is a finite-difference one.
+double MaxGradientCosine(ceres::Problem& problem) {
+  ceres::Problem::EvaluateOptions options;
+  problem.GetParameterBlocks(&options.parameter_blocks);
+  double cost = 0.0;
+  std::vector<double> residuals, gradient;
+  ceres::CRSMatrix jacobian;
+  if (!problem.Evaluate(options, &cost, &residuals, &gradient, &jacobian)) return std::numeric_limits<double>::quiet_NaN();
+  const double r_norm = Eigen::Map<const Eigen::VectorXd>(residuals.data(), static_cast<Eigen::Index>(residuals.size())).norm();
+  if (!std::isfinite(r_norm)) return std::numeric_limits<double>::quiet_NaN();
+  if (r_norm == 0.0) return 0.0;
+  std::vector<double> column_norm2(gradient.size(), 0.0);
+  for (int row = 0; row < jacobian.num_rows; ++row)
+    for (int k = jacobian.rows[row]; k < jacobian.rows[row + 1]; ++k)
+      column_norm2[jacobian.cols[k]] += jacobian.values[k] * jacobian.values[k];
+  double worst = 0.0;
+  int j = 0;
+  for (double* block : options.parameter_blocks) {
+    const int size = problem.ParameterBlockSize(block);
+    for (int i = 0; i < size; ++i, ++j) {
+      const double g = gradient[j];
+      if (!std::isfinite(g) || !std::isfinite(column_norm2[j])) return std::numeric_limits<double>::quiet_NaN();
+      if (g == 0.0 || column_norm2[j] == 0.0) continue;
+      // Descent moves along -g: held by a lower bound when g > 0, by an upper one when g < 0.
+      if (g > 0.0 && block[i] <= problem.GetParameterLowerBound(block, i)) continue;
+      if (g < 0.0 && block[i] >= problem.GetParameterUpperBound(block, i)) continue;
+      worst = std::max(worst, std::abs(g) / (std::sqrt(column_norm2[j]) * r_norm));
+    }
+  }
+  return worst;
+}
+}  // namespace
 
 SolveReport CeresEstimator::Solve(const Matrix& states, const Vector& theta_start) const {
   SolveReport report = SolveUnchecked(states, theta_start);
@@ -290,6 +337,24 @@ SolveReport CeresEstimator::SolveUnchecked(const Matrix& states, const Vector& t
     report.controls.col(t) = X.col(t + 1) - next;
   }
   report.stationarity = summary.iterations.empty() ? NAN : summary.iterations.back().gradient_max_norm;
+  // Ceres' CONVERGENCE also covers a step or cost change below tolerance, which a stalled
+  // iteration reaches away from a minimum (from a far guess Ceres stopped at gradient 2.4):
+  // such a stop is converged only if MINPACK's scale-free test holds there too, or if the fit
+  // is a zero-residual one (where the cosine between round-off residuals and J means nothing).
+  if (report.status == SolveStatus::kConverged && summary.message.find("Gradient tolerance") == std::string::npos) {
+    const double cosine = MaxGradientCosine(problem);
+    const double zero_residual = options_.zero_residual_tolerance * options_.zero_residual_tolerance *
+                                 std::max(1.0, summary.initial_cost);  // costs are ½‖r‖²
+    if (!(cosine <= options_.stationarity_tolerance) && !(summary.final_cost <= zero_residual)) {
+      report.status = SolveStatus::kNumericalFailure;
+      char text[200];
+      std::snprintf(text, sizeof text,
+                    " (stopped away from a minimum: max_j |J_j^T r| / (|J_j| |r|) = %.3g > stationarity_tolerance = "
+                    "%.3g, and |r| is not a zero residual)",
+                    cosine, options_.stationarity_tolerance);
+      report.reason += text;
+    }
+  }
   if (w.theta_bounds.size())
     report.max_bound_violation = w.theta_bounds.Violation(theta);
   report.timing.derivatives_s = summary.residual_evaluation_time_in_seconds + summary.jacobian_evaluation_time_in_seconds;
