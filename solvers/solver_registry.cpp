@@ -148,6 +148,10 @@ void Apply(const std::string& solver, const Setters<Options>& setters, const Sol
     }
     it->second(o, solver + "." + key, value);
   }
+  // Each value's rule (ranges, finiteness, names) is checked here too, so that a plan with a bad
+  // setting stops before its first solve instead of filling its table with invalid_options.
+  std::string why;
+  if (!o.IsValid(&why)) throw std::invalid_argument("bad setting for solver " + solver + ": " + why);
 }
 template <class Options>
 std::vector<std::string> Names(const Setters<Options>& setters) {

@@ -103,6 +103,17 @@ TEST(Cli, ExpansionValidatesTasksSolversAndOptions) {
   EXPECT_NE(ErrorOf([] { ExpandPlan(PlanWith("  - task: lqr\n    solvers: [ddp]\n    set: [ipopt.tolerance=1]\n")); })
                 .find("which this run does not use"),
             std::string::npos);
+  // Values are held to each option's rule at expansion, before any solve (a negative limit or
+  // an infinite tolerance ran the whole plan into invalid_options rows, or "converged").
+  EXPECT_NE(ErrorOf([] { ExpandPlan(PlanWith("  - task: lqr\n    solvers: [ddp]\n    set: [ddp.max_iterations=-5]\n")); })
+                .find("max_iterations"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([] { ExpandPlan(PlanWith("  - task: lqr\n    solvers: [sqp]\n    set: [sqp.tolerance=inf]\n")); })
+                .find("tolerance must be finite"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([] { ExpandPlan(PlanWith("  - task: lqr\n    solvers: [ipopt]\n    set: [ipopt.linear_solver=bogus]\n")); })
+                .find("linear_solver 'bogus'"),
+            std::string::npos);
   EXPECT_NE(ErrorOf([] { ExpandPlan(PlanWith("  - task: lqr\n    solvers: [ddp]\n    integrator: rk5\n")); })
                 .find("rk5"),
             std::string::npos);

@@ -81,6 +81,21 @@ TEST(Ipopt, BadInputBecomesAStatus) {
   IpoptOptions unknown;
   unknown.string_options = {{"no_such_option", "yes"}};
   EXPECT_EQ(IpoptSolver(p, unknown).Solve().status, SolveStatus::kInvalidOptions);
+  // A value Ipopt rejects is named, not replaced by Ipopt's default (this ran MUMPS, "converged"):
+  // by IsValid for the named fields, by Ipopt's setter for the pass-through options.
+  IpoptOptions bogus;
+  bogus.linear_solver = "bogus";
+  r = IpoptSolver(p, bogus).Solve();
+  EXPECT_EQ(r.status, SolveStatus::kInvalidOptions) << r.reason;
+  EXPECT_NE(r.reason.find("linear_solver 'bogus'"), std::string::npos) << r.reason;
+  IpoptOptions bogus_passed;
+  bogus_passed.string_options = {{"nlp_scaling_method", "bogus"}};
+  r = IpoptSolver(p, bogus_passed).Solve();
+  EXPECT_EQ(r.status, SolveStatus::kInvalidOptions) << r.reason;
+  EXPECT_NE(r.reason.find("nlp_scaling_method = bogus"), std::string::npos) << r.reason;
+  IpoptOptions infinite;
+  infinite.acceptable_tolerance = INFINITY;
+  EXPECT_EQ(IpoptSolver(p, infinite).Solve().status, SolveStatus::kInvalidOptions);
 
   // States that the torque limit cannot reach: φ ≥ 3 from the very first step.
   ProblemDefinition def = p.definition();

@@ -301,6 +301,11 @@ TEST(Pddp, InvalidOptionsAndGuessesBecomeStatuses) {
   SolveReport r = PddpSolver(p, bad).Solve();
   EXPECT_EQ(r.status, SolveStatus::kInvalidOptions);
   EXPECT_NE(r.reason.find("armijo"), std::string::npos);
+  PddpOptions infinite;
+  infinite.gradient_tolerance = INFINITY;
+  r = PddpSolver(p, infinite).Solve();
+  EXPECT_EQ(r.status, SolveStatus::kInvalidOptions);
+  EXPECT_NE(r.reason.find("gradient_tolerance"), std::string::npos) << r.reason;
   r = PddpSolver(p).Solve(Matrix::Constant(1, 20, NAN), p.nominal_theta());
   EXPECT_EQ(r.status, SolveStatus::kInvalidProblem);
   r = PddpSolver(p).Solve(Matrix::Zero(2, 20), p.nominal_theta());

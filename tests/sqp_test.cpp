@@ -131,6 +131,9 @@ TEST(Sqp, BadInputBecomesAStatus) {
   const SolveReport r = SqpSolver(p, bad).Solve();
   EXPECT_EQ(r.status, SolveStatus::kInvalidOptions);
   EXPECT_NE(r.reason.find("bound_push"), std::string::npos);
+  SqpOptions infinite;  // "converged" after 0 iterations before
+  infinite.tolerance = INFINITY;
+  EXPECT_EQ(SqpSolver(p, infinite).Solve().status, SolveStatus::kInvalidOptions);
   // Unreachable state bounds: no crash, not "converged".
   ProblemDefinition def = p.definition();
   def.state_bounds = Bounds::Box((Vector(2) << 3.0, -INFINITY).finished(), (Vector(2) << INFINITY, INFINITY).finished());

@@ -167,8 +167,8 @@ bool CeresEstimatorOptions::IsValid(std::string* why) const {
     return false;
   };
   if (max_iterations < 1) return fail("max_iterations must be >= 1");
-  if (!(function_tolerance >= 0.0 && gradient_tolerance >= 0.0 && parameter_tolerance >= 0.0))
-    return fail("tolerances must be >= 0");
+  for (double t : {function_tolerance, gradient_tolerance, parameter_tolerance})
+    if (!(t >= 0.0 && std::isfinite(t))) return fail("function, gradient and parameter tolerances must be finite and >= 0");
   if (!(stationarity_tolerance > 0.0 && std::isfinite(stationarity_tolerance)))
     return fail("stationarity_tolerance must be finite and > 0");
   if (!(zero_residual_tolerance >= 0.0 && zero_residual_tolerance < 1.0))

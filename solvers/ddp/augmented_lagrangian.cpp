@@ -30,12 +30,12 @@ bool AugmentedLagrangianOptions::IsValid(std::string* why) const {
     if (why) *why = "inner: " + *why;
     return false;
   }
-  if (!(constraint_tolerance > 0.0)) return fail("constraint_tolerance must be > 0");
-  if (!(initial_penalty > 0.0)) return fail("initial_penalty must be > 0");
+  if (!(constraint_tolerance > 0.0 && std::isfinite(constraint_tolerance))) return fail("constraint_tolerance must be finite and > 0");
+  if (!(initial_penalty > 0.0 && std::isfinite(initial_penalty))) return fail("initial_penalty must be finite and > 0");
   if (!(penalty_factor > 1.0)) return fail("penalty_factor must be > 1");
   if (!(max_penalty >= initial_penalty)) return fail("max_penalty must be >= initial_penalty");
   if (max_outer_iterations < 1) return fail("max_outer_iterations must be >= 1");
-  if (!(initial_inner_tolerance > 0.0)) return fail("initial_inner_tolerance must be > 0");
+  if (!(initial_inner_tolerance > 0.0 && std::isfinite(initial_inner_tolerance))) return fail("initial_inner_tolerance must be finite and > 0");
   return true;
 }
 

@@ -32,17 +32,17 @@ bool PddpOptions::IsValid(std::string* why) const {
   if (second_order != SecondOrder::kFull && second_order != SecondOrder::kGaussNewton)
     return fail("second_order: unknown value");
   if (max_iterations < 0) return fail("max_iterations = " + std::to_string(max_iterations) + ": must be >= 0");
-  if (!(gradient_tolerance >= 0.0)) return fail("gradient_tolerance must be >= 0");
-  if (!(cost_tolerance >= 0.0)) return fail("cost_tolerance must be >= 0");
-  if (!(decrement_tolerance >= 0.0)) return fail("decrement_tolerance must be >= 0");
+  if (!(gradient_tolerance >= 0.0 && std::isfinite(gradient_tolerance))) return fail("gradient_tolerance must be finite and >= 0");
+  if (!(cost_tolerance >= 0.0 && std::isfinite(cost_tolerance))) return fail("cost_tolerance must be finite and >= 0");
+  if (!(decrement_tolerance >= 0.0 && std::isfinite(decrement_tolerance))) return fail("decrement_tolerance must be finite and >= 0");
   if (!(initial_regularization >= 0.0) || !std::isfinite(initial_regularization))
     return fail("initial_regularization must be finite and >= 0");
-  if (!(min_regularization > 0.0)) return fail("min_regularization must be > 0");
+  if (!(min_regularization > 0.0 && std::isfinite(min_regularization))) return fail("min_regularization must be finite and > 0");
   if (!(max_regularization > min_regularization)) return fail("max_regularization must exceed min_regularization");
   if (!(regularization_factor > 1.0)) return fail("regularization_factor must be > 1");
   if (!(armijo > 0.0 && armijo < 1.0)) return fail("armijo must lie in (0, 1)");
   if (max_line_search_steps < 1) return fail("max_line_search_steps must be >= 1");
-  if (!(feasibility_tolerance > 0.0)) return fail("feasibility_tolerance must be > 0");
+  if (!(feasibility_tolerance > 0.0 && std::isfinite(feasibility_tolerance))) return fail("feasibility_tolerance must be finite and > 0");
   if (threads < 1 || threads > 256) return fail("threads = " + std::to_string(threads) + ": must be in [1, 256]");
   return true;
 }

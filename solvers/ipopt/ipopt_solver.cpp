@@ -4,7 +4,9 @@
 #include <IpIpoptCalculatedQuantities.hpp>
 #include <IpTNLP.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 #include "ocp/initial_guess.h"
@@ -176,12 +178,17 @@ bool IpoptOptions::IsValid(std::string* why) const {
     if (why) *why = m;
     return false;
   };
-  if (!(tolerance > 0.0)) return fail("tolerance must be > 0");
-  if (!(acceptable_tolerance >= tolerance)) return fail("acceptable_tolerance must be >= tolerance");
-  if (!(constraint_tolerance > 0.0)) return fail("constraint_tolerance must be > 0");
+  if (!(tolerance > 0.0 && std::isfinite(tolerance))) return fail("tolerance must be finite and > 0");
+  if (!(acceptable_tolerance >= tolerance && std::isfinite(acceptable_tolerance)))
+    return fail("acceptable_tolerance must be finite and >= tolerance");
+  if (!(constraint_tolerance > 0.0 && std::isfinite(constraint_tolerance))) return fail("constraint_tolerance must be finite and > 0");
   if (max_iterations < 0) return fail("max_iterations must be >= 0");
   if (print_level < 0 || print_level > 12) return fail("print_level must lie in [0, 12]");
   if (mu_strategy != "adaptive" && mu_strategy != "monotone") return fail("mu_strategy must be adaptive or monotone");
+  // Ipopt 3.11's list (which of them the installed library has is Ipopt's to say at the solve).
+  static const char* const kLinearSolvers[] = {"ma27", "ma57", "ma77", "ma86", "ma97", "pardiso", "wsmp", "mumps", "custom"};
+  if (std::find(std::begin(kLinearSolvers), std::end(kLinearSolvers), linear_solver) == std::end(kLinearSolvers))
+    return fail("linear_solver '" + linear_solver + "' is not one of Ipopt's: ma27, ma57, ma77, ma86, ma97, pardiso, wsmp, mumps, custom");
   return true;
 }
 
@@ -217,22 +224,35 @@ SolveReport IpoptSolver::SolveUnchecked(const Matrix& initial_controls, const Ve
 
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   Ipopt::OptionsList& o = *app->Options();
-  o.SetStringValue("sb", "yes");  // no banner
-  o.SetNumericValue("tol", options_.tolerance);
-  o.SetNumericValue("acceptable_tol", options_.acceptable_tolerance);
-  o.SetNumericValue("constr_viol_tol", options_.constraint_tolerance);
-  o.SetIntegerValue("max_iter", options_.max_iterations);
-  o.SetIntegerValue("print_level", options_.print_level);
-  o.SetStringValue("mu_strategy", options_.mu_strategy);
-  o.SetStringValue("linear_solver", options_.linear_solver);
-  o.SetStringValue("hessian_approximation", options_.exact_hessian ? "exact" : "limited-memory");
-  bool options_ok = true;
-  for (const auto& [k, v] : options_.string_options) options_ok = options_ok && o.SetStringValue(k, v);
-  for (const auto& [k, v] : options_.numeric_options) options_ok = options_ok && o.SetNumericValue(k, v);
-  for (const auto& [k, v] : options_.integer_options) options_ok = options_ok && o.SetIntegerValue(k, v);
-  if (!options_ok || app->Initialize() != Ipopt::Solve_Succeeded) {
+  // Every setter's answer is checked: Ipopt keeps its default for a value it rejects (a bad
+  // linear_solver ran MUMPS and reported converged), so the first rejected option is named.
+  std::string rejected;
+  auto check = [&](bool ok, const std::string& name, const std::string& value) {
+    if (!ok && rejected.empty()) rejected = name + " = " + value;
+  };
+  auto set_string = [&](const std::string& k, const std::string& v) { check(o.SetStringValue(k, v), k, v); };
+  auto set_number = [&](const std::string& k, double v) { check(o.SetNumericValue(k, v), k, std::to_string(v)); };
+  auto set_integer = [&](const std::string& k, int v) { check(o.SetIntegerValue(k, v), k, std::to_string(v)); };
+  set_string("sb", "yes");  // no banner
+  set_number("tol", options_.tolerance);
+  set_number("acceptable_tol", options_.acceptable_tolerance);
+  set_number("constr_viol_tol", options_.constraint_tolerance);
+  set_integer("max_iter", options_.max_iterations);
+  set_integer("print_level", options_.print_level);
+  set_string("mu_strategy", options_.mu_strategy);
+  set_string("linear_solver", options_.linear_solver);
+  set_string("hessian_approximation", options_.exact_hessian ? "exact" : "limited-memory");
+  for (const auto& [k, v] : options_.string_options) set_string(k, v);
+  for (const auto& [k, v] : options_.numeric_options) set_number(k, v);
+  for (const auto& [k, v] : options_.integer_options) set_integer(k, v);
+  if (!rejected.empty()) {
     report.status = SolveStatus::kInvalidOptions;
-    report.reason = "Ipopt rejected an option (see string/numeric/integer_options)";
+    report.reason = "Ipopt rejected the option " + rejected;
+    return report;
+  }
+  if (app->Initialize() != Ipopt::Solve_Succeeded) {
+    report.status = SolveStatus::kInvalidOptions;
+    report.reason = "Ipopt could not initialise with these options";
     return report;
   }
 

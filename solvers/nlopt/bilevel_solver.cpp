@@ -27,9 +27,9 @@ bool BilevelOptions::IsValid(std::string* why) const {
     if (why) *why = "inner: " + *why;
     return false;
   }
-  if (!(gradient_tolerance > 0.0)) return fail("gradient_tolerance must be > 0");
-  if (!(relative_cost_tolerance >= 0.0)) return fail("relative_cost_tolerance must be >= 0");
-  if (!(relative_step_tolerance >= 0.0)) return fail("relative_step_tolerance must be >= 0");
+  if (!(gradient_tolerance > 0.0 && std::isfinite(gradient_tolerance))) return fail("gradient_tolerance must be finite and > 0");
+  if (!(relative_cost_tolerance >= 0.0 && std::isfinite(relative_cost_tolerance))) return fail("relative_cost_tolerance must be finite and >= 0");
+  if (!(relative_step_tolerance >= 0.0 && std::isfinite(relative_step_tolerance))) return fail("relative_step_tolerance must be finite and >= 0");
   if (max_outer_evaluations < 1) return fail("max_outer_evaluations must be >= 1");
   return true;
 }

@@ -16,9 +16,9 @@ bool NloptReducedOptions::IsValid(std::string* why) const {
     if (why) *why = m;
     return false;
   };
-  if (!(gradient_tolerance > 0.0)) return fail("gradient_tolerance must be > 0");
-  if (!(relative_cost_tolerance >= 0.0)) return fail("relative_cost_tolerance must be >= 0");
-  if (!(relative_step_tolerance >= 0.0)) return fail("relative_step_tolerance must be >= 0");
+  if (!(gradient_tolerance > 0.0 && std::isfinite(gradient_tolerance))) return fail("gradient_tolerance must be finite and > 0");
+  if (!(relative_cost_tolerance >= 0.0 && std::isfinite(relative_cost_tolerance))) return fail("relative_cost_tolerance must be finite and >= 0");
+  if (!(relative_step_tolerance >= 0.0 && std::isfinite(relative_step_tolerance))) return fail("relative_step_tolerance must be finite and >= 0");
   if (max_evaluations < 1) return fail("max_evaluations must be >= 1");
   if (lbfgs_memory < 1) return fail("lbfgs_memory must be >= 1");
   return true;

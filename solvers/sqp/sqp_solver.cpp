@@ -131,11 +131,11 @@ bool SqpOptions::IsValid(std::string* why) const {
     if (why) *why = m;
     return false;
   };
-  if (!(tolerance > 0.0)) return fail("tolerance must be > 0");
-  if (!(constraint_tolerance > 0.0)) return fail("constraint_tolerance must be > 0");
+  if (!(tolerance > 0.0 && std::isfinite(tolerance))) return fail("tolerance must be finite and > 0");
+  if (!(constraint_tolerance > 0.0 && std::isfinite(constraint_tolerance))) return fail("constraint_tolerance must be finite and > 0");
   if (max_iterations < 0) return fail("max_iterations must be >= 0");
   if (max_qp_iterations < 1) return fail("max_qp_iterations must be >= 1");
-  if (!(kkt_regularization > 0.0)) return fail("kkt_regularization must be > 0");
+  if (!(kkt_regularization > 0.0 && std::isfinite(kkt_regularization))) return fail("kkt_regularization must be finite and > 0");
   if (!(bound_push > 0.0 && bound_push < 0.5)) return fail("bound_push must lie in (0, 0.5)");
   if (max_restarts < 0) return fail("max_restarts must be >= 0");
   return true;
