@@ -1,7 +1,9 @@
 // ocpbench: the command-line front end. Exit codes: 0 success; 1 a `solve` whose result is not
 // usable; 2 bad input (unknown task, solver or option, bad value, malformed plan, shard out of
-// range, unwritable output), with a one-line reason on stderr. `run` and `plan` exit 0 when their
-// tables are written, whatever the solvers' statuses (those are results, in the status column).
+// range, unwritable or doubly named output), with a one-line reason on stderr; 128 + the signal
+// when SIGINT / SIGTERM stopped a `run` or `plan` (the finished rows are written). `run` and
+// `plan` exit 0 when their tables are written, whatever the solvers' statuses (those are
+// results, in the status column). Tables are replaced only when complete (atomic_file.h).
 //
 //   ocpbench list                                  tasks (nx, nu, np, default T) and solvers (form)
 //   ocpbench check --task NAME                     derivatives of the task against finite differences
@@ -20,6 +22,7 @@
 #include <exception>
 #include <random>
 
+#include "cli/atomic_file.h"
 #include "cli/benchmark_plan.h"
 #include "cli/plan_runner.h"
 #include "cli/results_csv.h"
@@ -119,12 +122,22 @@ int RunPlan(BenchmarkPlan plan, const std::string& shard_text, bool quiet) {
   plan.trajectories = ShardedName(plan.trajectories, shard);
   const auto all = ocp::bench::ExpandPlan(plan);
   const auto cases = ocp::bench::SelectShard(all, shard);
+  const std::string base = StripCsv(plan.output);
+  ocp::bench::CheckOutputPaths(
+      {plan.output, plan.history, plan.trajectories, base + "_summary.csv", base + "_summary.md"});
   if (!quiet)
     std::fprintf(stderr, "plan %s: %zu of %zu cases (shard %d/%d), %d repeats%s\n", plan.name.c_str(), cases.size(),
                  all.size(), shard.index, shard.count, plan.repeats, plan.warmup ? " after a warm-up" : "");
   const auto output = ocp::bench::RunPlan(plan, cases, quiet);
-  const std::string base = StripCsv(plan.output);
   ocp::bench::WriteSummary(output.rows, base + "_summary.csv", base + "_summary.md");
+  if (output.interrupting_signal != 0) {
+    std::fprintf(stderr,
+                 "ocpbench: interrupted by signal %d after %d of %d cases; wrote the %zu finished rows to %s and "
+                 "%s_summary.{csv,md}\n",
+                 output.interrupting_signal, output.cases_run, output.cases_total, output.rows.size(),
+                 plan.output.c_str(), base.c_str());
+    return 128 + output.interrupting_signal;
+  }
   if (!quiet)
     std::fprintf(stderr, "wrote %s (%zu rows, %d not usable) and %s_summary.{csv,md}\n", plan.output.c_str(),
                  output.rows.size(), output.unusable, base.c_str());
@@ -147,8 +160,9 @@ int Merge(const std::vector<std::string>& inputs, const std::string& output) {
     rows.insert(rows.end(), part.begin(), part.end());
   }
   ocp::bench::FinalizeRows(rows);  // cost gaps across all shards, one sort order
-  ocp::bench::WriteResultCsv(output, rows);
   const std::string base = StripCsv(output);
+  ocp::bench::CheckOutputPaths({output, base + "_summary.csv", base + "_summary.md"});
+  ocp::bench::WriteResultCsv(output, rows);
   ocp::bench::WriteSummary(rows, base + "_summary.csv", base + "_summary.md");
   std::fprintf(stderr, "merged %zu files, %zu rows into %s\n", inputs.size(), rows.size(), output.c_str());
   return 0;

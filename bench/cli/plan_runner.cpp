@@ -1,11 +1,16 @@
 #include "plan_runner.h"
 
+#include <csignal>
+
 #include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <memory>
+#include <sstream>
 #include <set>
 
+#include "atomic_file.h"
 #include "ocp/integrator.h"
 #include "ocp/timing.h"
 #include "problems/registry.h"
@@ -36,11 +41,32 @@ std::string Number(double v) {
   return text;
 }
 
-std::ofstream OpenOrThrow(const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write '" + path + "'");
-  return out;
-}
+// The signal that asked a plan to stop (0: none); set by the handler, read between solves.
+volatile std::sig_atomic_t g_stop_signal = 0;
+extern "C" void RequestStop(int signal) { g_stop_signal = signal; }
+
+// SIGINT / SIGTERM ask the running plan to stop after the solve under way; SA_RESETHAND makes a
+// second one act as usual. The previous handlers come back at the end of the run.
+class StopOnSignal {
+ public:
+  StopOnSignal() {
+    g_stop_signal = 0;
+    struct sigaction action = {};
+    action.sa_handler = RequestStop;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = SA_RESETHAND;
+    sigaction(SIGINT, &action, &old_int_);
+    sigaction(SIGTERM, &action, &old_term_);
+  }
+  ~StopOnSignal() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  int signal() const { return g_stop_signal; }
+
+ private:
+  struct sigaction old_int_ = {}, old_term_ = {};
+};
 
 }  // namespace
 
@@ -121,23 +147,27 @@ std::vector<Case> SelectShard(const std::vector<Case>& cases, const Shard& shard
 
 RunOutput RunPlan(const BenchmarkPlan& plan, const std::vector<Case>& cases, bool quiet) {
   if (plan.output.empty()) throw PlanError("the plan has no output file");
-  // Open every output first: an unwritable path fails before hours of computing.
-  std::ofstream probe = OpenOrThrow(plan.output);
-  probe.close();
-  std::ofstream history, trajectories;
+  // Check every output first: an unwritable or doubly named path fails before hours of computing.
+  CheckOutputPaths({plan.output, plan.history, plan.trajectories});
+  std::unique_ptr<AtomicFile> history_file, trajectories_file;
+  std::ostringstream unused;
   if (!plan.history.empty()) {
-    history = OpenOrThrow(plan.history);
-    history << "task,horizon,integrator,solver,variant,iteration,time_s,cost,infeasibility,stationarity,step,"
-               "regularization\n";
+    history_file = std::make_unique<AtomicFile>(plan.history);
+    history_file->stream() << "task,horizon,integrator,solver,variant,iteration,time_s,cost,infeasibility,stationarity,"
+                              "step,regularization\n";
   }
   if (!plan.trajectories.empty()) {
-    trajectories = OpenOrThrow(plan.trajectories);
-    trajectories << "task,horizon,integrator,solver,variant,kind,stage,index,time,value\n";
+    trajectories_file = std::make_unique<AtomicFile>(plan.trajectories);
+    trajectories_file->stream() << "task,horizon,integrator,solver,variant,kind,stage,index,time,value\n";
   }
+  std::ostream& history = history_file ? history_file->stream() : unused;
+  std::ostream& trajectories = trajectories_file ? trajectories_file->stream() : unused;
   RunOutput output;
+  const StopOnSignal stop;
   const Clock::time_point start = Clock::now();
   const int total = static_cast<int>(cases.size());
-  for (int k = 0; k < total; ++k) {
+  output.cases_total = total;
+  for (int k = 0; k < total && !stop.signal(); ++k) {
     const Case& c = cases[k];
     const tasks::TaskOptions task_options{c.horizon, ParseIntegrator(c.integrator)};
     const Problem problem = tasks::FindTask(c.task).make(task_options);
@@ -147,7 +177,8 @@ RunOutput RunPlan(const BenchmarkPlan& plan, const std::vector<Case>& cases, boo
                        problem.horizon(), problem.nx(),   problem.nu(),
                        problem.np(),   0};
     if (plan.warmup) solve();
-    for (int repeat = 0; repeat < plan.repeats; ++repeat) {
+    int finished = 0;
+    for (int repeat = 0; repeat < plan.repeats && !stop.signal(); ++repeat, ++finished) {
       const SolveReport report = solve();
       context.repeat = repeat;
       output.rows.push_back(MakeResultRow(context, report));
@@ -156,7 +187,7 @@ RunOutput RunPlan(const BenchmarkPlan& plan, const std::vector<Case>& cases, boo
                                  c.solver + "," + (c.variant.find(',') == std::string::npos ? c.variant : "\"" + c.variant + "\"") + ",";
       const int n_history = static_cast<int>(report.history.size());
       const int stride = std::max(1, (n_history + kMaxHistoryRows - 1) / kMaxHistoryRows);
-      if (repeat == 0 && c.record_details && history.is_open())
+      if (repeat == 0 && c.record_details && history_file)
         for (int i = 0; i < n_history; ++i) {
           if (i % stride != 0 && i != n_history - 1) continue;
           const IterationRecord& h = report.history[i];
@@ -164,7 +195,7 @@ RunOutput RunPlan(const BenchmarkPlan& plan, const std::vector<Case>& cases, boo
                   << Number(h.infeasibility) << "," << Number(h.stationarity) << "," << Number(h.step) << ","
                   << Number(h.regularization) << "\n";
         }
-      if (repeat == 0 && c.record_details && trajectories.is_open() && report.states.cols() == problem.horizon() + 1) {
+      if (repeat == 0 && c.record_details && trajectories_file && report.states.cols() == problem.horizon() + 1) {
         for (int t = 0; t <= problem.horizon(); ++t)
           for (int i = 0; i < problem.nx(); ++i)
             trajectories << prefix << "x," << t << "," << i << "," << Number(t * problem.time_step()) << ","
@@ -184,9 +215,13 @@ RunOutput RunPlan(const BenchmarkPlan& plan, const std::vector<Case>& cases, boo
                      eta);
       }
     }
+    if (finished == plan.repeats) ++output.cases_run;
   }
+  output.interrupting_signal = stop.signal();
   FinalizeRows(output.rows);
   WriteResultCsv(plan.output, output.rows);
+  if (history_file) history_file->Commit();
+  if (trajectories_file) trajectories_file->Commit();
   return output;
 }
 

@@ -41,12 +41,18 @@ constexpr int kMaxHistoryRows = 1000;
 
 struct RunOutput {
   std::vector<ResultRow> rows;
-  int unusable = 0;  // rows whose status is not converged / max_iterations
+  int unusable = 0;             // rows whose status is not converged / max_iterations
+  int cases_run = 0;            // cases whose every repeat finished
+  int cases_total = 0;
+  int interrupting_signal = 0;  // SIGINT / SIGTERM that ended the run early; 0 if it ran to the end
 };
 
 // Runs the cases, writes plan.output (and history / trajectories if set), returns the rows.
 // The history keeps at most kMaxHistoryRows records per run (every k-th, and always the last).
 // Progress on stderr unless quiet: case, repeat, status, elapsed and ETA.
+// Outputs: all checked before the first solve (CheckOutputPaths), each written as an AtomicFile.
+// On SIGINT or SIGTERM the solve under way finishes and the run stops there: the tables hold
+// every finished row and interrupting_signal says why (a second signal ends the process at once).
 RunOutput RunPlan(const BenchmarkPlan& plan, const std::vector<Case>& cases, bool quiet);
 
 }  // namespace ocp::bench

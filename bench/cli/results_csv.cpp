@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "atomic_file.h"
 #include "build_info.h"
 
 namespace ocp::bench {
@@ -162,8 +163,8 @@ void FinalizeRows(std::vector<ResultRow>& rows) {
 }
 
 void WriteResultCsv(const std::string& path, const std::vector<ResultRow>& rows) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write '" + path + "'");
+  AtomicFile file(path);
+  std::ostream& out = file.stream();
   const auto& columns = ResultColumns();
   for (size_t i = 0; i < columns.size(); ++i) out << (i ? "," : "") << columns[i];
   out << "\n";
@@ -171,7 +172,7 @@ void WriteResultCsv(const std::string& path, const std::vector<ResultRow>& rows)
     for (size_t i = 0; i < r.fields.size(); ++i) out << (i ? "," : "") << Quote(r.fields[i]);
     out << "\n";
   }
-  if (!out) throw std::runtime_error("error while writing '" + path + "'");
+  file.Commit();
 }
 
 std::vector<std::string> SplitCsvLine(const std::string& line) {
@@ -237,9 +238,9 @@ void WriteSummary(const std::vector<ResultRow>& rows, const std::string& csv_pat
     it->second.wall.push_back(ToDouble(r.at("wall_ms")));
     it->second.iterations.push_back(ToDouble(r.at("iterations")));
   }
-  std::ofstream csv(csv_path), md(markdown_path);
-  if (!csv) throw std::runtime_error("cannot write '" + csv_path + "'");
-  if (!md) throw std::runtime_error("cannot write '" + markdown_path + "'");
+  AtomicFile csv_file(csv_path), md_file(markdown_path);
+  std::ostream& csv = csv_file.stream();
+  std::ostream& md = md_file.stream();
   csv << "task,horizon,integrator,solver,variant,status,iterations_median,cost,cost_gap,wall_ms_median,wall_ms_min,"
          "wall_ms_max,repeats\n";
   md << "| task | T | solver | status | iterations | cost | cost gap | wall ms (median) | min–max |\n"
@@ -264,6 +265,8 @@ void WriteSummary(const std::vector<ResultRow>& rows, const std::string& csv_pat
                   lo, hi);
     md << line;
   }
+  csv_file.Commit();
+  md_file.Commit();
 }
 
 }  // namespace ocp::bench

@@ -40,14 +40,15 @@ ResultRow MakeResultRow(const RunContext& context, const SolveReport& report);
 // Fills cost_gap of every row (see the schema) and sorts the rows.
 void FinalizeRows(std::vector<ResultRow>& rows);
 
-// CSV text with a header; fields quoted when they hold a comma, quote or newline.
+// CSV text with a header; fields quoted when they hold a comma, quote or newline. Written as an
+// AtomicFile (atomic_file.h): complete or not at all.
 void WriteResultCsv(const std::string& path, const std::vector<ResultRow>& rows);
 // Reads a file written by WriteResultCsv; throws std::runtime_error if the header differs from
 // the schema or a row has the wrong number of fields (naming the file and line).
 std::vector<ResultRow> ReadResultCsv(const std::string& path);
 
 // Per (task, horizon, integrator, solver, variant): median / min / max wall time, median
-// iterations, status and cost of the first repeat; as CSV and as a Markdown table.
+// iterations, status and cost of the first repeat; as CSV and as a Markdown table (AtomicFiles).
 void WriteSummary(const std::vector<ResultRow>& rows, const std::string& csv_path, const std::string& markdown_path);
 
 // Splits one CSV line (RFC 4180 quoting); exposed for the tests.
