@@ -20,6 +20,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <map>
 #include <random>
 
 #include "cli/atomic_file.h"
@@ -97,8 +98,11 @@ ocp::SolverSettings SettingsFor(const std::string& solver, const std::vector<std
 
 int Solve(const std::string& task, const std::string& solver, int horizon, const std::vector<std::string>& sets,
           bool full_report) {
+  if (horizon < 0 || horizon > ocp::bench::kMaxHorizon)
+    throw PlanError("--horizon: " + std::to_string(horizon) + " is not in [0, " + std::to_string(ocp::bench::kMaxHorizon) + "]");
+  const ocp::SolverSettings settings = SettingsFor(solver, sets);  // checked before the task is built
   const ocp::Problem p = ocp::tasks::FindTask(task).make({horizon});
-  const ocp::SolveReport r = ocp::RunSolver(solver, p, SettingsFor(solver, sets));
+  const ocp::SolveReport r = ocp::RunSolver(solver, p, settings);
   std::printf("%s T=%d: %s\n", task.c_str(), p.horizon(), full_report ? r.FullReport().c_str() : r.BriefReport().c_str());
   return r.usable() ? 0 : 1;
 }
@@ -144,21 +148,51 @@ int RunPlan(BenchmarkPlan plan, const std::string& shard_text, bool quiet) {
   return 0;
 }
 
-std::vector<std::string> SplitCommas(const std::string& text) {
+// "a,b,c" → {a, b, c}; an empty list or an empty item (",", "a,,b", "a,") is an error naming
+// the option (it was read as "nothing" and gave a header-only table with exit 0).
+std::vector<std::string> SplitCommas(const std::string& text, const std::string& option) {
   std::vector<std::string> items;
   std::stringstream in(text);
   std::string item;
-  while (std::getline(in, item, ','))
-    if (!item.empty()) items.push_back(item);
+  while (std::getline(in, item, ',')) {
+    if (item.empty()) throw PlanError(option + ": empty item in '" + text.substr(0, 80) + "'");
+    items.push_back(item);
+  }
+  if (items.empty() || text.back() == ',') throw PlanError(option + ": empty item in '" + text.substr(0, 80) + "'");
   return items;
 }
 
-int Merge(const std::vector<std::string>& inputs, const std::string& output) {
+// Joins result tables. A case (task, horizon, integrator, solver, variant, repeat) in two rows
+// is an error naming both places (`merge a.csv a.csv` duplicated every row); with
+// replace_duplicates the later row replaces the earlier and the count is reported.
+int Merge(const std::vector<std::string>& inputs, const std::string& output, bool replace_duplicates) {
   std::vector<ocp::bench::ResultRow> rows;
+  std::map<std::string, std::pair<size_t, std::string>> seen;  // case → (row, where)
+  int replaced = 0;
   for (const std::string& path : inputs) {
-    auto part = ocp::bench::ReadResultCsv(path);
-    rows.insert(rows.end(), part.begin(), part.end());
+    std::vector<int> lines;
+    const auto part = ocp::bench::ReadResultCsv(path, &lines);
+    for (size_t i = 0; i < part.size(); ++i) {
+      const auto& r = part[i];
+      const std::string key = r.at("task") + "|" + r.at("horizon") + "|" + r.at("integrator") + "|" + r.at("solver") +
+                              "|" + r.at("variant") + "|" + r.at("repeat");
+      const std::string where = path + ":" + std::to_string(lines[i]);
+      const auto it = seen.find(key);
+      if (it == seen.end()) {
+        seen.emplace(key, std::make_pair(rows.size(), where));
+        rows.push_back(r);
+      } else if (replace_duplicates) {
+        rows[it->second.first] = r;
+        it->second.second = where;
+        ++replaced;
+      } else {
+        throw PlanError("the case " + r.at("task") + " T=" + r.at("horizon") + " " + r.at("solver") + " [" +
+                        r.at("variant") + "] repeat " + r.at("repeat") + " is in " + it->second.second + " and " +
+                        where + " (--replace-duplicates keeps the later)");
+      }
+    }
   }
+  if (replaced > 0) std::fprintf(stderr, "merge: %d duplicate rows replaced by later ones\n", replaced);
   ocp::bench::FinalizeRows(rows);  // cost gaps across all shards, one sort order
   const std::string base = StripCsv(output);
   ocp::bench::CheckOutputPaths({output, base + "_summary.csv", base + "_summary.md"});
@@ -198,7 +232,7 @@ int main(int argc, char** argv) {
   run->add_option("--task", tasks_text, "comma-separated task names")->required();
   run->add_option("--solver", solvers_text, "comma-separated solver names")->required();
   run->add_option("--horizon", horizons_text, "comma-separated horizons (default: each task's)");
-  run->add_option("--repeats", repeats, "timed runs per case")->capture_default_str()->check(CLI::PositiveNumber);
+  run->add_option("--repeats", repeats, "timed runs per case (1 to 1000)")->capture_default_str()->check(CLI::Range(1, 1000));
   run->add_option("--out", out, "result CSV")->required();
   run->add_option("--history", history, "per-iteration CSV (optional)");
   run->add_option("--trajectories", trajectories, "states/controls CSV (optional)");
@@ -220,12 +254,23 @@ int main(int argc, char** argv) {
   std::vector<std::string> inputs;
   merge->add_option("inputs", inputs, "result CSVs")->required();
   merge->add_option("-o,--out", out, "merged CSV")->required();
+  bool replace_duplicates = false;
+  merge->add_flag("--replace-duplicates", replace_duplicates, "a case in two inputs: keep the later row (default: error)");
 
+  if (argc > 1 && argv[1][0] != '-') {  // CLI11 would only say "a subcommand is required"
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands({})) known = known || sub->get_name() == argv[1];
+    if (!known) {
+      std::fprintf(stderr, "ocpbench: unknown command '%.60s' (known: list, check, solve, run, plan, merge)\n", argv[1]);
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::fprintf(stderr, "ocpbench: %s (see --help)\n", e.what());
+    return 2;
   }
   try {
     if (*list) return List();
@@ -240,20 +285,24 @@ int main(int argc, char** argv) {
       plan.history = history;
       plan.trajectories = trajectories;
       std::vector<int> horizons;
-      for (const std::string& h : SplitCommas(horizons_text)) {
-        try {
-          size_t used = 0;
-          horizons.push_back(std::stoi(h, &used));
-          if (used != h.size() || horizons.back() < 0) throw std::invalid_argument("");
-        } catch (const std::exception&) {
-          throw PlanError("--horizon: '" + h + "' is not a non-negative integer");
+      if (run->count("--horizon") > 0) {
+        for (const std::string& h : SplitCommas(horizons_text, "--horizon")) {
+          try {
+            size_t used = 0;
+            horizons.push_back(std::stoi(h, &used));
+            if (used != h.size() || horizons.back() < 0) throw std::invalid_argument("");
+          } catch (const std::exception&) {
+            throw PlanError("--horizon: '" + h.substr(0, 40) + "' is not a non-negative integer");
+          }
+          if (horizons.back() > ocp::bench::kMaxHorizon)
+            throw PlanError("--horizon: " + h + " stages is more than " + std::to_string(ocp::bench::kMaxHorizon));
         }
       }
-      for (const std::string& t : SplitCommas(tasks_text)) {
+      for (const std::string& t : SplitCommas(tasks_text, "--task")) {
         ocp::bench::PlanEntry entry;
         entry.task = t;
         entry.horizons = horizons;
-        entry.solvers = SplitCommas(solvers_text);
+        entry.solvers = SplitCommas(solvers_text, "--solver");
         entry.integrator = integrator;
         entry.init = init;
         for (const std::string& s : sets) {
@@ -268,7 +317,10 @@ int main(int argc, char** argv) {
       return RunPlan(plan, shard, quiet);
     }
     if (*plan_cmd) return RunPlan(ocp::bench::LoadPlan(plan_path), shard, quiet);
-    if (*merge) return Merge(inputs, out);
+    if (*merge) return Merge(inputs, out, replace_duplicates);
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "ocpbench: out of memory (a horizon or plan too large for this machine?)\n");
+    return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ocpbench: %s\n", e.what());
     return 2;

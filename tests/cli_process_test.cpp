@@ -49,9 +49,34 @@ struct BadInput {
   const char* message;  // must appear in the output
 };
 
+std::string ReadAll(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+void WriteAll(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
 TEST(CliProcess, BadInputExitsTwoNamingTheCulprit) {
   const std::string dir = TempDir("bad");
   const std::string out = " --out " + dir + "/x.csv -q";
+  // A good table, and copies spoilt in one field each, for merge.
+  ASSERT_EQ(RunCli("run --task lqr --solver ddp,ilqr --repeats 1 --no-warmup -q --out " + dir + "/good.csv").exit_code, 0);
+  const std::string good = ReadAll(dir + "/good.csv");
+  const size_t row = good.find('\n') + 1;
+  std::string bad_cost = good, bad_horizon = good;
+  {
+    // cost is column 16, horizon column 5 (results_csv.h); rewrite them in the first row.
+    auto field_span = [&](const std::string& text, int column) {
+      size_t begin = row;
+      for (int c = 1; c < column; ++c) begin = text.find(',', begin) + 1;
+      return std::make_pair(begin, text.find_first_of(",\n", begin));
+    };
+    auto [cb, ce] = field_span(good, 16);
+    bad_cost.replace(cb, ce - cb, "cheap");
+    auto [hb, he] = field_span(good, 5);
+    bad_horizon.replace(hb, he - hb, "1.5");
+  }
+  WriteAll(dir + "/bad_cost.csv", bad_cost);
+  WriteAll(dir + "/bad_horizon.csv", bad_horizon);
   const std::vector<BadInput> catalogue = {
       {"solve --task segway", 2, "unknown task 'segway'"},
       {"solve --task pendulum --solver newton", 2, "unknown solver 'newton'"},
@@ -74,13 +99,33 @@ TEST(CliProcess, BadInputExitsTwoNamingTheCulprit) {
       {"run --task pendulum --solver ddp --init sideways" + out, 2, "sideways"},
       {"plan " + dir + "/no_such_plan.yaml", 2, "no_such_plan.yaml"},
       {"merge " + dir + "/no_such.csv -o " + dir + "/m.csv", 2, "no_such.csv"},
+      {"merge " + dir + "/good.csv " + dir + "/good.csv -o " + dir + "/m.csv", 2, "good.csv:2 and"},
+      {"merge " + dir + "/bad_cost.csv -o " + dir + "/m.csv", 2, "bad_cost.csv:2: column 16 (cost): 'cheap' is not a number"},
+      {"merge " + dir + "/bad_horizon.csv -o " + dir + "/m.csv", 2, "column 5 (horizon): '1.5' is not an integer"},
+      {"run --task '' --solver ddp" + out, 2, "--task: empty item"},
+      {"run --task , --solver ddp" + out, 2, "--task: empty item"},
+      {"run --task pendulum, --solver ddp" + out, 2, "--task: empty item"},
+      {"run --task pendulum --solver '' " + out, 2, "--solver: empty item"},
+      {"run --task pendulum --solver ddp --horizon ,,," + out, 2, "--horizon: empty item"},
+      {"run --task pendulum --solver ddp --horizon ten" + out, 2, "'ten' is not a non-negative integer"},
+      {"run --task pendulum --solver ddp --horizon 2000000" + out, 2, "more than 1000000"},
+      {"run --task pendulum --solver ddp --repeats 0" + out, 2, "--repeats"},
+      {"solve --task pendulum --horizon 2000000000", 2, "--horizon"},
+      {"solve --task pendulum --horizon -3", 2, "--horizon"},
+      {"plan " + dir, 2, "is a directory"},
+      {"frobnicate", 2, "unknown command 'frobnicate'"},
   };
   for (const BadInput& c : catalogue) {
     const Outcome o = RunCli(c.arguments);
     EXPECT_EQ(o.exit_code, c.exit_code) << c.arguments << "\n" << o.output;
     EXPECT_NE(o.output.find(c.message), std::string::npos) << c.arguments << "\n" << o.output;
     EXPECT_NE(o.output.find("ocpbench"), std::string::npos) << c.arguments << "\n" << o.output;
+    EXPECT_LE(o.output.size(), 400u) << c.arguments << ": a one-line message\n" << o.output;
   }
+  std::printf("%zu bad inputs, each exit 2 with the culprit named\n", catalogue.size());
+  // merge --replace-duplicates keeps one row per case.
+  ASSERT_EQ(RunCli("merge --replace-duplicates " + dir + "/good.csv " + dir + "/good.csv -o " + dir + "/m.csv").exit_code, 0);
+  EXPECT_EQ(ReadResultCsv(dir + "/m.csv").size(), ReadResultCsv(dir + "/good.csv").size());
   std::filesystem::remove_all(dir);
 }
 

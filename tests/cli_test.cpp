@@ -70,6 +70,17 @@ TEST(Cli, MalformedPlansNameTheLine) {
                 .find("not solver.option=value"),
             std::string::npos);
   EXPECT_NE(ErrorOf([] { LoadPlan("/nonexistent/plan.yaml"); }).find("cannot read"), std::string::npos);
+  EXPECT_NE(ErrorOf([] { LoadPlan("/tmp"); }).find("is a directory"), std::string::npos);
+  // A huge bad line is quoted in part (it was echoed whole), a horizon beyond kMaxHorizon named.
+  const std::string huge = "runs:\n  - task: lqr\n    " + std::string(2000000, 'k') + ": 1\n";
+  const std::string message = ErrorOf([&] { ParsePlan(huge, "p"); });
+  EXPECT_NE(message.find("p:3:"), std::string::npos);
+  EXPECT_LT(message.size(), 400u);
+  EXPECT_NE(ErrorOf([] { ParsePlan("runs:\n  - task: lqr\n    horizon: 2000000\n    solvers: [ddp]\n", "p"); })
+                .find("more than 1000000"),
+            std::string::npos);
+  // A value must read back from the variant column: no control characters.
+  EXPECT_NE(ErrorOf([] { ParseSetting("ddp.verbose=tr\nue"); }).find("control character"), std::string::npos);
 }
 
 TEST(Cli, ShardsAndSettings) {

@@ -2,11 +2,18 @@
 
 #include <cerrno>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 namespace ocp::bench {
 namespace {
+
+// A message quotes at most this much of what it names (a 2 MB line was echoed whole).
+constexpr size_t kMaxMessage = 240;
+std::string Cut(const std::string& message) {
+  return message.size() <= kMaxMessage ? message : message.substr(0, kMaxMessage) + "... (cut)";
+}
 
 std::string Trim(const std::string& s) {
   const size_t a = s.find_first_not_of(" \t\r");
@@ -19,7 +26,7 @@ class Parser {
  public:
   Parser(const std::string& source) : source_(source) {}
   [[noreturn]] void Fail(const std::string& what) const {
-    throw PlanError(source_ + ":" + std::to_string(line_) + ": " + what);
+    throw PlanError(source_ + ":" + std::to_string(line_) + ": " + Cut(what));
   }
   void SetLine(int line) { line_ = line; }
 
@@ -63,7 +70,11 @@ class Parser {
 std::pair<std::string, std::pair<std::string, std::string>> ParseSetting(const std::string& text) {
   const size_t dot = text.find('.'), eq = text.find('=');
   if (dot == std::string::npos || eq == std::string::npos || dot == 0 || eq < dot + 2 || eq + 1 >= text.size())
-    throw PlanError("setting '" + text + "' is not solver.option=value");
+    throw PlanError(Cut("setting '" + text + "' is not solver.option=value"));
+  // The value goes into the variant column: a control character (a newline) would not read back.
+  for (const char c : text)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      throw PlanError(Cut("setting '" + text + "' holds a control character"));
   return {text.substr(0, dot), {text.substr(dot + 1, eq - dot - 1), text.substr(eq + 1)}};
 }
 
@@ -120,7 +131,11 @@ BenchmarkPlan ParsePlan(const std::string& text, const std::string& source) {
     if (key == "task") {
       entry.task = value;
     } else if (key == "horizon" || key == "horizons") {
-      for (const std::string& h : parser.List(key, value)) entry.horizons.push_back(parser.Int(key, h));
+      for (const std::string& h : parser.List(key, value)) {
+        entry.horizons.push_back(parser.Int(key, h));
+        if (entry.horizons.back() > kMaxHorizon)
+          parser.Fail(key + ": " + h + " stages is more than " + std::to_string(kMaxHorizon));
+      }
     } else if (key == "solvers" || key == "solver") {
       entry.solvers = parser.List(key, value);
     } else if (key == "integrator") {
@@ -149,6 +164,8 @@ BenchmarkPlan ParsePlan(const std::string& text, const std::string& source) {
 }
 
 BenchmarkPlan LoadPlan(const std::string& path) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) throw PlanError("plan file '" + path + "' is a directory");
   std::ifstream in(path);
   if (!in) throw PlanError("cannot read plan file '" + path + "'");
   std::stringstream text;

@@ -26,6 +26,10 @@
 
 namespace ocp::bench {
 
+// The most stages a plan, `run` or `solve` accepts (beyond it the trajectories alone need
+// gigabytes; the check names the horizon instead of failing with std::bad_alloc).
+constexpr int kMaxHorizon = 1000000;
+
 class PlanError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;

@@ -200,7 +200,29 @@ std::vector<std::string> SplitCsvLine(const std::string& line) {
   return fields;
 }
 
-std::vector<ResultRow> ReadResultCsv(const std::string& path) {
+namespace {
+bool IsInteger(const std::string& s) {
+  if (s.empty()) return false;
+  size_t i = s[0] == '-' ? 1 : 0;
+  if (i == s.size()) return false;
+  for (; i < s.size(); ++i)
+    if (s[i] < '0' || s[i] > '9') return false;
+  return s.size() < 11;
+}
+bool IsNumber(const std::string& s) {
+  if (s.empty() || s == "nan" || s == "-nan" || s == "inf" || s == "-inf") return true;
+  char* end = nullptr;
+  std::strtod(s.c_str(), &end);
+  return end != s.c_str() && *end == '\0' && s.find_first_of(" \t") == std::string::npos;
+}
+}  // namespace
+
+std::vector<ResultRow> ReadResultCsv(const std::string& path, std::vector<int>* lines) {
+  static const std::vector<std::string> integers = {"horizon", "nx", "nu", "np", "repeat", "iterations",
+                                                    "outer_iterations", "function_evaluations"};
+  static const std::vector<std::string> numbers = {"cost", "cost_gap", "max_defect", "max_bound_violation",
+                                                   "stationarity", "wall_ms", "ms_per_iteration", "derivatives_ms",
+                                                   "backward_ms", "forward_ms"};
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot read '" + path + "'");
   std::string line;
@@ -215,7 +237,19 @@ std::vector<ResultRow> ReadResultCsv(const std::string& path) {
     if (row.fields.size() != ResultColumns().size())
       throw std::runtime_error(path + ":" + std::to_string(number) + ": " + std::to_string(row.fields.size()) +
                                " fields, the schema has " + std::to_string(ResultColumns().size()));
+    auto check = [&](const std::vector<std::string>& columns, bool (*valid)(const std::string&), const char* what) {
+      for (const std::string& column : columns) {
+        const std::string& value = row.at(column);
+        if (!valid(value))
+          throw std::runtime_error(path + ":" + std::to_string(number) + ": column " +
+                                   std::to_string(ColumnIndex(column) + 1) + " (" + column + "): '" +
+                                   value.substr(0, 40) + "' is not " + what);
+      }
+    };
+    check(integers, IsInteger, "an integer");
+    check(numbers, IsNumber, "a number");
     rows.push_back(std::move(row));
+    if (lines) lines->push_back(number);
   }
   return rows;
 }

@@ -45,7 +45,9 @@ void FinalizeRows(std::vector<ResultRow>& rows);
 void WriteResultCsv(const std::string& path, const std::vector<ResultRow>& rows);
 // Reads a file written by WriteResultCsv; throws std::runtime_error if the header differs from
 // the schema or a row has the wrong number of fields (naming the file and line).
-std::vector<ResultRow> ReadResultCsv(const std::string& path);
+// Numbers are read strictly: integer columns hold integers, number columns a number, nan, inf
+// or nothing; a bad field is named by file, line and column. `lines` receives each row's line.
+std::vector<ResultRow> ReadResultCsv(const std::string& path, std::vector<int>* lines = nullptr);
 
 // Per (task, horizon, integrator, solver, variant): median / min / max wall time, median
 // iterations, status and cost of the first repeat; as CSV and as a Markdown table (AtomicFiles).
