@@ -119,7 +119,8 @@ std::string StripCsv(const std::string& path) {
   return path.size() > 4 && path.compare(path.size() - 4, 4, ".csv") == 0 ? path.substr(0, path.size() - 4) : path;
 }
 
-int RunPlan(BenchmarkPlan plan, const std::string& shard_text, bool quiet) {
+int RunPlan(BenchmarkPlan plan, const std::string& shard_text, bool quiet, bool resume) {
+  plan.resume = resume;
   const ocp::bench::Shard shard = ocp::bench::ParseShard(shard_text.empty() ? "0/1" : shard_text);
   plan.output = ShardedName(plan.output, shard);
   plan.history = ShardedName(plan.history, shard);
@@ -243,12 +244,15 @@ int main(int argc, char** argv) {
   run->add_option("--shard", shard, "K/N: run the K-th of N slices");
   run->add_flag("--no-warmup", no_warmup, "skip the untimed warm-up solve");
   run->add_flag("-q,--quiet", quiet, "no progress on stderr");
+  bool resume = false;
+  run->add_flag("--resume", resume, "keep the rows already in --out and run only the missing repeats");
 
   auto* plan_cmd = app.add_subcommand("plan", "run a benchmark plan file (bench/plans/*.yaml)");
   std::string plan_path;
   plan_cmd->add_option("file", plan_path, "plan file")->required();
   plan_cmd->add_option("--shard", shard, "K/N: run the K-th of N slices");
   plan_cmd->add_flag("-q,--quiet", quiet, "no progress on stderr");
+  plan_cmd->add_flag("--resume", resume, "keep the rows already in the plan's output and run only the missing repeats");
 
   auto* merge = app.add_subcommand("merge", "merge result CSVs (e.g. shards) into one table");
   std::vector<std::string> inputs;
@@ -314,9 +318,9 @@ int main(int argc, char** argv) {
         }
         plan.runs.push_back(entry);
       }
-      return RunPlan(plan, shard, quiet);
+      return RunPlan(plan, shard, quiet, resume);
     }
-    if (*plan_cmd) return RunPlan(ocp::bench::LoadPlan(plan_path), shard, quiet);
+    if (*plan_cmd) return RunPlan(ocp::bench::LoadPlan(plan_path), shard, quiet, resume);
     if (*merge) return Merge(inputs, out, replace_duplicates);
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "ocpbench: out of memory (a horizon or plan too large for this machine?)\n");

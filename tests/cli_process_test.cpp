@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -130,7 +131,8 @@ TEST(CliProcess, BadInputExitsTwoNamingTheCulprit) {
 }
 
 // SIGINT after the first finished case: exit 128 + 2, and the tables hold exactly the finished
-// rows, complete (the history's last line too), with no temporary left behind.
+// rows, complete (the history's last line too), with no temporary left behind; --resume then
+// runs the rest and keeps them.
 TEST(CliProcess, InterruptKeepsEveryFinishedRow) {
   const std::string dir = TempDir("signal");
   const std::string args = "run --task pendulum,cartpole,acrobot,quadrotor --solver ddp,ilqr,sqp-fixed-theta --repeats 2 "
@@ -177,6 +179,16 @@ TEST(CliProcess, InterruptKeepsEveryFinishedRow) {
   EXPECT_TRUE(std::filesystem::exists(dir + "/s_summary.csv"));
   for (const auto& entry : std::filesystem::directory_iterator(dir))
     EXPECT_EQ(entry.path().string().find(".partial-"), std::string::npos) << entry.path();
+
+  // --resume runs only what is missing: the finished rows stay as they were (their times too).
+  const Outcome resumed = RunCli(args + " --resume -q");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  const auto all_rows = ReadResultCsv(dir + "/s.csv");
+  EXPECT_EQ(all_rows.size(), 24u);
+  std::set<std::string> times;
+  for (const ResultRow& r : all_rows) times.insert(r.at("task") + r.at("solver") + r.at("repeat") + r.at("wall_ms"));
+  for (const ResultRow& r : rows)
+    EXPECT_TRUE(times.count(r.at("task") + r.at("solver") + r.at("repeat") + r.at("wall_ms"))) << r.at("task");
   std::filesystem::remove_all(dir);
 }
 

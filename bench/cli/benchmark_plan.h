@@ -53,6 +53,9 @@ struct BenchmarkPlan {
   std::string history;       // optional
   std::string trajectories;  // optional
   std::vector<PlanEntry> runs;
+  // Not a plan key: `--resume` of run / plan. The rows already in `output` (same schema) are
+  // kept, and only the repeats missing from it run (a killed sweep goes on where it stopped).
+  bool resume = false;
 };
 
 // Parses "solver.option=value" (the solver's name has no '.'); throws PlanError.

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -163,6 +164,31 @@ RunOutput RunPlan(const BenchmarkPlan& plan, const std::vector<Case>& cases, boo
   std::ostream& history = history_file ? history_file->stream() : unused;
   std::ostream& trajectories = trajectories_file ? trajectories_file->stream() : unused;
   RunOutput output;
+  // --resume: the finished rows of an earlier run, by case; their history and trajectories are
+  // carried over (after the header) into the new files.
+  std::set<std::string> done;
+  auto case_key = [](const std::string& task, int horizon, const std::string& integrator, const std::string& solver,
+                     const std::string& variant, int repeat) {
+    return task + "|" + std::to_string(horizon) + "|" + integrator + "|" + solver + "|" + variant + "|" +
+           std::to_string(repeat);
+  };
+  if (plan.resume && std::filesystem::exists(plan.output)) {
+    for (ResultRow& r : ReadResultCsv(plan.output)) {
+      done.insert(case_key(r.at("task"), std::stoi(r.at("horizon")), r.at("integrator"), r.at("solver"),
+                           r.at("variant"), std::stoi(r.at("repeat"))));
+      if (!(r.at("status") == "converged" || r.at("status") == "max_iterations")) ++output.unusable;
+      output.rows.push_back(std::move(r));
+    }
+    auto carry = [](const std::string& path, std::ostream& into) {
+      std::ifstream old(path);
+      std::string line;
+      if (!std::getline(old, line)) return;  // the header is written already
+      while (std::getline(old, line)) into << line << "\n";
+    };
+    if (history_file && std::filesystem::exists(plan.history)) carry(plan.history, history);
+    if (trajectories_file && std::filesystem::exists(plan.trajectories)) carry(plan.trajectories, trajectories);
+    if (!quiet) std::fprintf(stderr, "resume: %zu rows of %s kept\n", output.rows.size(), plan.output.c_str());
+  }
   const StopOnSignal stop;
   const Clock::time_point start = Clock::now();
   const int total = static_cast<int>(cases.size());
@@ -176,9 +202,12 @@ RunOutput RunPlan(const BenchmarkPlan& plan, const std::vector<Case>& cases, boo
                        c.solver,       c.integrator,      ThetaMode(c.solver, problem),
                        problem.horizon(), problem.nx(),   problem.nu(),
                        problem.np(),   0};
-    if (plan.warmup) solve();
-    int finished = 0;
+    int finished = 0, missing = 0;
+    for (int repeat = 0; repeat < plan.repeats; ++repeat)
+      if (!done.count(case_key(c.task, problem.horizon(), c.integrator, c.solver, c.variant, repeat))) ++missing;
+    if (missing > 0 && plan.warmup) solve();
     for (int repeat = 0; repeat < plan.repeats && !stop.signal(); ++repeat, ++finished) {
+      if (done.count(case_key(c.task, problem.horizon(), c.integrator, c.solver, c.variant, repeat))) continue;
       const SolveReport report = solve();
       context.repeat = repeat;
       output.rows.push_back(MakeResultRow(context, report));
