@@ -14,6 +14,7 @@ packages=(
   libbenchmark-dev       # micro-benchmarks
   libcli11-dev           # the ocpbench command line
   python3-matplotlib libmujoco-dev     # plots, run with /usr/bin/python3
+  clang                  # libFuzzer targets (scripts/fuzz.sh)
 )
 
 missing=()

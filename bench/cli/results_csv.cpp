@@ -205,9 +205,10 @@ bool IsInteger(const std::string& s) {
   if (s.empty()) return false;
   size_t i = s[0] == '-' ? 1 : 0;
   if (i == s.size()) return false;
+  const size_t digits = s.size() - i;
   for (; i < s.size(); ++i)
     if (s[i] < '0' || s[i] > '9') return false;
-  return s.size() < 11;
+  return digits <= 9;  // fits an int
 }
 bool IsNumber(const std::string& s) {
   if (s.empty() || s == "nan" || s == "-nan" || s == "inf" || s == "-inf") return true;
@@ -218,13 +219,17 @@ bool IsNumber(const std::string& s) {
 }  // namespace
 
 std::vector<ResultRow> ReadResultCsv(const std::string& path, std::vector<int>* lines) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read '" + path + "'");
+  return ReadResultCsv(in, path, lines);
+}
+
+std::vector<ResultRow> ReadResultCsv(std::istream& in, const std::string& path, std::vector<int>* lines) {
   static const std::vector<std::string> integers = {"horizon", "nx", "nu", "np", "repeat", "iterations",
                                                     "outer_iterations", "function_evaluations"};
   static const std::vector<std::string> numbers = {"cost", "cost_gap", "max_defect", "max_bound_violation",
                                                    "stationarity", "wall_ms", "ms_per_iteration", "derivatives_ms",
                                                    "backward_ms", "forward_ms"};
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read '" + path + "'");
   std::string line;
   if (!std::getline(in, line) || SplitCsvLine(line) != ResultColumns())
     throw std::runtime_error(path + ":1: the header is not the ocpbench result schema");

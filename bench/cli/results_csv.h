@@ -14,6 +14,7 @@
 // merge of shards equals the unsharded run row for row.
 #pragma once
 
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,8 @@ void WriteResultCsv(const std::string& path, const std::vector<ResultRow>& rows)
 // Numbers are read strictly: integer columns hold integers, number columns a number, nan, inf
 // or nothing; a bad field is named by file, line and column. `lines` receives each row's line.
 std::vector<ResultRow> ReadResultCsv(const std::string& path, std::vector<int>* lines = nullptr);
+// The same from a stream; `source` names it in errors.
+std::vector<ResultRow> ReadResultCsv(std::istream& in, const std::string& source, std::vector<int>* lines = nullptr);
 
 // Per (task, horizon, integrator, solver, variant): median / min / max wall time, median
 // iterations, status and cost of the first repeat; as CSV and as a Markdown table (AtomicFiles).

@@ -1,0 +1,108 @@
+# The README's main benchmark (bash scripts/run.sh runs it): every solver family on the tasks it
+# can take, one warm-up and three timed runs per case. A few minutes on 2 cores.
+name: default
+repeats: 3
+warmup: true
+output: results/default.csv
+history: results/default_history.csv
+trajectories: results/default_trajectories.csv
+runs:
+  # Swing-ups and flight with theta fixed: the DDP family against the transcription solvers.
+  - task: pendulum
+    solvers: [ddp, ilqr, ipopt-fixed-theta, sqp-fixed-theta, lbfgs-fixed-theta]
+  - task: cartpole
+    solvers: [ddp, ilqr, ipopt-fixed-theta, sqp-fixed-theta]
+  - task: acrobot
+    solvers: [ddp, ilqr, ipopt-fixed-theta, sqp-fixed-theta]
+  - task: quadrotor
+    solvers: [ddp, ilqr, ipopt-fixed-theta, sqp-fixed-theta]
+  # Multiple shooting with the linear update (direct multiple shooting's step) from the same
+  # guess; the default feasibility-driven update repeats single shooting's iterates from a rollout.
+  - task: pendulum
+    solvers: [ddp-ms, ilqr-ms]
+    set: [ddp-ms.linear_update=true, ilqr-ms.linear_update=true]
+  - task: cartpole
+    solvers: [ddp-ms, ilqr-ms]
+    set: [ddp-ms.linear_update=true, ilqr-ms.linear_update=true]
+  - task: acrobot
+    solvers: [ddp-ms, ilqr-ms]
+    set: [ddp-ms.linear_update=true, ilqr-ms.linear_update=true]
+  - task: quadrotor
+    solvers: [ddp-ms, ilqr-ms]
+    set: [ddp-ms.linear_update=true, ilqr-ms.linear_update=true]
+  # The same with the per-stage derivatives on two threads (PddpOptions::threads), beside the
+  # one-thread rows above, which stay the headline (the baselines run on one thread).
+  - task: cartpole
+    solvers: [ddp, ilqr]
+    set: [ddp.threads=2, ilqr.threads=2]
+  - task: quadrotor
+    solvers: [ddp, ilqr]
+    set: [ddp.threads=2, ilqr.threads=2]
+  # Time to solution against the horizon (scaling plot with fitted exponents).
+  - task: cartpole
+    horizons: [50, 100, 200, 400, 800]
+    solvers: [ddp, ilqr, ipopt-fixed-theta, sqp-fixed-theta]
+  # Grid continuation (initialization.h) at the longest horizon, every solver from the same
+  # coarse-to-fine protocol; iterations and times are summed over the grids.
+  - task: cartpole
+    horizon: 800
+    init: continuation
+    solvers: [ddp, ilqr, ilqr-ms, ipopt-fixed-theta, sqp-fixed-theta]
+  - task: acrobot
+    horizon: 800
+    init: continuation
+    solvers: [ddp, ilqr, ilqr-ms, ipopt-fixed-theta, sqp-fixed-theta]
+  - task: acrobot
+    horizon: 800
+    solvers: [ddp, ilqr, ipopt-fixed-theta, sqp-fixed-theta]
+  # Parameters as decision variables: PDDP against the one-NLP and the bilevel alternatives.
+  # The cart-pole with its masses and length free (the optimum has them at their lower bounds:
+  # a tiny, fast pole, whose rollout is badly conditioned for single shooting).
+  - task: cartpole
+    horizon: 100
+    solvers: [pddp, pddp-gn, pddp-gn-ms, ipopt, sqp]
+    set: [pddp-gn-ms.linear_update=true]
+  - task: cartpole_estimation
+    solvers: [pddp, pddp-gn, ipopt, sqp, slsqp, lbfgs, bilevel-lbfgs, bilevel-bobyqa]
+  - task: switched_lq
+    solvers: [pddp, pddp-gn, ipopt, sqp, bilevel-lbfgs, bilevel-bobyqa]
+  - task: brachistochrone
+    solvers: [pddp, pddp-gn, ipopt, sqp]
+  - task: lqr
+    solvers: [ddp, ilqr, pddp, ipopt, sqp, slsqp, lbfgs, bilevel-lbfgs]
+  # Switching-time optimisation: mode durations as parameters, total time as a constraint.
+  - task: switched_lq_sto
+    solvers: [pddp-al, pddp-gn-al, ipopt, sqp]
+  - task: cartpole_sto
+    solvers: [pddp-al, ipopt, sqp]
+  - task: quadrotor_sto
+    solvers: [pddp-al, ipopt, sqp]
+  - task: lift_cruise
+    solvers: [pddp-al, pddp-gn-al, ipopt, sqp]
+  - task: lift_cruise_landing
+    solvers: [pddp-al, ipopt, sqp]
+  # Gauss-Newton PDDP-AL crawls on these (time-scaled dynamics, README): three outer iterations
+  # of at most 500 inner ones, reported as they end.
+  - task: cartpole_sto
+    solvers: [pddp-gn-al]
+    set: [pddp-gn-al.max_outer_iterations=3]
+  - task: quadrotor_sto
+    solvers: [pddp-gn-al]
+    set: [pddp-gn-al.max_outer_iterations=3]
+  - task: lift_cruise_landing
+    solvers: [pddp-gn-al]
+    set: [pddp-gn-al.max_outer_iterations=3]
+  # Hard constraints: the augmented-Lagrangian shooting solvers against Ipopt and the SQP.
+  - task: steering
+    solvers: [pddp-al, pddp-gn-al, ipopt, sqp]
+  - task: bryson_denham
+    solvers: [ddp-al, ilqr-al, ipopt, sqp]
+  - task: path_constrained_lq
+    solvers: [ddp-al, ilqr-al, ipopt, sqp]
+  - task: min_time_double_integrator
+    solvers: [pddp-al, pddp-gn-al, ipopt, sqp]
+  - task: brachistochrone_constrained
+    solvers: [pddp-al, pddp-gn-al, ipopt, sqp]
+  # Control bounds and a singular arc.
+  - task: catalyst_mixing
+    solvers: [ddp, ilqr, ipopt, sqp]
