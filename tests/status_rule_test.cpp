@@ -9,6 +9,7 @@
 
 #include "ocp/autodiff.h"
 #include "problems/lqr.h"
+#include "problems/registry.h"
 #include "solver_registry.h"
 
 namespace ocp {
@@ -110,6 +111,39 @@ TEST(StatusRule, AnAbsurdGuessIsNotASolution) {
                                  std::abs(r.cost - free_theta) <= 1e-4 * free_theta;
       EXPECT_TRUE(at_an_optimum) << info.name << ": cost " << r.cost << ", " << r.reason;
     }
+  }
+}
+
+// x⁺ = 1e7·x whatever u does: every rollout overflows. No solver may call that a solution.
+struct ExplodingDynamics {
+  static constexpr int kNx = 4, kNu = 2, kNp = 1;
+  template <class T>
+  void operator()(const T* x, const T* u, const T* /*p*/, T* x_next) const {
+    for (int i = 0; i < 4; ++i) x_next[i] = 1e7 * x[i] + 0.0 * u[i % 2];
+  }
+};
+
+TEST(StatusRule, DivergingDynamicsAreNeverSolutions) {
+  ProblemDefinition def = tasks::MakeLqr().definition();
+  for (Stage& stage : def.stages) stage.dynamics = MakeAutoDiffDynamics(ExplodingDynamics{});
+  const Problem p(def);
+  for (const SolverInfo& info : AllSolvers()) {
+    const SolveReport r = RunSolver(info.name, p, {});
+    EXPECT_FALSE(r.usable()) << info.name << ": " << SolveStatusName(r.status) << ", cost " << r.cost << ", "
+                             << r.reason;
+  }
+}
+
+// The pendulum with φ ≥ 3 from the first step on (the torque limit cannot get there): no solver
+// that takes state bounds may say converged; the others refuse the problem by name.
+TEST(StatusRule, UnreachableStateBoundsAreNeverConverged) {
+  ProblemDefinition def = tasks::FindTask("pendulum").make({}).definition();
+  def.state_bounds = Bounds::Box((Vector(2) << 3.0, -INFINITY).finished(), (Vector(2) << INFINITY, INFINITY).finished());
+  const Problem p(def);
+  for (const SolverInfo& info : AllSolvers()) {
+    const SolveReport r = RunSolver(info.name, p, {});
+    EXPECT_NE(r.status, SolveStatus::kConverged) << info.name << ": " << r.reason;
+    EXPECT_FALSE(r.reason.empty()) << info.name;
   }
 }
 
