@@ -127,6 +127,8 @@ int RunPlan(BenchmarkPlan plan, const std::string& shard_text, bool quiet, bool 
   plan.trajectories = ShardedName(plan.trajectories, shard);
   const auto all = ocp::bench::ExpandPlan(plan);
   const auto cases = ocp::bench::SelectShard(all, shard);
+  if (plan.output.empty())
+    throw PlanError((plan.source.empty() ? std::string("the plan") : plan.source) + " has no output file");
   const std::string base = StripCsv(plan.output);
   ocp::bench::CheckOutputPaths(
       {plan.output, plan.history, plan.trajectories, base + "_summary.csv", base + "_summary.md"});

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -47,7 +48,7 @@ Outcome RunCli(const std::string& arguments) {
 struct BadInput {
   std::string arguments;
   int exit_code;
-  const char* message;  // must appear in the output
+  std::string message;  // must appear in the output
 };
 
 std::string ReadAll(const std::string& path) {
@@ -78,7 +79,33 @@ TEST(CliProcess, BadInputExitsTwoNamingTheCulprit) {
   }
   WriteAll(dir + "/bad_cost.csv", bad_cost);
   WriteAll(dir + "/bad_horizon.csv", bad_horizon);
-  const std::vector<BadInput> catalogue = {
+  WriteAll(dir + "/bad_header.csv", "task,solver\nlqr,ddp\n");
+  WriteAll(dir + "/short_row.csv", good.substr(0, good.find('\n') + 1) + "lqr,default,shooting\n");
+  WriteAll(dir + "/empty.csv", "");
+  // Plans broken in one way each.
+  const std::string runs = "runs:\n  - task: lqr\n    solvers: [ddp]\n";
+  const std::vector<std::pair<std::string, std::string>> plans = {
+      {"unknown_key", "output: x.csv\nrepeat: 3\n" + runs},
+      {"bad_repeats", "output: x.csv\nrepeats: many\n" + runs},
+      {"bad_warmup", "output: x.csv\nwarmup: maybe\n" + runs},
+      {"no_runs", "output: x.csv\nname: empty\n"},
+      {"no_solvers", "output: x.csv\nruns:\n  - task: lqr\n"},
+      {"unknown_task", "output: x.csv\nruns:\n  - task: segway\n    solvers: [ddp]\n"},
+      {"unknown_solver", "output: x.csv\nruns:\n  - task: lqr\n    solvers: [newton]\n"},
+      {"open_list", "output: x.csv\nruns:\n  - task: lqr\n    solvers: [ddp\n"},
+      {"empty_item", "output: x.csv\nruns:\n  - task: lqr\n    solvers: [ddp, , ilqr]\n"},
+      {"bad_horizon", "output: x.csv\nruns:\n  - task: lqr\n    horizons: [10, -4]\n    solvers: [ddp]\n"},
+      {"huge_horizon", "output: x.csv\nruns:\n  - task: lqr\n    horizon: 5000000\n    solvers: [ddp]\n"},
+      {"bad_setting", "output: x.csv\nruns:\n  - task: lqr\n    solvers: [ddp]\n    set: [ddp]\n"},
+      {"bad_value", "output: x.csv\nruns:\n  - task: lqr\n    solvers: [ddp]\n    set: [ddp.armijo=7]\n"},
+      {"other_solver", "output: x.csv\nruns:\n  - task: lqr\n    solvers: [ddp]\n    set: [sqp.tolerance=1]\n"},
+      {"bad_integrator", "output: x.csv\nruns:\n  - task: lqr\n    solvers: [ddp]\n    integrator: rk5\n"},
+      {"bad_init", "output: x.csv\nruns:\n  - task: lqr\n    solvers: [ddp]\n    init: sideways\n"},
+      {"no_output", runs},
+      {"unknown_run_key", "output: x.csv\nruns:\n  - task: lqr\n    solvers: [ddp]\n    colour: red\n"},
+  };
+  for (const auto& [name, text] : plans) WriteAll(dir + "/" + name + ".yaml", text);
+  std::vector<BadInput> catalogue = {
       {"solve --task segway", 2, "unknown task 'segway'"},
       {"solve --task pendulum --solver newton", 2, "unknown solver 'newton'"},
       {"solve --task pendulum --solver ddp --set ddp.max_iterations=-5", 2, "max_iterations"},
@@ -115,13 +142,41 @@ TEST(CliProcess, BadInputExitsTwoNamingTheCulprit) {
       {"solve --task pendulum --horizon -3", 2, "--horizon"},
       {"plan " + dir, 2, "is a directory"},
       {"frobnicate", 2, "unknown command 'frobnicate'"},
+      {"check --task segway", 2, "unknown task 'segway'"},
+      {"check --task pendulum --integrator rk5", 2, "rk5"},
+      {"run --task pendulum --solver ddp --integrator rk5" + out, 2, "rk5"},
+      {"run --task pendulum --solver ddp --set ddp.max_iterations" + out, 2, "not solver.option=value"},
+      {"run --task pendulum --solver ddp --set sqp.tolerance=1" + out, 2, "which this run does not use"},
+      {"run --task pendulum --solver ddp,newton" + out, 2, "unknown solver 'newton'"},
+      {"run --task pendulum,segway --solver ddp" + out, 2, "unknown task 'segway'"},
+      {"run --task pendulum --solver ddp --shard 0/0" + out, 2, "shard"},
+      {"run --task pendulum --solver ddp --shard -1/2" + out, 2, "shard"},
+      {"run --task pendulum --solver ddp", 2, "--out"},
+      {"run --task pendulum --solver ddp --set ddp.threads=0" + out, 2, "threads"},
+      {"run --task pendulum --solver pddp-al --set pddp-al.inner.max_iterations=-1" + out, 2, "max_iterations"},
+      {"run --task pendulum --solver bilevel-lbfgs --set bilevel-lbfgs.gradient_tolerance=-1" + out, 2, "gradient_tolerance"},
+      {"run --task pendulum --solver lbfgs --set lbfgs.max_evaluations=0" + out, 2, "max_evaluations"},
+      {"run --task pendulum --solver sqp --set sqp.max_restarts=-1" + out, 2, "max_restarts"},
+      {"run --task pendulum --solver ipopt --set ipopt.print_level=99" + out, 2, "print_level"},
+      {"solve --task pendulum --solver ddp --set ddp.verbose=sometimes", 2, "'sometimes'"},
+      {"solve --task pendulum --solver ddp --set ddp.armijo=1e999", 2, "armijo"},
+      {"solve --task pendulum --solver ddp --set ddp.armijo=nan", 2, "armijo"},
+      {"merge " + dir + "/bad_header.csv -o " + dir + "/m.csv", 2, "bad_header.csv:1: the header"},
+      {"merge " + dir + "/short_row.csv -o " + dir + "/m.csv", 2, "short_row.csv:2:"},
+      {"merge " + dir + "/empty.csv -o " + dir + "/m.csv", 2, "empty.csv:1"},
+      {"merge -o " + dir + "/m.csv", 2, "inputs"},
   };
+  for (const auto& [name, text] : plans) {
+    // The plan's line where it applies, its file always.
+    catalogue.push_back({"plan " + dir + "/" + name + ".yaml -q", 2, name + ".yaml"});
+  }
   for (const BadInput& c : catalogue) {
     const Outcome o = RunCli(c.arguments);
     EXPECT_EQ(o.exit_code, c.exit_code) << c.arguments << "\n" << o.output;
     EXPECT_NE(o.output.find(c.message), std::string::npos) << c.arguments << "\n" << o.output;
     EXPECT_NE(o.output.find("ocpbench"), std::string::npos) << c.arguments << "\n" << o.output;
-    EXPECT_LE(o.output.size(), 400u) << c.arguments << ": a one-line message\n" << o.output;
+    EXPECT_LE(std::count(o.output.begin(), o.output.end(), '\n'), 1) << c.arguments << ": one line\n" << o.output;
+    EXPECT_LE(o.output.size(), 1000u) << c.arguments << ": a short message\n" << o.output;
   }
   std::printf("%zu bad inputs, each exit 2 with the culprit named\n", catalogue.size());
   // merge --replace-duplicates keeps one row per case.

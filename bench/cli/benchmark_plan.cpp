@@ -81,6 +81,7 @@ std::pair<std::string, std::pair<std::string, std::string>> ParseSetting(const s
 BenchmarkPlan ParsePlan(const std::string& text, const std::string& source) {
   Parser parser(source);
   BenchmarkPlan plan;
+  plan.source = source;
   std::stringstream lines(text);
   std::string raw;
   bool in_runs = false;
@@ -99,6 +100,7 @@ BenchmarkPlan ParsePlan(const std::string& text, const std::string& source) {
       new_item = true;
       line = Trim(line.substr(2));
       plan.runs.emplace_back();
+      plan.runs.back().line = number;
     }
     const size_t colon = line.find(':');
     if (colon == std::string::npos) parser.Fail("expected 'key: value', got '" + line + "'");

@@ -43,9 +43,11 @@ struct PlanEntry {
   std::string init = "task";  // initialisation strategy (initialization.h): task or continuation
   // (solver, option=value) pairs from "solver.option=value".
   std::vector<std::pair<std::string, std::pair<std::string, std::string>>> settings;
+  int line = 0;  // where the run starts in its plan file (0: not from a file)
 };
 
 struct BenchmarkPlan {
+  std::string source;  // the plan file (empty for `run`): errors found later name it and the line
   std::string name = "unnamed";
   int repeats = 3;
   bool warmup = true;

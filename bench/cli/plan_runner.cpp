@@ -93,7 +93,8 @@ std::vector<Case> ExpandPlan(const BenchmarkPlan& plan) {
   std::vector<Case> cases;
   for (size_t r = 0; r < plan.runs.size(); ++r) {
     const PlanEntry& entry = plan.runs[r];
-    const std::string where = "run " + std::to_string(r + 1) + " (" + entry.task + "): ";
+    const std::string where = (plan.source.empty() ? "" : plan.source + ":" + std::to_string(entry.line) + ": ") +
+                              "run " + std::to_string(r + 1) + " (" + entry.task + "): ";
     Initialization init = Initialization::kTask;
     try {
       tasks::FindTask(entry.task);
@@ -147,7 +148,8 @@ std::vector<Case> SelectShard(const std::vector<Case>& cases, const Shard& shard
 }
 
 RunOutput RunPlan(const BenchmarkPlan& plan, const std::vector<Case>& cases, bool quiet) {
-  if (plan.output.empty()) throw PlanError("the plan has no output file");
+  if (plan.output.empty())
+    throw PlanError((plan.source.empty() ? std::string("the plan") : plan.source) + " has no output file");
   // Check every output first: an unwritable or doubly named path fails before hours of computing.
   CheckOutputPaths({plan.output, plan.history, plan.trajectories});
   std::unique_ptr<AtomicFile> history_file, trajectories_file;
