@@ -9,6 +9,8 @@ dir=build
 exclude=()
 if [ "${OCP_SANITIZE:-0}" = "1" ]; then
   dir=build-sanitize
+  # Leaks inside system libraries we cannot fix (each named with its reason in the file).
+  export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
   # The longest closed-loop / multi-solver runs (minutes under the sanitizers) repeat code
   # paths the other tests cover; they run in the Release suite.
   exclude=(-E "SwitchingTime.PddpAndIpoptAgreeOnEveryStoTask|AdaptiveMpc.WrongModelFailsJointPddpAndOracleSucceed|Ant.ClosedLoopMheFindsThePayloadOnTheGround")

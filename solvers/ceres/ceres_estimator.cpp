@@ -312,6 +312,10 @@ SolveReport CeresEstimator::SolveUnchecked(const Matrix& states, const Vector& t
   o.logging_type = options_.verbose ? ceres::PER_MINIMIZER_ITERATION : ceres::SILENT;
   ceres::Solver::Summary summary;
   ceres::Solve(o, &problem, &summary);
+  // Now, while the parameter blocks still point into X and θ (single shooting replaces X below).
+  const bool stopped_on_step_or_cost = summary.termination_type == ceres::CONVERGENCE &&
+                                       summary.message.find("Gradient tolerance") == std::string::npos;
+  const double cosine = stopped_on_step_or_cost ? MaxGradientCosine(problem) : 0.0;
 
   for (const auto& it : summary.iterations)
     report.history.push_back({it.iteration, it.cumulative_time_in_seconds, it.cost, 0.0, it.gradient_max_norm,
@@ -341,8 +345,7 @@ SolveReport CeresEstimator::SolveUnchecked(const Matrix& states, const Vector& t
   // iteration reaches away from a minimum (from a far guess Ceres stopped at gradient 2.4):
   // such a stop is converged only if MINPACK's scale-free test holds there too, or if the fit
   // is a zero-residual one (where the cosine between round-off residuals and J means nothing).
-  if (report.status == SolveStatus::kConverged && summary.message.find("Gradient tolerance") == std::string::npos) {
-    const double cosine = MaxGradientCosine(problem);
+  if (report.status == SolveStatus::kConverged && stopped_on_step_or_cost) {
     const double zero_residual = options_.zero_residual_tolerance * options_.zero_residual_tolerance *
                                  std::max(1.0, summary.initial_cost);  // costs are ½‖r‖²
     if (!(cosine <= options_.stationarity_tolerance) && !(summary.final_cost <= zero_residual)) {
