@@ -129,6 +129,7 @@ int RunPlan(BenchmarkPlan plan, const std::string& shard_text, bool quiet, bool 
   const auto cases = ocp::bench::SelectShard(all, shard);
   if (plan.output.empty())
     throw PlanError((plan.source.empty() ? std::string("the plan") : plan.source) + " has no output file");
+  ocp::bench::RequireRegularFile(plan.output, "output");
   const std::string base = StripCsv(plan.output);
   ocp::bench::CheckOutputPaths(
       {plan.output, plan.history, plan.trajectories, base + "_summary.csv", base + "_summary.md"});
@@ -197,6 +198,7 @@ int Merge(const std::vector<std::string>& inputs, const std::string& output, boo
   }
   if (replaced > 0) std::fprintf(stderr, "merge: %d duplicate rows replaced by later ones\n", replaced);
   ocp::bench::FinalizeRows(rows);  // cost gaps across all shards, one sort order
+  ocp::bench::RequireRegularFile(output, "output");
   const std::string base = StripCsv(output);
   ocp::bench::CheckOutputPaths({output, base + "_summary.csv", base + "_summary.md"});
   ocp::bench::WriteResultCsv(output, rows);

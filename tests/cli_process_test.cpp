@@ -185,6 +185,47 @@ TEST(CliProcess, BadInputExitsTwoNamingTheCulprit) {
   std::filesystem::remove_all(dir);
 }
 
+// Outputs that are not plain files. A link is followed and stays a link; a device is written in
+// place (a rename would put a regular file where /dev/full was), and a write error there exits
+// 2 naming the path; a result table must be a file (resume and merge read it back, summaries go
+// next to it). Devices are reached through links in the test's folder, so that a regression
+// replaces a link, not the machine's /dev/full.
+TEST(CliProcess, LinksAndDevicesAsOutputs) {
+  namespace fs = std::filesystem;
+  if (!fs::is_character_file("/dev/full") || !fs::is_character_file("/dev/null")) GTEST_SKIP() << "no /dev/full";
+  const std::string dir = TempDir("devices");
+  fs::create_symlink("/dev/full", dir + "/full.csv");
+  fs::create_symlink("/dev/null", dir + "/null.csv");
+  const std::string run = "run --task lqr --solver ilqr --repeats 1 --no-warmup -q ";
+
+  const Outcome table_on_device = RunCli(run + "--out " + dir + "/full.csv");
+  EXPECT_EQ(table_on_device.exit_code, 2) << table_on_device.output;
+  EXPECT_NE(table_on_device.output.find("full.csv' is not a regular file (it links to '/dev/full')"), std::string::npos)
+      << table_on_device.output;
+
+  const Outcome history_on_full_disk = RunCli(run + "--out " + dir + "/s.csv --history " + dir + "/full.csv");
+  EXPECT_EQ(history_on_full_disk.exit_code, 2) << history_on_full_disk.output;
+  EXPECT_NE(history_on_full_disk.output.find("error while writing '" + dir + "/full.csv'"), std::string::npos)
+      << history_on_full_disk.output;
+
+  const Outcome trajectories_discarded = RunCli(run + "--out " + dir + "/s.csv --trajectories " + dir + "/null.csv");
+  EXPECT_EQ(trajectories_discarded.exit_code, 0) << trajectories_discarded.output;
+
+  WriteAll(dir + "/real.csv", "old\n");
+  fs::create_symlink(dir + "/real.csv", dir + "/link.csv");
+  const Outcome through_link = RunCli(run + "--out " + dir + "/link.csv");
+  EXPECT_EQ(through_link.exit_code, 0) << through_link.output;
+  EXPECT_EQ(ReadResultCsv(dir + "/real.csv").size(), 1u);
+
+  EXPECT_TRUE(fs::is_symlink(dir + "/full.csv"));
+  EXPECT_TRUE(fs::is_symlink(dir + "/null.csv"));
+  EXPECT_TRUE(fs::is_symlink(dir + "/link.csv"));
+  EXPECT_TRUE(fs::is_character_file("/dev/full"));
+  for (const auto& entry : fs::directory_iterator(dir))
+    EXPECT_EQ(entry.path().string().find(".partial-"), std::string::npos) << entry.path();
+  fs::remove_all(dir);
+}
+
 // SIGINT after the first finished case: exit 128 + 2, and the tables hold exactly the finished
 // rows, complete (the history's last line too), with no temporary left behind; --resume then
 // runs the rest and keeps them.

@@ -2,6 +2,11 @@
 // and renamed onto its path only when complete, so a reader (or `merge`) never sees a
 // half-written table, and a killed run leaves the previous file in place. Every failure (open,
 // write, flush, rename) throws std::runtime_error naming the path.
+//
+// A symbolic link is followed: the temporary goes next to the file it names and replaces that
+// file, so the link stays a link. A path that exists and is not a regular file (a character
+// device such as /dev/stdout or /dev/full, a FIFO) cannot be replaced by a rename — that would
+// put a regular file in its place — so it is written directly, with the same checks.
 #pragma once
 
 #include <fstream>
@@ -12,7 +17,8 @@ namespace ocp::bench {
 
 class AtomicFile {
  public:
-  // Opens "<path>.partial-<pid>" for writing (throws if it cannot).
+  // Opens "<target>.partial-<pid>" for writing, or the target itself if it is not a regular
+  // file (throws if it cannot).
   explicit AtomicFile(std::string path);
   // Without Commit(), removes the temporary: the path keeps what it held.
   ~AtomicFile();
@@ -25,7 +31,7 @@ class AtomicFile {
   const std::string& path() const { return path_; }
 
  private:
-  std::string path_, temporary_;
+  std::string path_, target_, temporary_;  // temporary_ is empty when writing directly
   std::ofstream out_;
   bool committed_ = false;
 };
@@ -34,5 +40,10 @@ class AtomicFile {
 // disk: "a.csv" and "./a.csv" are one) and each one's folder takes a new file. Called before
 // the first solve, so that a bad output is found in a second, not after the run.
 void CheckOutputPaths(const std::vector<std::string>& paths);
+
+// Throws std::runtime_error unless the path is, or will be, a regular file (a link to one is
+// fine). Result tables need that: --resume and merge read them back, and their summaries are
+// written next to them ("/dev/stdout_summary.csv" is not a place for a file).
+void RequireRegularFile(const std::string& path, const std::string& what);
 
 }  // namespace ocp::bench
