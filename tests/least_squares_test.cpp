@@ -140,6 +140,103 @@ TEST(LeastSquares, CeresStopsOnStepOrCostChangeAreCheckedForStationarity) {
   EXPECT_EQ(fit.status, SolveStatus::kConverged) << fit.reason;
 }
 
+// First-order optimality of a single-shooting fit, checked without Ceres: the objective of
+// the rolled-out states as a function of z = (θ, x_0), differentiated by central differences.
+// A free component's derivative must vanish (relative to the cost); one on a bound must point
+// out of the box. Returns the worst violation relative to max(1, cost).
+double ShootingKktViolation(const LeastSquaresForm& form, const SolveReport& fit) {
+  const int np = form.np(), nx = form.nx();
+  const Vector z = fit.theta;  // (θ, x_0)
+  auto phi = [&](const Vector& v) { return form.Objective(form.Rollout(v.tail(nx), v.head(np)), v.head(np)); };
+  const Bounds& bounds = form.window().theta_bounds;
+  const double cost = phi(z);
+  double worst = 0.0;
+  for (int j = 0; j < np + nx; ++j) {
+    // The smallest of three step sizes: the rollout of an unstable model has large third
+    // derivatives (truncation error 0.15 at h = 1e-5, 1e-7 at 1e-8), a non-stationary
+    // point a derivative that persists at every step.
+    double g = INFINITY;
+    for (const double relative_step : {1e-6, 1e-7, 1e-8}) {
+      const double h = relative_step * std::max(1.0, std::abs(z(j)));
+      Vector plus = z, minus = z;
+      plus(j) += h;
+      minus(j) -= h;
+      const double estimate = (phi(plus) - phi(minus)) / (2.0 * h);
+      if (std::abs(estimate) < std::abs(g)) g = estimate;
+    }
+    const bool on_lower = j < np && bounds.size() && z(j) <= bounds.lower(j);
+    const bool on_upper = j < np && bounds.size() && z(j) >= bounds.upper(j);
+    if ((on_lower && g > 0.0) || (on_upper && g < 0.0)) continue;
+    worst = std::max(worst, std::abs(g));
+  }
+  return worst / std::max(1.0, cost);
+}
+
+// A parameter held at its bound: the damping's lower bound 0.4 lies above the data's 0.1, so
+// the fit's minimum has b on the bound with a non-zero gradient there. Ceres' projected steps
+// stalled there (parameter tolerance at twice the optimal cost, reported as a numerical
+// failure by the stationarity test); fixing the bound-held components and solving again
+// converges, in the full-state form to Ipopt's transcription of the same window, in single
+// shooting (another problem: no process noise) to a point that passes an independent check.
+TEST(LeastSquares, CeresConvergesWithAParameterOnItsBound) {
+  EstimationWindow w = PendulumWindow(0.01, 3);
+  w.theta_bounds.lower(2) = 0.4;
+  w.theta_guess(2) = 0.6;
+  const LeastSquaresForm form(w);
+  IpoptOptions io;
+  io.tolerance = 1e-12;
+  const SolveReport ipopt = IpoptSolver(form.ShootingProblem(), io).Solve();
+  ASSERT_EQ(ipopt.status, SolveStatus::kConverged) << ipopt.reason;
+  const SolveReport full_state = CeresEstimator(form).Solve();
+  ASSERT_EQ(full_state.status, SolveStatus::kConverged) << full_state.reason;
+  EXPECT_DOUBLE_EQ(full_state.theta(2), 0.4);
+  EXPECT_NEAR(full_state.cost, ipopt.cost, 1e-7 * ipopt.cost);
+  EXPECT_NEAR(full_state.theta(0), ipopt.theta(0), 1e-5);
+  EXPECT_NEAR(full_state.theta(1), ipopt.theta(1), 1e-5);
+
+  CeresEstimatorOptions co;
+  co.formulation = CeresEstimatorOptions::Formulation::kSingleShooting;
+  const SolveReport shooting = CeresEstimator(form, co).Solve();
+  ASSERT_EQ(shooting.status, SolveStatus::kConverged) << shooting.reason;
+  EXPECT_DOUBLE_EQ(shooting.theta(2), 0.4);
+  EXPECT_LT(ShootingKktViolation(form, shooting), 1e-6) << shooting.reason;
+}
+
+// An unstable model in single shooting: the pendulum released near upright over a 2.5 s window
+// (e-folding time about 0.32 s), from a far θ guess, so the rollout's residuals grow like
+// e^{λt}. Whatever Ceres reports for several stopping tolerances, it is `converged` only where
+// the independent first-order check holds.
+TEST(LeastSquares, CeresSingleShootingOnAnUnstableModelConvergesOnlyAtAMinimum) {
+  EstimationWindow w = PendulumWindow(0.01, 5);
+  const int H = static_cast<int>(w.controls.cols());
+  const Vector theta_true = (Vector(3) << 1.0, 1.0, 0.1).finished();
+  Matrix X(2, H + 1);
+  X.col(0) << 3.1, 0.0;
+  w.controls.setZero();
+  for (int t = 0; t < H; ++t) w.dynamics[t]->Evaluate(X.col(t), w.controls.col(t), theta_true, X.col(t + 1));
+  std::mt19937 rng(5);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  w.measurements = X + 0.01 * Matrix::NullaryExpr(2, H + 1, [&] { return gauss(rng); });
+  w.arrival_state = w.measurements.col(0);
+  w.theta_guess << 3.0, 0.4, 1.0;
+  w.x0_guess = w.measurements.col(0) + Vector::Constant(2, 0.05);
+  const LeastSquaresForm form(w);
+  int converged = 0;
+  for (const double tolerance : {1e-14, 1e-8, 1e-4, 1e-2}) {
+    CeresEstimatorOptions co;
+    co.formulation = CeresEstimatorOptions::Formulation::kSingleShooting;
+    co.parameter_tolerance = co.function_tolerance = tolerance;
+    const SolveReport fit = CeresEstimator(form, co).Solve();
+    if (fit.status != SolveStatus::kConverged) continue;
+    ++converged;
+    // 1e-4: the status' test is MINPACK's scale-free cosine (1e-6); x_0's columns are ~1e3
+    // times θ's here, so a cosine of 1e-6 allows a plain derivative of some 1e-5 of the cost.
+    EXPECT_LT(ShootingKktViolation(form, fit), 1e-4) << tolerance << ": " << fit.reason;
+  }
+  EXPECT_GE(converged, 1);  // with the default tolerances at least
+  std::printf("unstable single shooting: converged for %d of 4 stopping tolerances\n", converged);
+}
+
 TEST(LeastSquares, BadWindowsNameTheField) {
   auto field_of = [](const EstimationWindow& w) {
     try {

@@ -198,6 +198,8 @@ namespace {
 // bound with the gradient pushing it outward is not counted). 0 at a zero residual. Unlike the
 // gradient it does not scale with the residuals or the parameters, and it is 0 at a Gauss-Newton
 // fixed point even when the Jacobian is a finite-difference one.
+constexpr int kActiveSetRounds = 5;  // each round fixes the bound-held set anew (HeldByBounds)
+
 double MaxGradientCosine(ceres::Problem& problem) {
   ceres::Problem::EvaluateOptions options;
   problem.GetParameterBlocks(&options.parameter_blocks);
@@ -227,6 +229,22 @@ double MaxGradientCosine(ceres::Problem& problem) {
     }
   }
   return worst;
+}
+
+// The components of a bounded block that a bound holds: on the bound, with the gradient of
+// the cost pointing out of the box (descent moves along −g).
+std::vector<int> HeldByBounds(ceres::Problem& problem, double* block) {
+  ceres::Problem::EvaluateOptions options;
+  options.parameter_blocks = {block};  // the other blocks are held at their values
+  double cost = 0.0;
+  std::vector<double> gradient;
+  std::vector<int> held;
+  if (!problem.Evaluate(options, &cost, nullptr, &gradient, nullptr)) return held;
+  for (int i = 0; i < static_cast<int>(gradient.size()); ++i)
+    if ((gradient[i] > 0.0 && block[i] <= problem.GetParameterLowerBound(block, i)) ||
+        (gradient[i] < 0.0 && block[i] >= problem.GetParameterUpperBound(block, i)))
+      held.push_back(i);
+  return held;
 }
 }  // namespace
 
@@ -312,16 +330,54 @@ SolveReport CeresEstimator::SolveUnchecked(const Matrix& states, const Vector& t
   o.logging_type = options_.verbose ? ceres::PER_MINIMIZER_ITERATION : ceres::SILENT;
   ceres::Solver::Summary summary;
   ceres::Solve(o, &problem, &summary);
+  const double initial_cost = summary.initial_cost;
+  double evaluation_s = 0.0, linear_solver_s = 0.0;
+  int evaluations = 0;
+  auto record = [&](const ceres::Solver::Summary& s) {
+    const int first = report.history.empty() ? 0 : report.history.back().iteration + 1;
+    for (size_t k = report.history.empty() ? 0 : 1; k < s.iterations.size(); ++k) {  // each round repeats its start
+      const auto& it = s.iterations[k];
+      report.history.push_back({first + it.iteration - (report.history.empty() ? 0 : 1), it.cumulative_time_in_seconds,
+                                it.cost, 0.0, it.gradient_max_norm, it.step_is_successful ? 1.0 : 0.0,
+                                1.0 / std::max(it.trust_region_radius, 1e-300)});
+    }
+    evaluation_s += s.residual_evaluation_time_in_seconds + s.jacobian_evaluation_time_in_seconds;
+    linear_solver_s += s.linear_solver_time_in_seconds;
+    evaluations += s.num_residual_evaluations;
+  };
+  record(summary);
   // Now, while the parameter blocks still point into X and θ (single shooting replaces X below).
-  const bool stopped_on_step_or_cost = summary.termination_type == ceres::CONVERGENCE &&
-                                       summary.message.find("Gradient tolerance") == std::string::npos;
-  const double cosine = stopped_on_step_or_cost ? MaxGradientCosine(problem) : 0.0;
+  auto stopped_on_step_or_cost = [](const ceres::Solver::Summary& s) {
+    return s.termination_type == ceres::CONVERGENCE && s.message.find("Gradient tolerance") == std::string::npos;
+  };
+  double cosine = stopped_on_step_or_cost(summary) ? MaxGradientCosine(problem) : 0.0;
+  // Ceres keeps bounds by projecting its steps. When the step points through a bound the
+  // projection can shrink it to nothing, and Ceres stops on the parameter tolerance away from
+  // the minimum (a pendulum fit with its damping on the bound stalled at twice the optimal
+  // cost). Then the θ components the bounds hold (on a bound, gradient pointing out) are fixed
+  // and the rest solved again: an active-set outer loop, whose set is rebuilt every round, so a
+  // component whose gradient turns inward is released.
+  std::vector<int> held;
+  for (int round = 0; round < kActiveSetRounds && np > 0 && w.theta_bounds.size() &&
+                      summary.termination_type == ceres::CONVERGENCE && !(cosine <= options_.stationarity_tolerance);
+       ++round) {
+    const std::vector<int> now_held = HeldByBounds(problem, theta.data());
+    if (now_held.empty() || now_held == held) break;
+    held = now_held;
+    if (static_cast<int>(held.size()) == np)
+      problem.SetParameterBlockConstant(theta.data());
+    else
+      problem.SetManifold(theta.data(), new ceres::SubsetManifold(np, held));
+    ceres::Solve(o, &problem, &summary);
+    problem.SetParameterBlockVariable(theta.data());
+    problem.SetManifold(theta.data(), nullptr);
+    record(summary);
+    cosine = summary.termination_type == ceres::CONVERGENCE ? MaxGradientCosine(problem) : cosine;
+  }
+  const bool checked_for_stationarity = stopped_on_step_or_cost(summary) || !held.empty();
 
-  for (const auto& it : summary.iterations)
-    report.history.push_back({it.iteration, it.cumulative_time_in_seconds, it.cost, 0.0, it.gradient_max_norm,
-                              it.step_is_successful ? 1.0 : 0.0, 1.0 / std::max(it.trust_region_radius, 1e-300)});
-  report.iterations = summary.iterations.empty() ? 0 : static_cast<int>(summary.iterations.size()) - 1;
-  report.function_evaluations = summary.num_residual_evaluations;
+  report.iterations = report.history.empty() ? 0 : report.history.back().iteration;
+  report.function_evaluations = evaluations;
   switch (summary.termination_type) {
     case ceres::CONVERGENCE: report.status = SolveStatus::kConverged; break;
     case ceres::NO_CONVERGENCE: report.status = SolveStatus::kMaxIterations; break;
@@ -329,6 +385,7 @@ SolveReport CeresEstimator::SolveUnchecked(const Matrix& states, const Vector& t
     default: report.status = SolveStatus::kNumericalFailure; break;
   }
   report.reason = "Ceres: " + summary.message;
+  if (!held.empty()) report.reason += " (after fixing " + std::to_string(held.size()) + " theta component(s) on their bounds)";
   report.cost = summary.final_cost;
   if (shooting) X = form_.Rollout(X.col(0), theta);
   report.states = X;
@@ -345,9 +402,9 @@ SolveReport CeresEstimator::SolveUnchecked(const Matrix& states, const Vector& t
   // iteration reaches away from a minimum (from a far guess Ceres stopped at gradient 2.4):
   // such a stop is converged only if MINPACK's scale-free test holds there too, or if the fit
   // is a zero-residual one (where the cosine between round-off residuals and J means nothing).
-  if (report.status == SolveStatus::kConverged && stopped_on_step_or_cost) {
+  if (report.status == SolveStatus::kConverged && checked_for_stationarity) {
     const double zero_residual = options_.zero_residual_tolerance * options_.zero_residual_tolerance *
-                                 std::max(1.0, summary.initial_cost);  // costs are ½‖r‖²
+                                 std::max(1.0, initial_cost);  // costs are ½‖r‖²
     if (!(cosine <= options_.stationarity_tolerance) && !(summary.final_cost <= zero_residual)) {
       report.status = SolveStatus::kNumericalFailure;
       char text[200];
@@ -360,8 +417,8 @@ SolveReport CeresEstimator::SolveUnchecked(const Matrix& states, const Vector& t
   }
   if (w.theta_bounds.size())
     report.max_bound_violation = w.theta_bounds.Violation(theta);
-  report.timing.derivatives_s = summary.residual_evaluation_time_in_seconds + summary.jacobian_evaluation_time_in_seconds;
-  report.timing.backward_s = summary.linear_solver_time_in_seconds;
+  report.timing.derivatives_s = evaluation_s;
+  report.timing.backward_s = linear_solver_s;
   report.timing.total_s = SecondsSince(start);
   return report;
 }
