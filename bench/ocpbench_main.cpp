@@ -11,8 +11,10 @@
 //   ocpbench run --task a,b --solver x,y [--horizon 50,100] [--repeats 5] --out results/x.csv
 //                [--history h.csv] [--trajectories t.csv] [--set solver.option=value ...]
 //                [--integrator rk4] [--init task|continuation] [--shard K/N] [--no-warmup] [-q]
-//   ocpbench plan bench/plans/default.yaml [--shard K/N] [-q]
-//   ocpbench merge a.csv b.csv ... -o all.csv
+//   ocpbench plan bench/plans/default.yaml [--shard K/N] [--resume] [-q]
+//   ocpbench plan bench/plans/default.yaml --count  the number of cases (the most shards)
+//   ocpbench merge a.csv b.csv ... -o all.csv      result tables, or history / trajectory tables
+//   ocpbench merge --plan PLAN --shards N          all of a plan's shard files (shard_merge.h)
 //
 // With --shard K/N (N > 1) the output names get ".shardKofN" before their extension, so the N
 // array jobs of a sweep write distinct files for `merge`.
@@ -20,6 +22,8 @@
 
 #include <cstdio>
 #include <exception>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <random>
 
@@ -27,6 +31,7 @@
 #include "cli/benchmark_plan.h"
 #include "cli/plan_runner.h"
 #include "cli/results_csv.h"
+#include "cli/shard_merge.h"
 #include "ocp/derivative_check.h"
 #include "problems/registry.h"
 #include "solver_registry.h"
@@ -126,7 +131,12 @@ int RunPlan(BenchmarkPlan plan, const std::string& shard_text, bool quiet, bool 
   plan.history = ShardedName(plan.history, shard);
   plan.trajectories = ShardedName(plan.trajectories, shard);
   const auto all = ocp::bench::ExpandPlan(plan);
+  // More shards than cases would leave header-only shards that look like finished ones.
+  if (shard.count > static_cast<int>(all.size()))
+    throw PlanError("--shard " + shard_text + ": the plan has " + std::to_string(all.size()) + " case(s), so at most " +
+                    std::to_string(all.size()) + " shards (`ocpbench plan PLAN --count` prints it)");
   const auto cases = ocp::bench::SelectShard(all, shard);
+  const ocp::bench::ShardIdentity identity = ocp::bench::IdentityOf(all, plan, shard);
   if (plan.output.empty())
     throw PlanError((plan.source.empty() ? std::string("the plan") : plan.source) + " has no output file");
   ocp::bench::RequireRegularFile(plan.output, "output");
@@ -134,9 +144,10 @@ int RunPlan(BenchmarkPlan plan, const std::string& shard_text, bool quiet, bool 
   ocp::bench::CheckOutputPaths(
       {plan.output, plan.history, plan.trajectories, base + "_summary.csv", base + "_summary.md"});
   if (!quiet)
-    std::fprintf(stderr, "plan %s: %zu of %zu cases (shard %d/%d), %d repeats%s\n", plan.name.c_str(), cases.size(),
-                 all.size(), shard.index, shard.count, plan.repeats, plan.warmup ? " after a warm-up" : "");
-  const auto output = ocp::bench::RunPlan(plan, cases, quiet);
+    std::fprintf(stderr, "plan %s (%s): %zu of %zu cases (shard %d/%d), %d repeats%s\n", plan.name.c_str(),
+                 identity.plan_hash.c_str(), cases.size(), all.size(), shard.index, shard.count, plan.repeats,
+                 plan.warmup ? " after a warm-up" : "");
+  const auto output = ocp::bench::RunPlan(plan, cases, quiet, &identity);
   ocp::bench::WriteSummary(output.rows, base + "_summary.csv", base + "_summary.md");
   if (output.interrupting_signal != 0) {
     std::fprintf(stderr,
@@ -166,43 +177,54 @@ std::vector<std::string> SplitCommas(const std::string& text, const std::string&
   return items;
 }
 
-// Joins result tables. A case (task, horizon, integrator, solver, variant, repeat) in two rows
-// is an error naming both places (`merge a.csv a.csv` duplicated every row); with
-// replace_duplicates the later row replaces the earlier and the count is reported.
-int Merge(const std::vector<std::string>& inputs, const std::string& output, bool replace_duplicates) {
-  std::vector<ocp::bench::ResultRow> rows;
-  std::map<std::string, std::pair<size_t, std::string>> seen;  // case → (row, where)
-  int replaced = 0;
-  for (const std::string& path : inputs) {
-    std::vector<int> lines;
-    const auto part = ocp::bench::ReadResultCsv(path, &lines);
-    for (size_t i = 0; i < part.size(); ++i) {
-      const auto& r = part[i];
-      const std::string key = r.at("task") + "|" + r.at("horizon") + "|" + r.at("integrator") + "|" + r.at("solver") +
-                              "|" + r.at("variant") + "|" + r.at("repeat");
-      const std::string where = path + ":" + std::to_string(lines[i]);
-      const auto it = seen.find(key);
-      if (it == seen.end()) {
-        seen.emplace(key, std::make_pair(rows.size(), where));
-        rows.push_back(r);
-      } else if (replace_duplicates) {
-        rows[it->second.first] = r;
-        it->second.second = where;
-        ++replaced;
-      } else {
-        throw PlanError("the case " + r.at("task") + " T=" + r.at("horizon") + " " + r.at("solver") + " [" +
-                        r.at("variant") + "] repeat " + r.at("repeat") + " is in " + it->second.second + " and " +
-                        where + " (--replace-duplicates keeps the later)");
+// Joins result tables (shard_merge.h has the checks), or history / trajectory tables when
+// the first input is one. With a plan and a shard count, the inputs are that plan's shard
+// files and every table the plan writes is merged into the plan's own output names.
+int Merge(std::vector<std::string> inputs, std::string output, const std::string& plan_path, int shards,
+          bool replace_duplicates) {
+  ocp::bench::MergeOptions options;
+  options.replace_duplicates = replace_duplicates;
+  if (!plan_path.empty()) {
+    if (!inputs.empty()) throw PlanError("merge: give either input files or --plan with --shards, not both");
+    if (shards < 1) throw PlanError("merge --plan: --shards N (the N the shards ran with) is required");
+    const BenchmarkPlan plan = ocp::bench::LoadPlan(plan_path);
+    const auto all = ocp::bench::ExpandPlan(plan);
+    if (shards > static_cast<int>(all.size()))
+      throw PlanError("merge --plan: " + plan_path + " has " + std::to_string(all.size()) + " case(s), not " +
+                      std::to_string(shards) + " shards");
+    if (plan.output.empty()) throw PlanError(plan_path + " has no output file");
+    options.expected_plan_hash = ocp::bench::IdentityOf(all, plan, {}).plan_hash;
+    if (output.empty()) output = plan.output;
+    auto shard_files = [&](const std::string& path) {
+      std::vector<std::string> files;
+      for (int k = 0; k < shards; ++k) {
+        files.push_back(ShardedName(path, {k, shards}));
+        if (!std::filesystem::exists(files.back()))
+          throw PlanError("shard " + std::to_string(k) + " of " + std::to_string(shards) + ": '" + files.back() +
+                          "' does not exist (never ran, or still pending?)");
       }
+      return files;
+    };
+    const auto rows = ocp::bench::MergeResultTables(shard_files(plan.output), output, options);
+    std::fprintf(stderr, "merged %d shards of plan %s (%s): %zu rows into %s\n", shards, plan.name.c_str(),
+                 options.expected_plan_hash.c_str(), rows.size(), output.c_str());
+    for (const std::string* detail : {&plan.history, &plan.trajectories}) {
+      if (detail->empty()) continue;
+      const size_t n = ocp::bench::MergeDetailTables(shard_files(*detail), *detail);
+      std::fprintf(stderr, "merged %d shards: %zu rows into %s\n", shards, n, detail->c_str());
     }
+    return 0;
   }
-  if (replaced > 0) std::fprintf(stderr, "merge: %d duplicate rows replaced by later ones\n", replaced);
-  ocp::bench::FinalizeRows(rows);  // cost gaps across all shards, one sort order
-  ocp::bench::RequireRegularFile(output, "output");
-  const std::string base = StripCsv(output);
-  ocp::bench::CheckOutputPaths({output, base + "_summary.csv", base + "_summary.md"});
-  ocp::bench::WriteResultCsv(output, rows);
-  ocp::bench::WriteSummary(rows, base + "_summary.csv", base + "_summary.md");
+  if (inputs.empty()) throw PlanError("merge: no inputs (files, or --plan PLAN --shards N)");
+  if (output.empty()) throw PlanError("merge: --out is required with input files");
+  std::string header;
+  std::getline(std::ifstream(inputs.front()), header);
+  if (header.rfind("task,horizon,integrator,solver,variant,", 0) == 0) {  // history or trajectories
+    const size_t n = ocp::bench::MergeDetailTables(inputs, output);
+    std::fprintf(stderr, "merged %zu files, %zu rows into %s\n", inputs.size(), n, output.c_str());
+    return 0;
+  }
+  const auto rows = ocp::bench::MergeResultTables(inputs, output, options);
   std::fprintf(stderr, "merged %zu files, %zu rows into %s\n", inputs.size(), rows.size(), output.c_str());
   return 0;
 }
@@ -258,10 +280,17 @@ int main(int argc, char** argv) {
   plan_cmd->add_flag("-q,--quiet", quiet, "no progress on stderr");
   plan_cmd->add_flag("--resume", resume, "keep the rows already in the plan's output and run only the missing repeats");
 
+  bool count = false;
+  plan_cmd->add_flag("--count", count, "print the plan's number of cases (the most shards it takes) and exit");
+
   auto* merge = app.add_subcommand("merge", "merge result CSVs (e.g. shards) into one table");
   std::vector<std::string> inputs;
-  merge->add_option("inputs", inputs, "result CSVs")->required();
-  merge->add_option("-o,--out", out, "merged CSV")->required();
+  std::string merge_plan;
+  int merge_shards = 0;
+  merge->add_option("inputs", inputs, "result CSVs, or history / trajectory CSVs");
+  merge->add_option("-o,--out", out, "merged CSV (with --plan: default the plan's output)");
+  merge->add_option("--plan", merge_plan, "merge this plan's shard files (its output, history, trajectories)");
+  merge->add_option("--shards", merge_shards, "with --plan: the N the shards ran with");
   bool replace_duplicates = false;
   merge->add_flag("--replace-duplicates", replace_duplicates, "a case in two inputs: keep the later row (default: error)");
 
@@ -324,8 +353,12 @@ int main(int argc, char** argv) {
       }
       return RunPlan(plan, shard, quiet, resume);
     }
+    if (*plan_cmd && count) {
+      std::printf("%zu\n", ocp::bench::ExpandPlan(ocp::bench::LoadPlan(plan_path)).size());
+      return 0;
+    }
     if (*plan_cmd) return RunPlan(ocp::bench::LoadPlan(plan_path), shard, quiet, resume);
-    if (*merge) return Merge(inputs, out, replace_duplicates);
+    if (*merge) return Merge(inputs, out, merge_plan, merge_shards, replace_duplicates);
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "ocpbench: out of memory (a horizon or plan too large for this machine?)\n");
     return 2;

@@ -66,7 +66,7 @@ if(TARGET ocpbench)
       "bad_value|solve --task lqr --solver ipopt --set ipopt.tolerance=small|'small' is not a number"
       "malformed_plan|plan ${CMAKE_CURRENT_BINARY_DIR}/malformed_plan.yaml|malformed_plan.yaml:4:"
       "shard_out_of_range|plan ${PROJECT_SOURCE_DIR}/bench/plans/default.yaml --shard 3/2|out of range"
-      "unwritable_output|run --task lqr --solver ddp --out /nonexistent/dir/x.csv -q|cannot write"
+      "unwritable_output|run --task lqr --solver ddp --out /etc/hostname/dir/x.csv -q|cannot create the folder"
       "bad_horizon|run --task lqr --solver ddp --horizon 10,x --out x.csv|'x' is not a non-negative integer")
   foreach(case IN LISTS cli_bad_inputs)
     string(REPLACE "|" ";" fields "${case}")

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -82,6 +83,23 @@ TEST(CliProcess, BadInputExitsTwoNamingTheCulprit) {
   WriteAll(dir + "/bad_header.csv", "task,solver\nlqr,ddp\n");
   WriteAll(dir + "/short_row.csv", good.substr(0, good.find('\n') + 1) + "lqr,default,shooting\n");
   WriteAll(dir + "/empty.csv", "");
+  // Shard faults: a header-only table, a partial one, one of an older schema, a shard set with
+  // a member missing, and one whose other member is stale (another plan: 2 repeats, not 1).
+  const std::string header = good.substr(0, good.find('\n') + 1);
+  WriteAll(dir + "/header_only.csv", header);
+  WriteAll(dir + "/partial.csv", good.substr(0, good.rfind('\n', good.size() - 2) + 1));
+  {
+    std::string old = "";
+    std::istringstream lines(good);
+    for (std::string line; std::getline(lines, line);) {
+      for (int k = 0; k < 3; ++k) line = line.substr(0, line.rfind(','));
+      old += line + "\n";
+    }
+    WriteAll(dir + "/old_schema.csv", old);
+  }
+  const std::string shard_run = "run --task lqr --solver ddp,ilqr --no-warmup -q --out " + dir + "/sh.csv";
+  ASSERT_EQ(RunCli(shard_run + " --repeats 1 --shard 0/2").exit_code, 0);
+  ASSERT_EQ(RunCli(shard_run + " --repeats 2 --shard 1/2").exit_code, 0);
   // Plans broken in one way each.
   const std::string runs = "runs:\n  - task: lqr\n    solvers: [ddp]\n";
   const std::vector<std::pair<std::string, std::string>> plans = {
@@ -123,7 +141,7 @@ TEST(CliProcess, BadInputExitsTwoNamingTheCulprit) {
       {"run --task pendulum --solver ddp --shard x" + out, 2, "--shard 'x'"},
       {"run --task pendulum --solver ddp --out " + dir + "/s.csv --history " + dir + "/s.csv -q", 2, "name the same file"},
       {"run --task pendulum --solver ddp --out " + dir + " -q", 2, "is a directory"},
-      {"run --task pendulum --solver ddp --out " + dir + "/no/such/folder/s.csv -q", 2, "cannot write"},
+      {"run --task pendulum --solver ddp --out " + dir + "/good.csv/folder/s.csv -q", 2, "cannot create the folder"},
       {"run --task pendulum --solver ddp --init sideways" + out, 2, "sideways"},
       {"plan " + dir + "/no_such_plan.yaml", 2, "no_such_plan.yaml"},
       {"merge " + dir + "/no_such.csv -o " + dir + "/m.csv", 2, "no_such.csv"},
@@ -165,6 +183,17 @@ TEST(CliProcess, BadInputExitsTwoNamingTheCulprit) {
       {"merge " + dir + "/short_row.csv -o " + dir + "/m.csv", 2, "short_row.csv:2:"},
       {"merge " + dir + "/empty.csv -o " + dir + "/m.csv", 2, "empty.csv:1"},
       {"merge -o " + dir + "/m.csv", 2, "inputs"},
+      {"merge " + dir + "/header_only.csv -o " + dir + "/m.csv", 2, "header_only.csv: holds no rows"},
+      {"merge " + dir + "/partial.csv -o " + dir + "/m.csv", 2, "is partial: 1 of its 2 rows"},
+      {"merge " + dir + "/old_schema.csv -o " + dir + "/m.csv", 2, "written by an older ocpbench"},
+      {"merge " + dir + "/sh.shard0of2.csv -o " + dir + "/m.csv", 2, "shard(s) 1 of 2 missing"},
+      {"merge " + dir + "/sh.shard0of2.csv " + dir + "/sh.shard1of2.csv -o " + dir + "/m.csv", 2, "missing"},
+      {"merge --plan " + dir + "/no_runs.yaml", 2, "--shards"},
+      {"merge --plan " + dir + "/unknown_key.yaml --shards 2", 2, "unknown_key.yaml"},
+      {"merge " + dir + "/good.csv --plan " + dir + "/no_runs.yaml --shards 2", 2, "not both"},
+      {"merge " + dir + "/good.csv", 2, "--out is required"},
+      {"run --task lqr --solver ddp --shard 1/3" + out, 2, "the plan has 1 case(s), so at most 1 shards"},
+      {"run --task lqr --solver ddp --resume --out " + dir + "/good.csv -q", 2, "--resume: '" + dir + "/good.csv' holds rows of plan"},
   };
   for (const auto& [name, text] : plans) {
     // The plan's line where it applies, its file always.

@@ -11,6 +11,7 @@
 #include "cli/initialization.h"
 #include "cli/plan_runner.h"
 #include "cli/results_csv.h"
+#include "cli/shard_merge.h"
 #include "problems/registry.h"
 
 namespace ocp::bench {
@@ -220,18 +221,19 @@ TEST(Cli, TinyPlanEndToEndAndShardMerge) {
   EXPECT_TRUE(zero_gap);
   EXPECT_TRUE(variant);
 
-  // Two shards, merged, give the same rows (time columns aside).
-  std::vector<ResultRow> merged;
+  // Two shards, merged, give the same rows (time columns aside), the plan's identity included.
+  std::vector<std::string> shard_files;
   for (int k = 0; k < 2; ++k) {
     BenchmarkPlan part = plan;
     part.output = TempPath("shard" + std::to_string(k) + ".csv");
     part.history.clear();
-    RunPlan(part, SelectShard(cases, {k, 2}), true);
-    const auto rows_k = ReadResultCsv(part.output);
-    merged.insert(merged.end(), rows_k.begin(), rows_k.end());
-    std::remove(part.output.c_str());
+    const ShardIdentity identity = IdentityOf(cases, plan, {k, 2});
+    RunPlan(part, SelectShard(cases, {k, 2}), true, &identity);
+    shard_files.push_back(part.output);
   }
-  FinalizeRows(merged);
+  const std::vector<ResultRow> merged = MergeResultTables(shard_files, TempPath("merged.csv"), {});
+  for (const std::string& f : shard_files) std::remove(f.c_str());
+  for (const char* f : {"merged.csv", "merged_summary.csv", "merged_summary.md"}) std::remove(TempPath(f).c_str());
   ASSERT_EQ(merged.size(), rows.size());
   const std::set<std::string> timing = {"wall_ms", "ms_per_iteration", "derivatives_ms", "backward_ms", "forward_ms",
                                         "date"};
@@ -249,8 +251,8 @@ TEST(Cli, CsvRoundTripsQuotedFields) {
   EXPECT_EQ(SplitCsvLine("a,\"b,c\",\"d\"\"e\",,f"), (std::vector<std::string>{"a", "b,c", "d\"e", "", "f"}));
   EXPECT_NE(ErrorOf([] { ReadResultCsv("/nonexistent/x.csv"); }).find("cannot read"), std::string::npos);
   BenchmarkPlan plan = PlanWith("  - task: lqr\n    solvers: [ddp]\n");
-  plan.output = "/nonexistent/dir/x.csv";
-  EXPECT_NE(ErrorOf([&] { RunPlan(plan, ExpandPlan(plan), true); }).find("cannot write"), std::string::npos);
+  plan.output = "/etc/hostname/dir/x.csv";  // under a file: no folder can be made there
+  EXPECT_NE(ErrorOf([&] { RunPlan(plan, ExpandPlan(plan), true); }).find("cannot create the folder"), std::string::npos);
 }
 
 }  // namespace

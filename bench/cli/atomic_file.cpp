@@ -93,6 +93,9 @@ void CheckOutputPaths(const std::vector<std::string>& paths) {
       if (other == key) throw std::runtime_error("outputs '" + name + "' and '" + p + "' name the same file");
     seen.emplace_back(key, p);
     if (fs::is_directory(key, error)) throw std::runtime_error("output '" + p + "' is a directory");
+    const fs::path folder = fs::absolute(p).parent_path();
+    if (!fs::exists(folder, error) && !fs::create_directories(folder, error))
+      throw std::runtime_error("cannot create the folder '" + folder.string() + "' for output '" + p + "'");
     const fs::path target = LinkTarget(p);
     if (IsSpecialFile(target)) {  // opened only when written: opening a FIFO waits for its reader
       if (::access(target.c_str(), W_OK) != 0) throw std::runtime_error("cannot write '" + p + "'");

@@ -37,7 +37,8 @@ class AtomicFile {
 };
 
 // Throws std::runtime_error unless the non-empty paths name different files (as resolved on
-// disk: "a.csv" and "./a.csv" are one) and each one's folder takes a new file. Called before
+// disk: "a.csv" and "./a.csv" are one) and each one's folder takes a new file (a missing folder
+// is created, as `results/` on a fresh checkout or a cluster's scratch space). Called before
 // the first solve, so that a bad output is found in a second, not after the run.
 void CheckOutputPaths(const std::vector<std::string>& paths);
 

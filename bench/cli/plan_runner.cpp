@@ -3,6 +3,7 @@
 #include <csignal>
 
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <filesystem>
@@ -147,9 +148,33 @@ std::vector<Case> SelectShard(const std::vector<Case>& cases, const Shard& shard
   return selected;
 }
 
-RunOutput RunPlan(const BenchmarkPlan& plan, const std::vector<Case>& cases, bool quiet) {
+std::string PlanHash(const std::vector<Case>& all_cases, int repeats, bool warmup) {
+  std::uint64_t hash = 14695981039346656037ull;  // FNV-1a offset basis
+  auto mix = [&hash](const std::string& text) {
+    for (const char c : text + '\x1f') {  // unit separator: "ab","c" and "a","bc" differ
+      hash ^= static_cast<unsigned char>(c);
+      hash *= 1099511628211ull;  // FNV prime
+    }
+  };
+  mix("repeats=" + std::to_string(repeats) + (warmup ? ";warmup" : ""));
+  for (const Case& c : all_cases)
+    for (const std::string& field : {c.task, std::to_string(c.horizon), c.integrator, c.solver, c.variant}) mix(field);
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
+  return text;
+}
+
+ShardIdentity IdentityOf(const std::vector<Case>& all_cases, const BenchmarkPlan& plan, const Shard& shard) {
+  return {PlanHash(all_cases, plan.repeats, plan.warmup), shard,
+          static_cast<int>(SelectShard(all_cases, shard).size()) * plan.repeats};
+}
+
+RunOutput RunPlan(const BenchmarkPlan& plan, const std::vector<Case>& cases, bool quiet,
+                  const ShardIdentity* given_identity) {
   if (plan.output.empty())
     throw PlanError((plan.source.empty() ? std::string("the plan") : plan.source) + " has no output file");
+  const ShardIdentity identity = given_identity ? *given_identity : IdentityOf(cases, plan, Shard{});
+  const std::string shard_name = std::to_string(identity.shard.index) + "/" + std::to_string(identity.shard.count);
   // Check every output first: an unwritable or doubly named path fails before hours of computing.
   CheckOutputPaths({plan.output, plan.history, plan.trajectories});
   std::unique_ptr<AtomicFile> history_file, trajectories_file;
@@ -176,6 +201,10 @@ RunOutput RunPlan(const BenchmarkPlan& plan, const std::vector<Case>& cases, boo
   };
   if (plan.resume && std::filesystem::exists(plan.output)) {
     for (ResultRow& r : ReadResultCsv(plan.output)) {
+      if (r.at("plan_hash") != identity.plan_hash || r.at("shard") != shard_name)
+        throw PlanError("--resume: '" + plan.output + "' holds rows of plan " + r.at("plan_hash") + " shard " +
+                        r.at("shard") + ", this run is plan " + identity.plan_hash + " shard " + shard_name +
+                        " (the plan or the sharding changed); remove it or run without --resume");
       done.insert(case_key(r.at("task"), std::stoi(r.at("horizon")), r.at("integrator"), r.at("solver"),
                            r.at("variant"), std::stoi(r.at("repeat"))));
       if (!(r.at("status") == "converged" || r.at("status") == "max_iterations")) ++output.unusable;
@@ -203,7 +232,8 @@ RunOutput RunPlan(const BenchmarkPlan& plan, const std::vector<Case>& cases, boo
     RunContext context{c.task,         c.variant,         FindSolver(c.solver).form,
                        c.solver,       c.integrator,      ThetaMode(c.solver, problem),
                        problem.horizon(), problem.nx(),   problem.nu(),
-                       problem.np(),   0};
+                       problem.np(),   0,
+                       identity.plan_hash, shard_name, identity.rows};
     int finished = 0, missing = 0;
     for (int repeat = 0; repeat < plan.repeats; ++repeat)
       if (!done.count(case_key(c.task, problem.horizon(), c.integrator, c.solver, c.variant, repeat))) ++missing;

@@ -37,6 +37,21 @@ std::vector<Case> ExpandPlan(const BenchmarkPlan& plan);
 // The cases of one shard.
 std::vector<Case> SelectShard(const std::vector<Case>& cases, const Shard& shard);
 
+// A fingerprint of the whole plan — every case's task, horizon, integrator, solver, variant
+// (settings and initialisation) in plan order, the repeats and the warm-up — as 16 hex digits
+// (FNV-1a, 64 bits). Every shard of a plan records the same one; a shard left from an edited
+// plan records another.
+std::string PlanHash(const std::vector<Case>& all_cases, int repeats, bool warmup);
+
+// What a run's rows say of the run (results_csv.h: plan_hash, shard, shard_rows).
+struct ShardIdentity {
+  std::string plan_hash;
+  Shard shard;
+  int rows = 0;  // the rows of the complete shard: its cases × repeats
+};
+// The identity of shard `shard` of a plan whose cases are `all_cases`.
+ShardIdentity IdentityOf(const std::vector<Case>& all_cases, const BenchmarkPlan& plan, const Shard& shard);
+
 constexpr int kMaxHistoryRows = 1000;
 
 struct RunOutput {
@@ -53,6 +68,10 @@ struct RunOutput {
 // Outputs: all checked before the first solve (CheckOutputPaths), each written as an AtomicFile.
 // On SIGINT or SIGTERM the solve under way finishes and the run stops there: the tables hold
 // every finished row and interrupting_signal says why (a second signal ends the process at once).
-RunOutput RunPlan(const BenchmarkPlan& plan, const std::vector<Case>& cases, bool quiet);
+// `identity` is written into every row; --resume keeps only rows of the same identity and
+// refuses an output written by another plan or shard. Without one, the cases are taken as the
+// whole plan (unsharded).
+RunOutput RunPlan(const BenchmarkPlan& plan, const std::vector<Case>& cases, bool quiet,
+                  const ShardIdentity* identity = nullptr);
 
 }  // namespace ocp::bench

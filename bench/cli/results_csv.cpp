@@ -92,7 +92,7 @@ const std::vector<std::string>& ResultColumns() {
       "function_evaluations",            "cost",         "cost_gap",    "max_defect",
       "max_bound_violation",             "stationarity", "wall_ms",     "ms_per_iteration",
       "derivatives_ms", "backward_ms",   "forward_ms",   "theta",       "git_revision",
-      "compiler_flags", "date"};
+      "compiler_flags", "date",          "plan_hash",    "shard",       "shard_rows"};
   return columns;
 }
 
@@ -133,6 +133,9 @@ ResultRow MakeResultRow(const RunContext& c, const SolveReport& r) {
   row.at("git_revision") = GitRevision();
   row.at("compiler_flags") = OCPBENCH_COMPILER " " OCPBENCH_BUILD_FLAGS;
   row.at("date") = UtcNow();
+  row.at("plan_hash") = c.plan_hash;
+  row.at("shard") = c.shard;
+  row.at("shard_rows") = std::to_string(c.shard_rows);
   return row;
 }
 
@@ -226,13 +229,19 @@ std::vector<ResultRow> ReadResultCsv(const std::string& path, std::vector<int>* 
 
 std::vector<ResultRow> ReadResultCsv(std::istream& in, const std::string& path, std::vector<int>* lines) {
   static const std::vector<std::string> integers = {"horizon", "nx", "nu", "np", "repeat", "iterations",
-                                                    "outer_iterations", "function_evaluations"};
+                                                    "outer_iterations", "function_evaluations", "shard_rows"};
   static const std::vector<std::string> numbers = {"cost", "cost_gap", "max_defect", "max_bound_violation",
                                                    "stationarity", "wall_ms", "ms_per_iteration", "derivatives_ms",
                                                    "backward_ms", "forward_ms"};
   std::string line;
-  if (!std::getline(in, line) || SplitCsvLine(line) != ResultColumns())
+  if (!std::getline(in, line)) throw std::runtime_error(path + ":1: the file is empty (a shard still running, or killed?)");
+  const std::vector<std::string> header = SplitCsvLine(line);
+  if (header != ResultColumns()) {
+    const std::vector<std::string> before_shards(ResultColumns().begin(), ResultColumns().end() - 3);
+    if (header == before_shards)
+      throw std::runtime_error(path + ":1: written by an older ocpbench (no plan_hash, shard, shard_rows columns); run it again");
     throw std::runtime_error(path + ":1: the header is not the ocpbench result schema");
+  }
   std::vector<ResultRow> rows;
   int number = 1;
   while (std::getline(in, line)) {

@@ -8,7 +8,10 @@
 //   converged row with the same task, horizon, integrator and theta_mode; empty if none),
 //   max_defect, max_bound_violation, stationarity, wall_ms, ms_per_iteration,
 //   derivatives_ms, backward_ms (backward pass / KKT factorisation), forward_ms (forward pass /
-//   line search), theta (space-separated), git_revision, compiler_flags, date (UTC, ISO 8601).
+//   line search), theta (space-separated), git_revision, compiler_flags, date (UTC, ISO 8601),
+//   plan_hash (16 hex digits: the whole plan's cases and repeats, PlanHash in plan_runner.h),
+//   shard ("K/N"; "0/1" unsharded) and shard_rows (the rows that shard holds when complete):
+//   what lets merge and --resume refuse a missing, partial or stale shard.
 //
 // Rows are written sorted by (task, horizon, integrator, solver, variant, repeat), so that the
 // merge of shards equals the unsharded run row for row.
@@ -35,6 +38,8 @@ struct ResultRow {
 struct RunContext {
   std::string task, variant, form, solver, integrator, theta_mode;
   int horizon = 0, nx = 0, nu = 0, np = 0, repeat = 0;
+  std::string plan_hash, shard = "0/1";
+  int shard_rows = 0;
 };
 ResultRow MakeResultRow(const RunContext& context, const SolveReport& report);
 
