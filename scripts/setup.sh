@@ -15,6 +15,7 @@ packages=(
   libcli11-dev           # the ocpbench command line
   python3-matplotlib libmujoco-dev     # plots, run with /usr/bin/python3
   clang                  # libFuzzer targets (scripts/fuzz.sh)
+  slurmctld slurmd slurm-client slurm-wlm-basic-plugins munge  # the Slurm test's private cluster (tests/slurm/)
 )
 
 missing=()

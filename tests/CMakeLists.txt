@@ -76,4 +76,9 @@ if(TARGET ocpbench)
     add_test(NAME cli_rejects_${name}
              COMMAND sh -c "out=$($<TARGET_FILE:ocpbench> ${arguments} 2>&1); rc=$?; echo \"$out\"; [ $rc -eq 2 ] && echo \"$out\" | grep -qF \"${message}\"")
   endforeach()
+  # The README's Slurm recipe on a private single-node Slurm (tests/slurm/cluster_test.sh):
+  # skipped, saying why, where Slurm or munge is absent.
+  add_test(NAME slurm_sharded_plan_on_a_private_cluster
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/slurm/cluster_test.sh $<TARGET_FILE:ocpbench>)
+  set_tests_properties(slurm_sharded_plan_on_a_private_cluster PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 )
 endif()
