@@ -8,7 +8,10 @@
 #      `ocpbench merge --plan` refuses, naming the missing shard;
 #   3. a stale shard (the same output written by an edited plan) is refused by merge and by the
 #      resubmitted shard's --resume; once it is removed, `submit.sh --only 2` completes the set
-#      and the tables equal the unsharded run again.
+#      and the tables equal the unsharded run again;
+#   4. a shard requeued while running (scontrol requeue) finishes the solve under way, writes
+#      its finished rows, restarts with --resume keeping them, appends to the same log, and the
+#      merge equals the unsharded run.
 # Stops exactly the daemons it started. Exit 77 (skipped, with the reason) where Slurm or
 # munge is not installed or the test cannot run daemons (not root).
 #
@@ -51,13 +54,14 @@ pids+=($!)
 
 node=$(hostname -s)
 port=$((20000 + RANDOM % 30000))
+# cred_expire=10: a requeued job waits this long before it may start again (default 120 s).
 cat >"$dir/slurm.conf" <<CONF
 ClusterName=ocpbenchtest
 SlurmctldHost=$node
 SlurmctldPort=$port
 SlurmdPort=$((port + 1))
 AuthType=auth/munge
-AuthInfo=socket=$dir/sock/munge.socket
+AuthInfo=socket=$dir/sock/munge.socket,cred_expire=10
 CredType=cred/munge
 SlurmUser=root
 SlurmdUser=root
@@ -178,4 +182,29 @@ submit tiny.yaml --shards 4 --only 2
 [ "$(state_of "$merge")" = COMPLETED ] || fail "run 3: the merge after resubmitting shard 2"
 same "$dir/run2"
 echo "3. stale shard refused by merge and --resume; resubmitted: equal to the unsharded run ($(($(date +%s) - started)) s)"
+# --- 4. a shard requeued while running keeps its finished cases and its log ----------------
+mkdir -p "$dir/run3" "$dir/reference3"
+slow='name: slurm-requeue
+repeats: 2
+warmup: false
+output: results/slow.csv
+runs:
+  - task: cartpole
+    horizons: [100, 150, 300, 350]
+    solvers: [ipopt-fixed-theta]'
+echo "$slow" >"$dir/run3/slow.yaml"
+echo "$slow" >"$dir/reference3/slow.yaml"
+cd "$dir/run3"
+submit slow.yaml --shards 2
+log="slurm-logs/ocpbench-shard-${shards}_0.log"
+for _ in $(seq 600); do grep -q "^\[1/2\].*repeat 2/2" "$log" 2>/dev/null && break; sleep 0.1; done
+grep -q "^\[1/2\].*repeat 2/2" "$log" || fail "run 4: shard 0 did not finish its first case"
+scontrol requeue "${shards}_0"
+[ "$(state_of "$merge")" = COMPLETED ] || fail "run 4: the merge after the requeue"
+grep -q "restart 0" "$log" && grep -q "restart 1" "$log" || fail "run 4: the log does not hold both runs of shard 0"
+grep -q "resume: [1-9][0-9]* rows of results/slow.shard0of2.csv kept" "$log" || fail "run 4: the requeued shard did not resume"
+(cd "$dir/reference3" && "$ocpbench" plan slow.yaml -q) || fail "run 4: the unsharded run"
+/usr/bin/python3 "$repo/tests/slurm/same_tables.py" results/slow.csv "$dir/reference3/results/slow.csv" ||
+  fail "run 4: the merge differs from the unsharded run"
+echo "4. shard 0 requeued while running: resumed ($(grep -o "resume: [0-9]* rows" "$log")), log kept, merge equal ($(($(date +%s) - started)) s)"
 echo "slurm test passed in $(($(date +%s) - started)) s"
