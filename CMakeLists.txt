@@ -91,6 +91,7 @@ add_library(ocp_tasks
   problems/cartpole_estimation.cpp
   problems/cartpole_sto.cpp
   problems/catalyst_mixing.cpp
+  problems/estimation_windows.cpp
   problems/lift_cruise.cpp
   problems/lqr.cpp
   problems/min_time_double_integrator.cpp

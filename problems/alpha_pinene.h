@@ -16,6 +16,7 @@
 
 #include <string>
 
+#include "ocp/integrator.h"
 #include "ocp/least_squares_form.h"
 
 namespace ocp::tasks {
@@ -28,7 +29,10 @@ struct AlphaPineneConstants {
 };
 
 // Reads the data table (default: the project's data/alpha_pinene.csv); throws std::runtime_error
-// naming the file and line on a missing or malformed file.
-EstimationWindow MakeAlphaPineneWindow(const std::string& csv_path = "");
+// naming the file and line on a missing or malformed file. stages = 0: stages of about `grid`
+// minutes (367 in all); otherwise exactly that many, shared among the sample intervals in
+// proportion to their lengths (InvalidProblemError if fewer than the intervals).
+EstimationWindow MakeAlphaPineneWindow(const std::string& csv_path = "", int stages = 0,
+                                       Integrator integrator = Integrator::kRK4);
 
 }  // namespace ocp::tasks

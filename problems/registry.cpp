@@ -10,6 +10,7 @@
 #include "problems/cartpole_estimation.h"
 #include "problems/cartpole_sto.h"
 #include "problems/catalyst_mixing.h"
+#include "problems/estimation_windows.h"
 #include "problems/lift_cruise.h"
 #include "problems/lqr.h"
 #include "problems/min_time_double_integrator.h"
@@ -32,6 +33,12 @@ const std::vector<TaskInfo>& AllTasks() {
        MakeCartpole},
       {"cartpole_estimation", "cartpole parameters from noiseless states under a known force; theta = (m_c, m_p, l)",
        [](const TaskOptions& o) { return MakeCartpoleEstimation(o); }},
+      {"pendulum_window", "MHE window: pendulum theta = (m, l, b) and x_0 from noisy states (sigma 0.01), H stages of 0.05 s",
+       MakePendulumWindowTask},
+      {"cartpole_window", "MHE window: cart-pole theta = (m_c, m_p, l) and x_0 from noisy states (sigma 0.01), H stages of 0.02 s",
+       MakeCartpoleWindowTask},
+      {"alpha_pinene", "COPS alpha-pinene kinetics fit (Box et al. 1973 data): 5 rate constants; published SSQ 19.872",
+       MakeAlphaPineneTask},
       {"cartpole_sto", "cart-pole swing-up then balance, mode durations theta = (d1, d2), d1 + d2 = 4 s",
        MakeCartpoleSto},
       {"acrobot", "elbow-actuated acrobot swing-up (Spong/Drake); theta = (m1, m2, l1, l2)", MakeAcrobot},

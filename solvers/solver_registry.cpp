@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <functional>
 
+#include "ceres/ceres_estimator.h"
 #include "ddp/augmented_lagrangian.h"
 #include "ddp/pddp_solver.h"
 #include "ipopt/ipopt_solver.h"
@@ -117,6 +118,18 @@ const Setters<SqpOptions>& SqpSetters() {
                                         OCP_BOOL(verbose)};
   return s;
 }
+const Setters<CeresEstimatorOptions>& CeresSetters() {
+  static const Setters<CeresEstimatorOptions> s = {
+      OCP_INT(max_iterations),         OCP_DOUBLE(function_tolerance),      OCP_DOUBLE(gradient_tolerance),
+      OCP_DOUBLE(parameter_tolerance), OCP_DOUBLE(stationarity_tolerance),  OCP_DOUBLE(zero_residual_tolerance),
+      OCP_INT(threads),                OCP_BOOL(verbose),
+      {"linear_solver", [](CeresEstimatorOptions& o, const std::string&, const std::string& v) { o.linear_solver = v; }},
+      {"jacobians", [](CeresEstimatorOptions& o, const std::string& k, const std::string& v) {
+         if (v != "model" && v != "numeric") throw std::invalid_argument("option " + k + ": '" + v + "' is not model or numeric");
+         o.jacobians = v == "model" ? CeresEstimatorOptions::Jacobians::kModel : CeresEstimatorOptions::Jacobians::kNumericDiff;
+       }}};
+  return s;
+}
 const Setters<NloptReducedOptions>& ReducedSetters() {
   static const Setters<NloptReducedOptions> s = {
       OCP_DOUBLE(gradient_tolerance), OCP_DOUBLE(relative_cost_tolerance), OCP_DOUBLE(relative_step_tolerance),
@@ -199,6 +212,21 @@ SolveReport Dispatch(const std::string& name, const Problem* problem, const Solv
     Apply(name, SqpSetters(), settings, o);
     return run ? SqpSolver(*problem, o).Solve() : SolveReport{};
   }
+  if (info.form == "least-squares") {
+    CeresEstimatorOptions o;
+    if (name == "ceres-single-shooting") o.formulation = CeresEstimatorOptions::Formulation::kSingleShooting;
+    Apply(name, CeresSetters(), settings, o);
+    if (!run) return SolveReport{};
+    if (!problem->least_squares_window()) {
+      SolveReport report;
+      report.solver = name;
+      report.status = SolveStatus::kInvalidProblem;
+      report.reason = name + " takes estimation windows only (a task built by LeastSquaresForm); " + problem->name() +
+                      " is not one";
+      return report;
+    }
+    return CeresEstimator(LeastSquaresForm(*problem->least_squares_window()), o).Solve();
+  }
   if (info.form == "reduced-space") {
     NloptReducedOptions o;
     o.optimize_parameters = !fixed_theta;
@@ -239,6 +267,9 @@ const std::vector<SolverInfo>& AllSolvers() {
                                               " on J(U, theta) with the adjoint gradient"});
       s.push_back({base + "-fixed-theta", "reduced-space", "the same on J(U) with theta fixed"});
     }
+    s.push_back({"ceres", "least-squares", "Ceres (Levenberg-Marquardt) on an estimation window, full-state residuals"});
+    s.push_back({"ceres-single-shooting", "least-squares",
+                 "Ceres on the window's single-shooting form: unknowns (theta, x_0), no process noise"});
     s.push_back({"bilevel-lbfgs", "bilevel", "NLopt LD_LBFGS on theta around DDP (envelope gradient)"});
     s.push_back({"bilevel-slsqp", "bilevel", "NLopt LD_SLSQP on theta around DDP (envelope gradient)"});
     s.push_back({"bilevel-bobyqa", "bilevel", "NLopt LN_BOBYQA (derivative-free) on theta around DDP"});
@@ -263,6 +294,7 @@ std::vector<std::string> SolverOptionNames(const std::string& name) {
   if (base == "ipopt") return Names(IpoptSetters());
   if (base == "sqp") return Names(SqpSetters());
   if (info.form == "reduced-space") return Names(ReducedSetters());
+  if (info.form == "least-squares") return Names(CeresSetters());
   return Names(BilevelSetters());
 }
 

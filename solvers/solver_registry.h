@@ -5,6 +5,8 @@
 //   transcription:  ipopt, sqp, and each with -fixed-theta
 //   reduced-space:  slsqp, lbfgs, mma, and each with -fixed-theta (NLopt on J(U, θ))
 //   bilevel:        bilevel-lbfgs, bilevel-slsqp, bilevel-bobyqa (NLopt on θ around DDP)
+//   least-squares:  ceres, ceres-single-shooting (estimation windows only: the problem must be
+//                   a LeastSquaresForm's ShootingProblem, else invalid_problem by name)
 //
 // Settings are the fields of the solver's options struct under their C++ names (e.g.
 // max_iterations, tolerance; inner.max_iterations for the -al and bilevel solvers); the list for
@@ -24,7 +26,7 @@ namespace ocp {
 
 struct SolverInfo {
   std::string name;         // what `--solver` takes
-  std::string form;         // shooting, transcription, reduced-space, bilevel
+  std::string form;         // shooting, transcription, reduced-space, bilevel, least-squares
   std::string description;  // one line
 };
 

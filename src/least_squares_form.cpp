@@ -36,20 +36,30 @@ class WindowDynamics final : public DynamicsModel {
   }
   void WeightedHessian(const ConstVectorRef& x, const ConstVectorRef&, const ConstVectorRef& p,
                        const ConstVectorRef& lambda, MatrixRef hessian) const override {
-    const int n = nx(), m = base_->nu(), q = base_->np();
     Matrix& Hb = Scratch(base_->nz(), base_->nz());
-    base_->WeightedHessian(x, u_, p.head(q), lambda, Hb);
-    // (x, θ) blocks of the base's z = (x, u, θ) into z = (x, w, θ, x̂_0); w enters linearly.
+    base_->WeightedHessian(x, u_, p.head(base_->np()), lambda, Hb);
+    FromBase(Hb, hessian);
+  }
+  bool WeightedHessianReference(const ConstVectorRef& x, const ConstVectorRef&, const ConstVectorRef& p,
+                                const ConstVectorRef& lambda, MatrixRef hessian) const override {
+    Matrix& Hb = Scratch(base_->nz(), base_->nz());
+    if (!base_->WeightedHessianReference(x, u_, p.head(base_->np()), lambda, Hb)) return false;
+    FromBase(Hb, hessian);
+    return true;
+  }
+  bool HasSecondDerivatives() const override { return base_->HasSecondDerivatives(); }
+  DerivativeSource derivative_source() const override { return base_->derivative_source(); }
+
+ private:
+  // (x, θ) blocks of the base's z = (x, u, θ) into z = (x, w, θ, x̂_0); w enters linearly.
+  void FromBase(const Matrix& Hb, MatrixRef hessian) const {
+    const int n = nx(), m = base_->nu(), q = base_->np();
     hessian.setZero();
     hessian.topLeftCorner(n, n) = Hb.topLeftCorner(n, n);
     hessian.block(0, 2 * n, n, q) = Hb.block(0, n + m, n, q);
     hessian.block(2 * n, 0, q, n) = Hb.block(n + m, 0, q, n);
     hessian.block(2 * n, 2 * n, q, q) = Hb.block(n + m, n + m, q, q);
   }
-  bool HasSecondDerivatives() const override { return base_->HasSecondDerivatives(); }
-  DerivativeSource derivative_source() const override { return base_->derivative_source(); }
-
- private:
   static Matrix& Scratch(int rows, int cols) {
     thread_local Matrix m;
     m.resize(rows, cols);
@@ -261,6 +271,8 @@ Problem LeastSquaresForm::ShootingProblem() const {
   }
   def.theta_bounds = Bounds::Box(lower, upper);
   def.initial_controls = Matrix::Zero(nx_, H);
+  def.least_squares_window = std::make_shared<const EstimationWindow>(w);
+  def.time_step = w.time_step;
   return Problem(std::move(def));
 }
 

@@ -28,6 +28,7 @@ ocp_test(augmented_lagrangian_test)
 ocp_test(nlopt_test)
 ocp_test(switching_time_test)
 ocp_test(least_squares_test)
+ocp_test(estimation_tasks_test)
 ocp_test(adaptive_mpc_test ocp_mpc)
 ocp_test(ant_test ocp_mpc)
 

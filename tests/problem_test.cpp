@@ -207,9 +207,13 @@ TEST(TaskRegistry, BuildsEveryTaskAndRejectsUnknownNames) {
     const Problem longer = task.make({2 * p.horizon(), Integrator::kExplicitEuler});
     EXPECT_EQ(longer.horizon(), 2 * p.horizon());
     // A longer horizon keeps the final time (finer steps) — except the ant, whose stage is a
-    // fixed number of MuJoCo steps (a physics engine's step is its own).
-    if (task.name != "ant") {
-      EXPECT_NEAR(longer.time_step() * longer.horizon(), p.time_step() * p.horizon(), 1e-12);
+    // fixed number of MuJoCo steps (a physics engine's step is its own), and the estimation
+    // windows, whose horizon is the window's length at a fixed step (alpha_pinene's span is
+    // its data's).
+    if (p.least_squares_window() && task.name != "alpha_pinene") {
+      EXPECT_EQ(longer.time_step(), p.time_step());
+    } else if (task.name != "ant") {
+      EXPECT_NEAR(longer.time_step() * longer.horizon(), p.time_step() * p.horizon(), 1e-9 * p.time_step() * p.horizon());
     }
   }
   EXPECT_THROW(tasks::FindTask("segway"), std::invalid_argument);

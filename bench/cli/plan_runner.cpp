@@ -31,6 +31,8 @@ std::string VariantName(const SolverSettings& settings) {
 // Whether the solver optimises θ: free, fixed, or none (np = 0).
 std::string ThetaMode(const std::string& solver, const Problem& p) {
   if (p.np() == 0) return "none";
+  // Single shooting of a window drops the process noise: another problem, compared apart.
+  if (solver == "ceres-single-shooting") return "free-no-process-noise";
   // ddp and ilqr, with their -ms and -al forms, hold θ; so do the -fixed-theta baselines.
   const bool fixed = solver.rfind("ddp", 0) == 0 || solver.rfind("ilqr", 0) == 0 ||
                      solver.find("-fixed-theta") != std::string::npos;

@@ -2,7 +2,8 @@
 // (header line first; the order of columns is part of the schema):
 //
 //   task, variant (the solver settings, "default" if none), form, solver, horizon, integrator,
-//   theta_mode (free / fixed / none: whether the solver optimises θ; cost_gap compares within it),
+//   theta_mode (free / fixed / none: whether the solver optimises θ; free-no-process-noise for
+//   ceres-single-shooting, which solves a window without process noise; cost_gap compares within it),
 //   nx, nu, np, repeat (0-based, after the warm-up), status, iterations, outer_iterations,
 //   function_evaluations, cost, cost_gap ((cost − best) / max(1, |best|), best = lowest cost of a
 //   converged row with the same task, horizon, integrator and theta_mode; empty if none),

@@ -42,6 +42,7 @@ struct EstimationWindow {
   Bounds theta_bounds;             // on θ (empty: unbounded)
   Vector theta_guess;              // starting θ, size np
   Vector x0_guess;                 // starting x_0, size nx (empty: x̄_0)
+  double time_step = 0.0;          // seconds per stage, for plots and reports (0: untimed)
 };
 
 // Checks sizes and finiteness; throws InvalidProblemError naming the field (e.g.

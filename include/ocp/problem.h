@@ -52,6 +52,8 @@ struct Stage {
 };
 
 // Everything a problem consists of, as plain fields (see Problem for the rules).
+struct EstimationWindow;  // least_squares_form.h
+
 struct ProblemDefinition {
   std::string name;                                   // task name, for reports
   std::vector<Stage> stages;                          // the T stages; T ≥ 1
@@ -70,6 +72,10 @@ struct ProblemDefinition {
   // initial_controls (what single shooting always uses).
   Matrix initial_states;
   double time_step = 0.0;                             // seconds per stage, for plots and reports (0: not a timed task)
+  // Set by LeastSquaresForm::ShootingProblem: the estimation window this problem is the
+  // shooting form of, so that least-squares solvers (Ceres) take the same task as the others.
+  // Empty for every other problem.
+  std::shared_ptr<const EstimationWindow> least_squares_window;
 };
 
 class Problem {
@@ -120,6 +126,9 @@ class Problem {
   const Matrix& initial_controls() const { return def_.initial_controls; }
   // The nx × (T+1) state guess, or empty (see ProblemDefinition::initial_states).
   const Matrix& initial_states() const { return def_.initial_states; }
+
+  // The window this problem is the shooting form of (LeastSquaresForm), or nullptr.
+  const EstimationWindow* least_squares_window() const { return def_.least_squares_window.get(); }
 
   // The stored definition (after defaults were filled in).
   const ProblemDefinition& definition() const { return def_; }

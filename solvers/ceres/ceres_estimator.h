@@ -36,7 +36,7 @@ struct CeresEstimatorOptions {
   // model's values (kNumericDiff, central, Ceres' default relative step 1e-6; full state only).
   enum class Jacobians { kModel, kNumericDiff };
   Jacobians jacobians = Jacobians::kModel;
-  int max_iterations = 200;
+  int max_iterations = 500;  // the DDP family's and the SQP's budget
   double function_tolerance = 1e-15;   // Ceres: relative cost change
   double gradient_tolerance = 1e-14;   // Ceres: max-norm of the projected gradient, relative
   double parameter_tolerance = 1e-14;  // Ceres: relative step

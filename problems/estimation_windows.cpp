@@ -1,0 +1,91 @@
+#include "problems/estimation_windows.h"
+
+#include <cmath>
+#include <functional>
+#include <random>
+
+#include "ocp/autodiff.h"
+#include "problems/alpha_pinene.h"
+#include "problems/cartpole.h"
+#include "problems/pendulum.h"
+
+namespace ocp::tasks {
+namespace {
+
+// Simulates x_{t+1} = F(x_t, u_t; θ_true) and measures every state with Gaussian noise.
+void FillWindow(EstimationWindow& w, const Vector& x0, const Vector& theta_true, double noise, unsigned seed) {
+  const int H = static_cast<int>(w.dynamics.size()), nx = static_cast<int>(x0.size());
+  Matrix X(nx, H + 1);
+  X.col(0) = x0;
+  for (int t = 0; t < H; ++t) w.dynamics[t]->Evaluate(X.col(t), w.controls.col(t), theta_true, X.col(t + 1));
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  w.measurements = X + noise * Matrix::NullaryExpr(nx, H + 1, [&] { return gauss(rng); });
+  w.measurement_weight = Vector::Constant(nx, 10.0);
+  w.process_weight = Vector::Constant(nx, 100.0);
+  w.arrival_state = w.measurements.col(0);
+  w.arrival_weight = Vector::Zero(nx);
+  w.theta_prior = Vector::Zero(theta_true.size());
+  w.theta_prior_weight = Vector::Zero(theta_true.size());
+  w.x0_guess = w.measurements.col(0) + Vector::Constant(nx, 0.05);
+}
+
+int WindowLength(int requested, int default_length) {
+  if (requested < 0) throw InvalidProblemError("horizon", "the window length H must be >= 0 (0: the default)");
+  return requested == 0 ? default_length : requested;
+}
+
+}  // namespace
+
+EstimationWindow MakePendulumWindow(const EstimationWindowOptions& options) {
+  const int H = WindowLength(options.horizon, 50);
+  const double dt = 0.05;
+  EstimationWindow w;
+  w.name = "pendulum_window";
+  w.dynamics.assign(H, MakeDiscretizedDynamics(PendulumDynamics{}, options.integrator, dt));
+  w.time_step = dt;
+  w.controls.resize(1, H);
+  for (int t = 0; t < H; ++t) w.controls(0, t) = 2.0 * std::sin(0.3 * t) + std::cos(0.7 * t);
+  FillWindow(w, (Vector(2) << 0.4, -0.2).finished(), (Vector(3) << 1.0, 1.0, 0.1).finished(), options.noise,
+             options.seed ? options.seed : 7);
+  w.theta_bounds = Bounds::Box((Vector(3) << 0.1, 0.2, 0.0).finished(), (Vector(3) << 10.0, 5.0, 2.0).finished());
+  w.theta_guess = (Vector(3) << 1.3, 0.8, 0.3).finished();
+  return w;
+}
+
+EstimationWindow MakeCartpoleWindow(const EstimationWindowOptions& options) {
+  const int H = WindowLength(options.horizon, 100);
+  const double dt = 0.02;
+  EstimationWindow w;
+  w.name = "cartpole_window";
+  w.dynamics.assign(H, MakeDiscretizedDynamics(CartpoleDynamics{}, options.integrator, dt));
+  w.time_step = dt;
+  w.controls.resize(1, H);
+  for (int t = 0; t < H; ++t) w.controls(0, t) = 4.0 * std::sin(0.2 * t) + 2.0 * std::cos(0.53 * t);
+  FillWindow(w, (Vector(4) << 0.0, 0.4, 0.0, 0.0).finished(), (Vector(3) << 1.0, 0.1, 0.5).finished(), options.noise,
+             options.seed ? options.seed : 11);
+  w.theta_bounds = Bounds::Box((Vector(3) << 0.1, 0.01, 0.05).finished(), (Vector(3) << 10.0, 5.0, 2.0).finished());
+  w.theta_guess = (Vector(3) << 1.3, 0.15, 0.4).finished();
+  return w;
+}
+
+Problem MakePendulumWindowTask(const TaskOptions& options) {
+  EstimationWindowOptions o;
+  o.horizon = options.horizon;
+  o.integrator = options.integrator;
+  return LeastSquaresForm(MakePendulumWindow(o)).ShootingProblem();
+}
+
+Problem MakeCartpoleWindowTask(const TaskOptions& options) {
+  EstimationWindowOptions o;
+  o.horizon = options.horizon;
+  o.integrator = options.integrator;
+  return LeastSquaresForm(MakeCartpoleWindow(o)).ShootingProblem();
+}
+
+Problem MakeAlphaPineneTask(const TaskOptions& options) {
+  if (options.horizon < 0) throw InvalidProblemError("horizon", "must be >= 0 (0: the task's default)");
+  return LeastSquaresForm(MakeAlphaPineneWindow("", options.horizon, options.integrator)).ShootingProblem();
+}
+
+}  // namespace ocp::tasks

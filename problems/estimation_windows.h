@@ -1,0 +1,45 @@
+// Estimation tasks: moving-horizon estimation windows, stated once as an EstimationWindow
+// (least_squares_form.h) and offered to every solver through the window's shooting form
+// (θ' = (θ, x_0), u = w; LeastSquaresForm::ShootingProblem), which also carries the window itself
+// so that the least-squares solvers (ceres, ceres-single-shooting) take the same task.
+//
+// The data are synthetic, generated here from a fixed seed, so that every run and every
+// machine sees the same window; θ_true is the data's θ (the answer on noiseless data):
+//   pendulum_window: the pendulum of pendulum.h (RK4, Δt = 0.05 s) from x_0 = (0.4, −0.2) under
+//     the known torque u_t = 2 sin(0.3 t) + cos(0.7 t); θ_true = (m, l, b) = (1, 1, 0.1); both
+//     states measured at every stage with noise σ = 0.01 (seed 7); W_y = 10, W_w = 100, no
+//     arrival cost; guess θ = (1.3, 0.8, 0.3), x_0 = y_0 + 0.05; θ ∈ [0.1, 10] × [0.2, 5] × [0, 2].
+//   cartpole_window: the cart-pole of cartpole.h (RK4, Δt = 0.02 s) from x_0 = (0, 0.4, 0, 0)
+//     under u_t = 4 sin(0.2 t) + 2 cos(0.53 t); θ_true = (m_c, m_p, l) = (1, 0.1, 0.5); all four
+//     states measured, σ = 0.01 (seed 11); W_y = 10, W_w = 100; guess θ = (1.3, 0.15, 0.4);
+//     θ ∈ [0.1, 10] × [0.01, 5] × [0.05, 2].
+//   alpha_pinene: the COPS α-pinene fit (alpha_pinene.h, data/alpha_pinene.csv; published sum
+//     of squares 19.872 = twice the cost); 367 stages of about 100 min by default, a horizon
+//     shares that many among the sample intervals (the data's span stays).
+// The horizon option is the window length H at a fixed Δt (0: the default, 50 and 100): what an
+// MHE user varies, so time per window against H is the scaling measured (unlike the control
+// tasks, whose horizon refines a fixed final time). The integrator option discretises the model,
+// and the synthetic data are generated with the same discretisation (exact for the model).
+#pragma once
+
+#include "ocp/least_squares_form.h"
+#include "problems/task_options.h"
+
+namespace ocp::tasks {
+
+struct EstimationWindowOptions {
+  int horizon = 0;        // H; 0 = the task's default
+  Integrator integrator = Integrator::kRK4;  // the model's discretisation (the data are generated with it)
+  double noise = 0.01;    // σ of the measurement noise (0: exact data)
+  unsigned seed = 0;      // 0 = the task's own seed
+};
+
+EstimationWindow MakePendulumWindow(const EstimationWindowOptions& options = {});
+EstimationWindow MakeCartpoleWindow(const EstimationWindowOptions& options = {});
+
+// The tasks (the windows' shooting forms; their least_squares_window() is the window).
+Problem MakePendulumWindowTask(const TaskOptions& options = {});
+Problem MakeCartpoleWindowTask(const TaskOptions& options = {});
+Problem MakeAlphaPineneTask(const TaskOptions& options = {});
+
+}  // namespace ocp::tasks

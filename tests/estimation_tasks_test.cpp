@@ -1,0 +1,81 @@
+// The estimation tasks of the CLI and the least-squares solvers in the registry: on exact data
+// every solver of the window's full-state problem (PDDP, PDDP-GN, Ipopt, the SQP, Ceres) returns
+// the data's θ and the same cost, and Ceres' single shooting (no process noise: exact data fit
+// it too) returns θ as well; on noisy data they agree with each other. Ceres on a task that is
+// not a window is invalid_problem, by name; its settings are checked like every solver's.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "problems/estimation_windows.h"
+#include "problems/registry.h"
+#include "solver_registry.h"
+
+namespace ocp {
+namespace {
+
+struct Case {
+  const char* name;
+  EstimationWindow (*make)(const tasks::EstimationWindowOptions&);
+  Vector theta_true;
+};
+
+std::vector<Case> Windows() {
+  return {{"pendulum_window", tasks::MakePendulumWindow, (Vector(3) << 1.0, 1.0, 0.1).finished()},
+          {"cartpole_window", tasks::MakeCartpoleWindow, (Vector(3) << 1.0, 0.1, 0.5).finished()}};
+}
+
+const char* kFullStateSolvers[] = {"pddp", "pddp-gn", "ipopt", "sqp", "ceres"};
+
+TEST(EstimationTasks, ExactDataGiveTheDatasThetaInEverySolver) {
+  for (const Case& c : Windows()) {
+    tasks::EstimationWindowOptions o;
+    o.noise = 0.0;
+    o.horizon = 40;
+    const Problem problem = LeastSquaresForm(c.make(o)).ShootingProblem();
+    ASSERT_NE(problem.least_squares_window(), nullptr);
+    for (const char* solver : kFullStateSolvers) {
+      const SolveReport r = RunSolver(solver, problem, {});
+      ASSERT_EQ(r.status, SolveStatus::kConverged) << c.name << " " << solver << ": " << r.reason;
+      EXPECT_LT(r.cost, 1e-12) << c.name << " " << solver;
+      for (int i = 0; i < 3; ++i) EXPECT_NEAR(r.theta(i), c.theta_true(i), 1e-6) << c.name << " " << solver << " theta " << i;
+    }
+    const SolveReport shooting = RunSolver("ceres-single-shooting", problem, {});
+    ASSERT_EQ(shooting.status, SolveStatus::kConverged) << c.name << ": " << shooting.reason;
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(shooting.theta(i), c.theta_true(i), 1e-6) << c.name << " theta " << i;
+  }
+}
+
+TEST(EstimationTasks, NoisyWindowsGiveOneEstimateAcrossSolvers) {
+  for (const Case& c : Windows()) {
+    const Problem problem = tasks::FindTask(c.name).make({});
+    const SolveReport reference = RunSolver("ceres", problem, {});
+    ASSERT_EQ(reference.status, SolveStatus::kConverged) << c.name << ": " << reference.reason;
+    for (const char* solver : kFullStateSolvers) {
+      const SolveReport r = RunSolver(solver, problem, {});
+      ASSERT_EQ(r.status, SolveStatus::kConverged) << c.name << " " << solver << ": " << r.reason;
+      EXPECT_NEAR(r.cost, reference.cost, 1e-8 * reference.cost) << c.name << " " << solver;
+      for (int i = 0; i < 3; ++i) EXPECT_NEAR(r.theta(i), reference.theta(i), 1e-5) << c.name << " " << solver << " theta " << i;
+      // Noise of σ = 0.01 leaves the estimate within a few per cent of the data's θ.
+      for (int i = 0; i < 3; ++i) EXPECT_NEAR(r.theta(i), c.theta_true(i), 0.05 * c.theta_true(i) + 0.02) << c.name;
+    }
+  }
+}
+
+TEST(EstimationTasks, CeresTakesWindowsOnlyAndChecksItsSettings) {
+  const SolveReport r = RunSolver("ceres", tasks::FindTask("pendulum").make({}), {});
+  EXPECT_EQ(r.status, SolveStatus::kInvalidProblem);
+  EXPECT_NE(r.reason.find("estimation windows only"), std::string::npos) << r.reason;
+  EXPECT_THROW(ValidateSolverSettings("ceres", {{"jacobians", "analytic"}}), std::invalid_argument);
+  EXPECT_THROW(ValidateSolverSettings("ceres", {{"linear_solver", "magic"}}), std::invalid_argument);
+  EXPECT_THROW(ValidateSolverSettings("ceres-single-shooting", {{"jacobians", "numeric"}}), std::invalid_argument);
+  EXPECT_NO_THROW(ValidateSolverSettings("ceres", {{"jacobians", "numeric"}, {"linear_solver", "dense_qr"}}));
+  const Problem window = tasks::FindTask("pendulum_window").make({});
+  const SolveReport numeric = RunSolver("ceres", window, {{"jacobians", "numeric"}});
+  const SolveReport model = RunSolver("ceres", window, {});
+  ASSERT_EQ(numeric.status, SolveStatus::kConverged) << numeric.reason;
+  EXPECT_NEAR(numeric.cost, model.cost, 1e-8 * model.cost);
+}
+
+}  // namespace
+}  // namespace ocp
