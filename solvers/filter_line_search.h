@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -33,8 +34,15 @@ class FilterLineSearch {
     for (const auto& [fe, he] : entries_)
       if (h_trial >= (1.0 - kGammaH) * he && f_trial >= fe - kGammaF * he) return Verdict::kRejected;
     const bool switching = slope < 0.0 && alpha * std::pow(-slope, 2.3) > std::pow(h, 1.1);
-    if (switching && h <= h_min_) return f_trial <= f + kEta * alpha * slope ? Verdict::kFType : Verdict::kRejected;
-    return h_trial <= (1.0 - kGammaH) * h || f_trial <= f - kGammaF * h ? Verdict::kHType : Verdict::kRejected;
+    // The decrease tests on f allow 10 ε |f| of round-off, as Ipopt's Compare_le does: near a
+    // solution the predicted decrease falls below the rounding error of f, and an exact
+    // comparison then rejects every step (the SQP on alpha_pinene took steps of 1e-4 at the
+    // optimum, its dual infeasibility stuck at 2).
+    const double roundoff = 10.0 * std::numeric_limits<double>::epsilon() * std::abs(f);
+    if (switching && h <= h_min_)
+      return f_trial - (f + kEta * alpha * slope) <= roundoff ? Verdict::kFType : Verdict::kRejected;
+    return h_trial <= (1.0 - kGammaH) * h || f_trial - (f - kGammaF * h) <= roundoff ? Verdict::kHType
+                                                                                       : Verdict::kRejected;
   }
 
   // After an accepted h-type step from (f, h): that point, with its margins, joins the filter.

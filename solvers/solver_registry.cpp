@@ -112,6 +112,8 @@ const Setters<IpoptOptions>& IpoptSetters() {
 }
 const Setters<SqpOptions>& SqpSetters() {
   static const Setters<SqpOptions> s = {OCP_DOUBLE(tolerance),         OCP_DOUBLE(constraint_tolerance),
+                                        OCP_DOUBLE(acceptable_tolerance), OCP_DOUBLE(acceptable_constraint_tolerance),
+                                        OCP_INT(acceptable_iterations),
                                         OCP_INT(max_iterations),       OCP_INT(max_qp_iterations),
                                         OCP_INT(max_restarts),
                                         OCP_DOUBLE(kkt_regularization), OCP_DOUBLE(bound_push),

@@ -62,6 +62,21 @@ TEST(EstimationTasks, NoisyWindowsGiveOneEstimateAcrossSolvers) {
   }
 }
 
+// The COPS α-pinene fit as a CLI task: every solver that converges reaches the reference sum of
+// squares 19.87216693 (published 19.872). The SQP gets there by Ipopt's acceptable-level rule:
+// round-off holds its dual infeasibility at 4.5e-8 (gradients of order 1e6), above 1e-8.
+TEST(EstimationTasks, AlphaPineneReachesTheReferenceFitInEverySolver) {
+  const Problem problem = tasks::FindTask("alpha_pinene").make({});
+  for (const char* solver : {"pddp", "pddp-gn", "sqp", "ceres", "ceres-single-shooting"}) {
+    const SolveReport r = RunSolver(solver, problem, {});
+    ASSERT_EQ(r.status, SolveStatus::kConverged) << solver << ": " << r.reason;
+    EXPECT_NEAR(2.0 * r.cost, 19.87216693, 2e-5) << solver;
+    if (std::string(solver) == "sqp") {
+      EXPECT_NE(r.reason.find("acceptable level"), std::string::npos) << r.reason;
+    }
+  }
+}
+
 TEST(EstimationTasks, CeresTakesWindowsOnlyAndChecksItsSettings) {
   const SolveReport r = RunSolver("ceres", tasks::FindTask("pendulum").make({}), {});
   EXPECT_EQ(r.status, SolveStatus::kInvalidProblem);

@@ -133,6 +133,11 @@ bool SqpOptions::IsValid(std::string* why) const {
   };
   if (!(tolerance > 0.0 && std::isfinite(tolerance))) return fail("tolerance must be finite and > 0");
   if (!(constraint_tolerance > 0.0 && std::isfinite(constraint_tolerance))) return fail("constraint_tolerance must be finite and > 0");
+  if (!(acceptable_tolerance >= tolerance && std::isfinite(acceptable_tolerance)))
+    return fail("acceptable_tolerance must be finite and >= tolerance");
+  if (!(acceptable_constraint_tolerance >= constraint_tolerance && std::isfinite(acceptable_constraint_tolerance)))
+    return fail("acceptable_constraint_tolerance must be finite and >= constraint_tolerance");
+  if (acceptable_iterations < 0) return fail("acceptable_iterations must be >= 0 (0: off)");
   if (max_iterations < 0) return fail("max_iterations must be >= 0");
   if (max_qp_iterations < 1) return fail("max_qp_iterations must be >= 1");
   if (!(kkt_regularization > 0.0 && std::isfinite(kkt_regularization))) return fail("kkt_regularization must be finite and > 0");
@@ -284,6 +289,7 @@ SolveReport SqpSolver::SolveUnchecked(const Matrix& initial_controls, const Vect
   };
 
   evaluate(z, true);
+  int acceptable_run = 0;  // consecutive iterations at the acceptable level
   for (int iteration = 0;; ++iteration) {
     double stationarity = 0.0;
     const double error = kkt_error(&stationarity);
@@ -296,6 +302,17 @@ SolveReport SqpSolver::SolveUnchecked(const Matrix& initial_controls, const Vect
     if (!std::isfinite(error)) return finish(SolveStatus::kDiverged, "non-finite function or derivative values");
     if (error <= options_.tolerance && c.lpNorm<Eigen::Infinity>() <= options_.constraint_tolerance)
       return finish(SolveStatus::kConverged, "KKT error below tolerance (Ipopt's scaled definition)");
+    const bool acceptable = error <= options_.acceptable_tolerance &&
+                            c.lpNorm<Eigen::Infinity>() <= options_.acceptable_constraint_tolerance;
+    acceptable_run = acceptable ? acceptable_run + 1 : 0;
+    if (options_.acceptable_iterations > 0 && acceptable_run >= options_.acceptable_iterations) {
+      char text[160];
+      std::snprintf(text, sizeof text,
+                    "solved to acceptable level: KKT error %.2e <= acceptable_tolerance for %d iterations "
+                    "(tolerance %.0e not reached)",
+                    error, acceptable_run, options_.tolerance);
+      return finish(SolveStatus::kConverged, text);
+    }
     if (iteration == options_.max_iterations)
       return finish(SolveStatus::kMaxIterations, "reached max_iterations = " + std::to_string(options_.max_iterations));
     report.iterations = iteration + 1;

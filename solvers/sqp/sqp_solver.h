@@ -13,7 +13,11 @@
 // search restarts the multipliers and the filter at the current iterate (at most max_restarts
 // times, counted in the reason), then is reported as a numerical failure.
 // Stopping: Ipopt's KKT error with its scaling s_d (s_max = 100) on stationarity
-// ∇f + Jᵀλ - ζ_lo + ζ_hi, primal infeasibility ‖c‖∞ and complementarity, below tolerance.
+// ∇f + Jᵀλ - ζ_lo + ζ_hi, primal infeasibility ‖c‖∞ and complementarity, below tolerance; or,
+// as Ipopt's "solved to acceptable level", below acceptable_tolerance (with ‖c‖∞ below
+// acceptable_constraint_tolerance) for acceptable_iterations consecutive iterations — where
+// round-off puts a floor under the KKT error above tolerance (alpha_pinene: dual infeasibility
+// 4.5e-8 from iteration 8 on, gradients of order 1e6), the reason saying so.
 #pragma once
 
 #include <string>
@@ -26,6 +30,9 @@ namespace ocp {
 struct SqpOptions {
   double tolerance = 1e-8;          // KKT error at convergence (Ipopt's definition, see above)
   double constraint_tolerance = 1e-8;  // absolute max defect at convergence
+  double acceptable_tolerance = 1e-6;  // Ipopt's acceptable_tol
+  double acceptable_constraint_tolerance = 1e-6;  // max defect for an acceptable iterate
+  int acceptable_iterations = 15;      // Ipopt's acceptable_iter; 0: no acceptable stop
   int max_iterations = 500;         // outer SQP iterations
   int max_qp_iterations = 200;      // interior-point iterations per QP
   double kkt_regularization = 1e-10;  // ε of the -εI block (keeps LDLᵀ quasi-definite)
