@@ -16,7 +16,7 @@ namespace ocp::tasks {
 namespace {
 
 struct PineneKinetics {
-  static constexpr int kNx = 5, kNu = 1, kNp = 5;
+  static constexpr int kNx = 5, kNu = 0, kNp = 5;  // no input
   template <class T>
   void operator()(const T* y, const T*, const T* p, T* ydot) const {
     T k[5];
@@ -94,7 +94,7 @@ EstimationWindow MakeAlphaPineneWindow(const std::string& csv_path, int stages, 
   }
   w.time_step = 60.0 * times.back() / static_cast<double>(w.dynamics.size());  // mean stage [s]
   const int H = static_cast<int>(w.dynamics.size());
-  w.controls = Matrix::Zero(1, H);
+  w.controls = Matrix::Zero(0, H);
   w.measurements = Matrix::Zero(5, H + 1);
   w.measured.assign(H + 1, false);
   for (size_t k = 0; k < times.size(); ++k) {

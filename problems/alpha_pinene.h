@@ -10,7 +10,8 @@
 // W_w = 1e3 (an exact model in the least-squares form; its effect on the optimum is below 1e-6),
 // x_0 pinned by an arrival weight 1e3 at y(0), W_y = 1 at the sample stages, none elsewhere.
 // The form's objective is ½ Σ r², so the published sum of squares is twice the cost.
-// The model has no input; a dummy control (nu = 1, u = 0, no effect) keeps the usual interfaces.
+// The model has no input: nu = 0, and the window's controls are 0 × H (the shooting form's
+// control is the process noise w).
 // Initial guess (chosen): θ = (1, 1, 1, 1, 1) × 1e-5.
 #pragma once
 
