@@ -28,6 +28,7 @@ void FillWindow(EstimationWindow& w, const Vector& x0, const Vector& theta_true,
   w.theta_prior = Vector::Zero(theta_true.size());
   w.theta_prior_weight = Vector::Zero(theta_true.size());
   w.x0_guess = w.measurements.col(0) + Vector::Constant(nx, 0.05);
+  w.start_from_measurements = true;
 }
 
 int WindowLength(int requested, int default_length) {

@@ -8,7 +8,7 @@
 //   pendulum_window: the pendulum of pendulum.h (RK4, Δt = 0.05 s) from x_0 = (0.4, −0.2) under
 //     the known torque u_t = 2 sin(0.3 t) + cos(0.7 t); θ_true = (m, l, b) = (1, 1, 0.1); both
 //     states measured at every stage with noise σ = 0.01 (seed 7); W_y = 10, W_w = 100, no
-//     arrival cost; guess θ = (1.3, 0.8, 0.3), x_0 = y_0 + 0.05; θ ∈ [0.1, 10] × [0.2, 5] × [0, 2].
+//     arrival cost; guess θ = (1.3, 0.8, 0.3); θ ∈ [0.1, 10] × [0.2, 5] × [0, 2].
 //   cartpole_window: the cart-pole of cartpole.h (RK4, Δt = 0.02 s) from x_0 = (0, 0.4, 0, 0)
 //     under u_t = 4 sin(0.2 t) + 2 cos(0.53 t); θ_true = (m_c, m_p, l) = (1, 0.1, 0.5); all four
 //     states measured, σ = 0.01 (seed 11); W_y = 10, W_w = 100; guess θ = (1.3, 0.15, 0.4);
@@ -16,6 +16,9 @@
 //   alpha_pinene: the COPS α-pinene fit (alpha_pinene.h, data/alpha_pinene.csv; published sum
 //     of squares 19.872 = twice the cost); 367 stages of about 100 min by default, a horizon
 //     shares that many among the sample intervals (the data's span stays).
+// Both synthetic windows start every solver from the measured trajectory
+// (EstimationWindow::start_from_measurements), as MHE does: on the cart-pole at H = 200 that cut
+// PDDP from 120 iterations to 7, Ipopt from 50 to 6, the SQP from 30 to 5.
 // The horizon option is the window length H at a fixed Δt (0: the default, 50 and 100): what an
 // MHE user varies, so time per window against H is the scaling measured (unlike the control
 // tasks, whose horizon refines a fixed final time). The integrator option discretises the model,

@@ -1,5 +1,7 @@
 #include "ocp/least_squares_form.h"
 
+#include <algorithm>
+
 #include <cmath>
 
 #include "ocp/constraint_model.h"
@@ -231,6 +233,29 @@ Matrix LeastSquaresForm::Rollout(const ConstVectorRef& x0, const ConstVectorRef&
   return X;
 }
 
+Matrix LeastSquaresForm::StartStates() const {
+  const EstimationWindow& w = window_;
+  Matrix X = Rollout(w.x0_guess.size() ? w.x0_guess : w.arrival_state, w.theta_guess);
+  if (!w.start_from_measurements) return X;
+  const int H = horizon();
+  std::vector<int> stages;
+  for (int t = 0; t <= H; ++t)
+    if (measured(t)) stages.push_back(t);
+  if (stages.empty()) return X;
+  for (int k = 0; k < ny(); ++k) {
+    const int i = selection_[k];
+    for (int t = 0; t <= H; ++t) {
+      // The measured stages around t (the nearest one at the ends).
+      const auto after = std::lower_bound(stages.begin(), stages.end(), t);
+      const int b = after == stages.end() ? stages.back() : *after;
+      const int a = after == stages.begin() ? b : (after == stages.end() || *after != t ? *(after - 1) : t);
+      const double s = b == a ? 0.0 : static_cast<double>(t - a) / (b - a);
+      X(i, t) = (1.0 - s) * w.measurements(k, a) + s * w.measurements(k, b);
+    }
+  }
+  return X;
+}
+
 double LeastSquaresForm::Objective(const Matrix& X, const ConstVectorRef& theta) const {
   const EstimationWindow& w = window_;
   double sum = 0.0;
@@ -262,15 +287,26 @@ Problem LeastSquaresForm::ShootingProblem() const {
       nx_, np_, selection_, w.measurements.col(H), w.measurement_weight, measured(H), w.arrival_state,
       w.arrival_weight, w.theta_prior, w.theta_prior_weight);
   def.initial_state = std::make_shared<const TrailingInitialState>(nx_, np_prime);
+  const Matrix start = StartStates();
   def.theta.resize(np_prime);
-  def.theta << w.theta_guess, (w.x0_guess.size() ? w.x0_guess : w.arrival_state);
+  def.theta << w.theta_guess, start.col(0);
   Vector lower = Vector::Constant(np_prime, -INFINITY), upper = Vector::Constant(np_prime, INFINITY);
   if (w.theta_bounds.size()) {
     lower.head(np_) = w.theta_bounds.lower;
     upper.head(np_) = w.theta_bounds.upper;
   }
   def.theta_bounds = Bounds::Box(lower, upper);
+  // w_t = x̃_{t+1} − F_t(x̃_t; θ guess): the rollout of (θ guess, x̃_0, w) is the start x̃ (zero
+  // when x̃ is the plain rollout); states-as-variables solvers take x̃ itself.
   def.initial_controls = Matrix::Zero(nx_, H);
+  if (w.start_from_measurements) {
+    Vector next(nx_);
+    for (int t = 0; t < H; ++t) {
+      w.dynamics[t]->Evaluate(start.col(t), w.controls.col(t), w.theta_guess, next);
+      def.initial_controls.col(t) = start.col(t + 1) - next;
+    }
+    def.initial_states = start;
+  }
   def.least_squares_window = std::make_shared<const EstimationWindow>(w);
   def.time_step = w.time_step;
   return Problem(std::move(def));

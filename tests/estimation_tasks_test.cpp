@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "problems/estimation_windows.h"
 #include "problems/registry.h"
@@ -74,6 +75,51 @@ TEST(EstimationTasks, AlphaPineneReachesTheReferenceFitInEverySolver) {
     if (std::string(solver) == "sqp") {
       EXPECT_NE(r.reason.find("acceptable level"), std::string::npos) << r.reason;
     }
+  }
+}
+
+// An unstable model: the pendulum released near upright (e-folding time 0.32 s) under the
+// window's known torque over 4 s, from a θ guess far off, so the rollout of the guess leaves the
+// data within a second.
+// Started from the measurements, every full-state solver converges to one fit, near the
+// data's θ; the start is the measured trajectory for all of them (the shooting form's w makes
+// its rollout that trajectory).
+TEST(EstimationTasks, AnUnstableWindowStartedFromItsMeasurements) {
+  tasks::EstimationWindowOptions o;
+  o.horizon = 80;
+  EstimationWindow w = tasks::MakePendulumWindow(o);
+  const int H = static_cast<int>(w.controls.cols());
+  Matrix X(2, H + 1);
+  X.col(0) << 3.0, 0.0;
+  const Vector theta_true = (Vector(3) << 1.0, 1.0, 0.1).finished();
+  for (int t = 0; t < H; ++t) w.dynamics[t]->Evaluate(X.col(t), w.controls.col(t), theta_true, X.col(t + 1));
+  std::mt19937 rng(3);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  w.measurements = X + 0.01 * Matrix::NullaryExpr(2, H + 1, [&] { return gauss(rng); });
+  w.theta_guess << 3.0, 0.4, 1.0;
+  w.x0_guess = w.measurements.col(0);
+  w.start_from_measurements = true;
+  const LeastSquaresForm form(w);
+  const Matrix start = form.StartStates();
+  EXPECT_EQ(start, w.measurements);
+  const Problem problem = form.ShootingProblem();
+  EXPECT_LT((problem.initial_states() - w.measurements).norm(), 1e-12);
+  const SolveReport reference = RunSolver("ceres", problem, {});
+  ASSERT_EQ(reference.status, SolveStatus::kConverged) << reference.reason;
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(reference.theta(i), theta_true(i), 0.05) << "theta " << i;
+  for (const char* solver : kFullStateSolvers) {
+    const SolveReport r = RunSolver(solver, problem, {});
+    ASSERT_EQ(r.status, SolveStatus::kConverged) << solver << ": " << r.reason;
+    EXPECT_NEAR(r.cost, reference.cost, 1e-7 * reference.cost) << solver;
+    std::printf("unstable window from the measurements: %-8s %3d iterations, cost %.10g\n", solver, r.iterations, r.cost);
+  }
+  // From the rollout of the guess instead (what the window did before), for the record.
+  w.start_from_measurements = false;
+  const Problem from_rollout = LeastSquaresForm(w).ShootingProblem();
+  for (const char* solver : kFullStateSolvers) {
+    const SolveReport r = RunSolver(solver, from_rollout, {});
+    std::printf("unstable window from the rollout:      %-8s %s, %d iterations, cost %.10g\n", solver,
+                SolveStatusName(r.status).c_str(), r.iterations, r.cost);
   }
 }
 

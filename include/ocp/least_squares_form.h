@@ -43,6 +43,13 @@ struct EstimationWindow {
   Vector theta_guess;              // starting θ, size np
   Vector x0_guess;                 // starting x_0, size nx (empty: x̄_0)
   double time_step = 0.0;          // seconds per stage, for plots and reports (0: untimed)
+  // Where every solver starts (LeastSquaresForm::StartStates): false, the rollout of the x_0
+  // guess under θ guess with w = 0; true, the measurements — the measured components at the
+  // measured stages, linearly interpolated between them, the rest from the rollout — which is
+  // what unstable or stiff models need: their rollout from a wrong θ leaves the data at once.
+  // The shooting form starts with w_t = x̃_{t+1} − F_t(x̃_t; θ guess), so that its rollout is that
+  // trajectory too; single shooting (no w) takes its x_0.
+  bool start_from_measurements = false;
 };
 
 // Checks sizes and finiteness; throws InvalidProblemError naming the field (e.g.
@@ -69,6 +76,8 @@ class LeastSquaresForm {
   double Objective(const Matrix& X, const ConstVectorRef& theta) const;
   // The states of x_0 rolled out with w = 0.
   Matrix Rollout(const ConstVectorRef& x0, const ConstVectorRef& theta) const;
+  // The states every solver starts from (see EstimationWindow::start_from_measurements).
+  Matrix StartStates() const;
 
   // The shooting-form problem (see the file comment): θ' = (θ, x_0), u = w.
   Problem ShootingProblem() const;

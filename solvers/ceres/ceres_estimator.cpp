@@ -186,11 +186,7 @@ bool CeresEstimatorOptions::IsValid(std::string* why) const {
 CeresEstimator::CeresEstimator(LeastSquaresForm form, CeresEstimatorOptions options)
     : form_(std::move(form)), options_(std::move(options)) {}
 
-SolveReport CeresEstimator::Solve() const {
-  const EstimationWindow& w = form_.window();
-  const Vector x0 = w.x0_guess.size() ? w.x0_guess : w.arrival_state;
-  return Solve(form_.Rollout(x0, w.theta_guess), w.theta_guess);
-}
+SolveReport CeresEstimator::Solve() const { return Solve(form_.StartStates(), form_.window().theta_guess); }
 
 namespace {
 // MINPACK's gtol measure at the solution: the largest cosine between the residual r and a

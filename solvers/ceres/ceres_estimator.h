@@ -58,7 +58,8 @@ struct CeresEstimatorOptions {
 class CeresEstimator {
  public:
   explicit CeresEstimator(LeastSquaresForm form, CeresEstimatorOptions options = {});
-  // From the window's guesses: x_0 guess (or x̄_0) rolled out with θ guess and w = 0.
+  // From the window's start (LeastSquaresForm::StartStates: the rollout of the guesses, or
+  // the measurements) and θ guess.
   SolveReport Solve() const;
   // From given states (nx × (H+1)) and θ: warm starts in moving-horizon estimation.
   SolveReport Solve(const Matrix& states, const Vector& theta) const;
