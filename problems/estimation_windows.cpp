@@ -3,6 +3,7 @@
 #include <cmath>
 #include <functional>
 #include <random>
+#include <string>
 
 #include "ocp/autodiff.h"
 #include "problems/alpha_pinene.h"
@@ -36,38 +37,60 @@ int WindowLength(int requested, int default_length) {
   return requested == 0 ? default_length : requested;
 }
 
-}  // namespace
+// What distinguishes one synthetic window from another (see the header for the values).
+struct SyntheticWindow {
+  std::string name;
+  int default_length = 0;
+  double time_step = 0.0;
+  std::function<double(int)> force;  // the known single input u_t
+  Vector x0, theta_true, theta_guess;
+  Bounds theta_bounds;
+  unsigned seed = 0;
+};
 
-EstimationWindow MakePendulumWindow(const EstimationWindowOptions& options) {
-  const int H = WindowLength(options.horizon, 50);
-  const double dt = 0.05;
+template <class ContinuousModel>
+EstimationWindow Make(const SyntheticWindow& spec, ContinuousModel model, const EstimationWindowOptions& options) {
+  const int H = WindowLength(options.horizon, spec.default_length);
   EstimationWindow w;
-  w.name = "pendulum_window";
-  w.dynamics.assign(H, MakeDiscretizedDynamics(PendulumDynamics{}, options.integrator, dt));
-  w.time_step = dt;
+  w.name = spec.name;
+  w.dynamics.assign(H, MakeDiscretizedDynamics(model, options.integrator, spec.time_step));
+  w.time_step = spec.time_step;
   w.controls.resize(1, H);
-  for (int t = 0; t < H; ++t) w.controls(0, t) = 2.0 * std::sin(0.3 * t) + std::cos(0.7 * t);
-  FillWindow(w, (Vector(2) << 0.4, -0.2).finished(), (Vector(3) << 1.0, 1.0, 0.1).finished(), options.noise,
-             options.seed ? options.seed : 7);
-  w.theta_bounds = Bounds::Box((Vector(3) << 0.1, 0.2, 0.0).finished(), (Vector(3) << 10.0, 5.0, 2.0).finished());
-  w.theta_guess = (Vector(3) << 1.3, 0.8, 0.3).finished();
+  for (int t = 0; t < H; ++t) w.controls(0, t) = spec.force(t);
+  FillWindow(w, spec.x0, spec.theta_true, options.noise, options.seed ? options.seed : spec.seed);
+  w.theta_bounds = spec.theta_bounds;
+  w.theta_guess = spec.theta_guess;
   return w;
 }
 
+}  // namespace
+
+EstimationWindow MakePendulumWindow(const EstimationWindowOptions& options) {
+  SyntheticWindow spec;
+  spec.name = "pendulum_window";
+  spec.default_length = 50;
+  spec.time_step = 0.05;
+  spec.force = [](int t) { return 2.0 * std::sin(0.3 * t) + std::cos(0.7 * t); };
+  spec.x0 = (Vector(2) << 0.4, -0.2).finished();
+  spec.theta_true = (Vector(3) << 1.0, 1.0, 0.1).finished();
+  spec.theta_bounds = Bounds::Box((Vector(3) << 0.1, 0.2, 0.0).finished(), (Vector(3) << 10.0, 5.0, 2.0).finished());
+  spec.theta_guess = (Vector(3) << 1.3, 0.8, 0.3).finished();
+  spec.seed = 7;
+  return Make(spec, PendulumDynamics{}, options);
+}
+
 EstimationWindow MakeCartpoleWindow(const EstimationWindowOptions& options) {
-  const int H = WindowLength(options.horizon, 100);
-  const double dt = 0.02;
-  EstimationWindow w;
-  w.name = "cartpole_window";
-  w.dynamics.assign(H, MakeDiscretizedDynamics(CartpoleDynamics{}, options.integrator, dt));
-  w.time_step = dt;
-  w.controls.resize(1, H);
-  for (int t = 0; t < H; ++t) w.controls(0, t) = 4.0 * std::sin(0.2 * t) + 2.0 * std::cos(0.53 * t);
-  FillWindow(w, (Vector(4) << 0.0, 0.4, 0.0, 0.0).finished(), (Vector(3) << 1.0, 0.1, 0.5).finished(), options.noise,
-             options.seed ? options.seed : 11);
-  w.theta_bounds = Bounds::Box((Vector(3) << 0.1, 0.01, 0.05).finished(), (Vector(3) << 10.0, 5.0, 2.0).finished());
-  w.theta_guess = (Vector(3) << 1.3, 0.15, 0.4).finished();
-  return w;
+  SyntheticWindow spec;
+  spec.name = "cartpole_window";
+  spec.default_length = 100;
+  spec.time_step = 0.02;
+  spec.force = [](int t) { return 4.0 * std::sin(0.2 * t) + 2.0 * std::cos(0.53 * t); };
+  spec.x0 = (Vector(4) << 0.0, 0.4, 0.0, 0.0).finished();
+  spec.theta_true = (Vector(3) << 1.0, 0.1, 0.5).finished();
+  spec.theta_bounds = Bounds::Box((Vector(3) << 0.1, 0.01, 0.05).finished(), (Vector(3) << 10.0, 5.0, 2.0).finished());
+  spec.theta_guess = (Vector(3) << 1.3, 0.15, 0.4).finished();
+  spec.seed = 11;
+  return Make(spec, CartpoleDynamics{}, options);
 }
 
 Problem MakePendulumWindowTask(const TaskOptions& options) {
