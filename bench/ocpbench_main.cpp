@@ -120,10 +120,6 @@ std::string ShardedName(const std::string& path, const ocp::bench::Shard& shard)
   return path.substr(0, dot) + tag + path.substr(dot);
 }
 
-std::string StripCsv(const std::string& path) {
-  return path.size() > 4 && path.compare(path.size() - 4, 4, ".csv") == 0 ? path.substr(0, path.size() - 4) : path;
-}
-
 int RunPlan(BenchmarkPlan plan, const std::string& shard_text, bool quiet, bool resume) {
   plan.resume = resume;
   const ocp::bench::Shard shard = ocp::bench::ParseShard(shard_text.empty() ? "0/1" : shard_text);
@@ -140,7 +136,7 @@ int RunPlan(BenchmarkPlan plan, const std::string& shard_text, bool quiet, bool 
   if (plan.output.empty())
     throw PlanError((plan.source.empty() ? std::string("the plan") : plan.source) + " has no output file");
   ocp::bench::RequireRegularFile(plan.output, "output");
-  const std::string base = StripCsv(plan.output);
+  const std::string base = ocp::bench::SummaryBase(plan.output);
   ocp::bench::CheckOutputPaths(
       {plan.output, plan.history, plan.trajectories, base + "_summary.csv", base + "_summary.md"});
   if (!quiet)

@@ -268,6 +268,10 @@ std::vector<ResultRow> ReadResultCsv(std::istream& in, const std::string& path, 
   return rows;
 }
 
+std::string SummaryBase(const std::string& path) {
+  return path.size() > 4 && path.compare(path.size() - 4, 4, ".csv") == 0 ? path.substr(0, path.size() - 4) : path;
+}
+
 void WriteSummary(const std::vector<ResultRow>& rows, const std::string& csv_path, const std::string& markdown_path) {
   struct Cell {
     const ResultRow* first = nullptr;

@@ -58,6 +58,9 @@ std::vector<ResultRow> ReadResultCsv(const std::string& path, std::vector<int>* 
 // The same from a stream; `source` names it in errors.
 std::vector<ResultRow> ReadResultCsv(std::istream& in, const std::string& source, std::vector<int>* lines = nullptr);
 
+// Where a table's summaries go: the path without ".csv"; "<base>_summary.csv" and ".md".
+std::string SummaryBase(const std::string& table_path);
+
 // Per (task, horizon, integrator, solver, variant): median / min / max wall time, median
 // iterations, status and cost of the first repeat; as CSV and as a Markdown table (AtomicFiles).
 void WriteSummary(const std::vector<ResultRow>& rows, const std::string& csv_path, const std::string& markdown_path);

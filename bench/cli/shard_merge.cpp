@@ -114,8 +114,7 @@ std::vector<ResultRow> MergeResultTables(const std::vector<std::string>& inputs,
   if (replaced > 0) std::fprintf(stderr, "merge: %d duplicate rows replaced by later ones\n", replaced);
   FinalizeRows(rows);  // cost gaps across all shards, one sort order
   RequireRegularFile(output, "output");
-  const std::string base =
-      output.size() > 4 && output.compare(output.size() - 4, 4, ".csv") == 0 ? output.substr(0, output.size() - 4) : output;
+  const std::string base = SummaryBase(output);
   CheckOutputPaths({output, base + "_summary.csv", base + "_summary.md"});
   WriteResultCsv(output, rows);
   WriteSummary(rows, base + "_summary.csv", base + "_summary.md");
@@ -141,13 +140,13 @@ size_t MergeDetailTables(const std::vector<std::string>& inputs, const std::stri
     if (header.empty()) header = line;
     if (line != header) throw PlanError(path + ":1: a " + (line == kHeaders[0] ? "history" : "trajectory") +
                                         " table among tables of the other kind");
+    const size_t columns = std::count(header.begin(), header.end(), ',') + 1;
     std::set<CaseKey> here;
     int number = 1;
     while (std::getline(in, line)) {
       ++number;
       if (line.empty()) continue;
       const std::vector<std::string> fields = SplitCsvLine(line);
-      const size_t columns = std::count(header.begin(), header.end(), ',') + 1;
       int horizon = 0;
       try {
         size_t used = 0;
