@@ -18,6 +18,7 @@
 #include "problems/quadratic_costs.h"
 #include "problems/registry.h"
 #include "problems/switched_lq.h"
+#include "sqp/sqp_solver.h"
 
 namespace ocp {
 namespace {
@@ -292,6 +293,32 @@ TEST(Pddp, WarmStartFromTheOptimumStopsAtOnce) {
   EXPECT_EQ(warm.status, SolveStatus::kConverged);
   EXPECT_LE(warm.iterations, 1);
   EXPECT_NEAR(warm.cost, cold.cost, 1e-12 * cold.cost);
+}
+
+TEST(Pddp, RoundOffStopIsJudgedByTheUnregularisedModel) {
+  // The cart-pole with θ free drives θ to its lower bounds (a 5 cm pole), where single-shooting
+  // sensitivities grow like e^30 over the horizon: the projected gradient stays at 10-20 at the
+  // solution, and the iteration ends when no decrease above J's round-off is predicted. There μ
+  // is whatever the last failures left (1e-11 .. 1e-10); it had made that stop a numerical failure
+  // although the point is a KKT point. Now the stop is re-examined at μ = 0, and the answer is
+  // checked independently: the SQP, started at PDDP's point, confirms it in a few iterations at
+  // the same cost.
+  const Problem p = tasks::MakeCartpole({100});
+  struct Case { const char* name; PddpOptions::SecondOrder order; bool multiple; };
+  for (const Case c : {Case{"pddp-gn-ms", PddpOptions::SecondOrder::kGaussNewton, true},
+                       Case{"pddp", PddpOptions::SecondOrder::kFull, false}}) {
+    PddpOptions o;
+    o.second_order = c.order;
+    o.multiple_shooting = c.multiple;
+    o.max_iterations = 3000;
+    const SolveReport r = PddpSolver(p, o).Solve();
+    ASSERT_EQ(r.status, SolveStatus::kConverged) << c.name << ": " << r.reason;
+    EXPECT_GT(r.stationarity, 1.0) << c.name << ": the case this test is about (gradient not small)";
+    const SolveReport kkt = SqpSolver(p).Solve(r.controls, r.theta, r.states);
+    ASSERT_EQ(kkt.status, SolveStatus::kConverged) << c.name << ": " << kkt.reason;
+    EXPECT_LE(kkt.iterations, 20) << c.name;
+    EXPECT_NEAR(kkt.cost, r.cost, 1e-7 * r.cost) << c.name;
+  }
 }
 
 TEST(Pddp, InvalidOptionsAndGuessesBecomeStatuses) {

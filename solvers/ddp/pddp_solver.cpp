@@ -157,6 +157,10 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
   FilterLineSearch filter;  // multiple shooting's line search over (J, Σ‖d_t‖₁) while gaps are open
   bool filter_started = false;
   int roundoff_steps = 0;  // consecutive full steps accepted at the round-off level
+  // A round-off stop found with μ > 0 is re-examined once at μ = 0: if the exact (unregularised)
+  // model then predicts no decrease either, J is optimal to its round-off. μ itself says nothing
+  // there: it is what earlier failures left (1e-10 against Q_uu's scale of 1 is no damping).
+  bool newton_confirmation_tried = false;
   for (int iteration = 1;; ++iteration) {
     // Derivatives along the current trajectory and the reduced gradient: the stopping test.
     Clock::time_point phase = Clock::now();
@@ -282,6 +286,7 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
       w.U.swap(w.U_trial);
       w.theta.swap(w.theta_trial);
       cost = new_cost;
+      if (!below_roundoff) newton_confirmation_tried = false;
       // Crocoddyl's rule: a long step says the model is trusted (less μ), a very short one that
       // it is not (more μ: shorter, better-conditioned steps, e.g. where feedback would drive
       // many controls into their bounds).
@@ -312,6 +317,11 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
         // one at a feasible point: then J is optimal to its round-off, whatever the gradient says.
         if (stationarity <= std::sqrt(options_.gradient_tolerance) * scale || (feasible && exact_newton)) {
           return finish(SolveStatus::kConverged, "acceptable: " + detail);
+        }
+        if (feasible && !exact_newton && !newton_confirmation_tried) {
+          newton_confirmation_tried = true;
+          mu = 0.0;  // the next iteration, at the same point, asks the exact model
+          continue;
         }
         return finish(SolveStatus::kNumericalFailure, detail);
       }

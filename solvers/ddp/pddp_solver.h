@@ -33,8 +33,8 @@
 // Stopping: projected gradient (confirmed by a Newton decrement below √gradient_tolerance · |J|,
 // so that a scaled iterate cannot pass it), or the Newton decrement with μ = 0 (converged); predicted
 // decrease below round-off of J with the line search failing (converged "acceptable" if the
-// gradient is within √gradient_tolerance or the model was the exact Newton one, else numerical
-// failure); cost change below cost_tolerance after a full step; max_iterations. Multiple
+// gradient is within √gradient_tolerance or the model was the exact Newton one — a stop found
+// with μ > 0 is re-examined once at μ = 0, at the same point — else numerical failure); cost change below cost_tolerance after a full step; max_iterations. Multiple
 // shooting also needs its gaps closed to feasibility_tolerance.
 #pragma once
 
