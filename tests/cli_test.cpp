@@ -5,8 +5,12 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <atomic>
+#include <filesystem>
 #include <set>
+#include <thread>
 
+#include "cli/atomic_file.h"
 #include "cli/benchmark_plan.h"
 #include "cli/initialization.h"
 #include "cli/plan_runner.h"
@@ -182,6 +186,34 @@ TEST(Cli, InitialisationStrategies) {
 std::string TempPath(const std::string& name) {
   const char* dir = std::getenv("TMPDIR");
   return std::string(dir ? dir : "/tmp") + "/ocpbench_cli_test_" + std::to_string(::getpid()) + "_" + name;
+}
+
+TEST(Cli, ConcurrentRunsShareAnOutputFolderTheyCreate) {
+  // The shards of a Slurm array start together and each checks its outputs, creating the
+  // results folder if it is missing; the one that loses the race must not fail (it did: "cannot
+  // create the folder", one shard of four lost in a CI run).
+  const std::string base = TempPath("race");
+  for (int round = 0; round < 40; ++round) {
+    const std::string folder = base + "/" + std::to_string(round) + "/results";
+    std::atomic<int> ready{0};
+    std::atomic<int> failures{0};
+    std::vector<std::thread> shards;
+    for (int shard = 0; shard < 4; ++shard) {
+      shards.emplace_back([&, shard] {
+        ready.fetch_add(1);
+        while (ready.load() < 4) {
+        }
+        try {
+          CheckOutputPaths({folder + "/tiny.shard" + std::to_string(shard) + "of4.csv"});
+        } catch (const std::exception&) {
+          failures.fetch_add(1);
+        }
+      });
+    }
+    for (std::thread& t : shards) t.join();
+    ASSERT_EQ(failures.load(), 0) << "round " << round;
+  }
+  std::filesystem::remove_all(base);
 }
 
 bool IsNumberOrEmpty(const std::string& s) {

@@ -94,8 +94,16 @@ void CheckOutputPaths(const std::vector<std::string>& paths) {
     seen.emplace_back(key, p);
     if (fs::is_directory(key, error)) throw std::runtime_error("output '" + p + "' is a directory");
     const fs::path folder = fs::absolute(p).parent_path();
-    if (!fs::exists(folder, error) && !fs::create_directories(folder, error))
-      throw std::runtime_error("cannot create the folder '" + folder.string() + "' for output '" + p + "'");
+    // create_directories says false, without an error, when another process made the folder
+    // first (the shards of a Slurm array start together): only a folder that is still missing
+    // is a failure.
+    if (!fs::is_directory(folder, error)) {
+      fs::create_directories(folder, error);
+      std::error_code again;
+      if (!fs::is_directory(folder, again))
+        throw std::runtime_error("cannot create the folder '" + folder.string() + "' for output '" + p + "'" +
+                                 (error ? ": " + error.message() : std::string()));
+    }
     const fs::path target = LinkTarget(p);
     if (IsSpecialFile(target)) {  // opened only when written: opening a FIFO waits for its reader
       if (::access(target.c_str(), W_OK) != 0) throw std::runtime_error("cannot write '" + p + "'");
