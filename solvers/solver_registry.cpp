@@ -70,6 +70,7 @@ void AddPddpSetters(Setters<Options>& s, const std::string& prefix, PddpOptions&
   d("min_regularization", &PddpOptions::min_regularization);
   d("max_regularization", &PddpOptions::max_regularization);
   d("regularization_factor", &PddpOptions::regularization_factor);
+  d("gauss_newton_regularization", &PddpOptions::gauss_newton_regularization);
   d("armijo", &PddpOptions::armijo);
   i("max_line_search_steps", &PddpOptions::max_line_search_steps);
   i("threads", &PddpOptions::threads);

@@ -1,5 +1,5 @@
-// No heap allocation inside a PDDP iteration: a solve that runs more iterations must not
-// allocate more (the workspace is sized once, before the first iteration). Counts every call of
+// No heap allocation inside a PDDP iteration: between its accepted iterations a solve must not
+// allocate (the workspace is sized once, before the first iteration). Counts every call of
 // malloc/calloc/realloc in the process (Eigen allocates with malloc, operator new ends in malloc)
 // by interposing glibc's allocator. AddressSanitizer owns malloc itself, so under it the count
 // is unavailable and the test is skipped.
@@ -46,20 +46,34 @@ void free(void* p) { __libc_free(p); }
 namespace ocp {
 namespace {
 
-long AllocationsOfSolve(const Problem& problem, PddpOptions options, int iterations, SolveReport* report) {
+// Allocations counted at each accepted iteration's callback of one solve (a fixed array: the
+// callback itself allocates nothing). What a solve allocates before its first iteration and in
+// its final report (the reason's text) is outside the window.
+struct AllocationTrace {
+  static constexpr int kCapacity = 64;
+  long count[kCapacity] = {};
+  int iteration[kCapacity] = {};
+  int size = 0;
+};
+
+SolveReport TracedSolve(const Problem& problem, PddpOptions options, int iterations, AllocationTrace* trace) {
   options.max_iterations = iterations;
   options.gradient_tolerance = 0.0;  // run exactly `iterations` iterations
   options.cost_tolerance = 0.0;
-  PddpSolver solver(problem, options);
-  const long before = allocations.load();
-  *report = solver.Solve();
-  return allocations.load() - before;
+  options.iteration_callback = [trace](int it, double, const Vector&) {
+    if (trace->size < AllocationTrace::kCapacity) {
+      trace->count[trace->size] = allocations.load();
+      trace->iteration[trace->size++] = it;
+    }
+  };
+  return PddpSolver(problem, options).Solve();
 }
 
 struct AllocationCase {
   std::string task;
   bool optimize_parameters;
   PddpOptions::SecondOrder order;
+  bool takes_gauss_newton_steps;  // full second order here compares with Gauss-Newton steps early on
 };
 void PrintTo(const AllocationCase& c, std::ostream* os) { *os << c.task << (c.optimize_parameters ? "/pddp" : "/ddp"); }
 
@@ -72,24 +86,28 @@ TEST_P(PddpAllocations, IterationsDoNotAllocate) {
   PddpOptions options;
   options.optimize_parameters = c.optimize_parameters;
   options.second_order = c.order;
-  SolveReport short_run, long_run;
   // Per-thread buffers (the derivative tape, default-method scratch) grow on a thread's first
   // evaluations and are reused afterwards: one solve first, so they are in place.
-  AllocationsOfSolve(problem, options, 2, &short_run);
-  const long few = AllocationsOfSolve(problem, options, 2, &short_run);
-  const long many = AllocationsOfSolve(problem, options, 6, &long_run);
-  ASSERT_EQ(short_run.status, SolveStatus::kMaxIterations) << short_run.FullReport();
-  ASSERT_EQ(long_run.status, SolveStatus::kMaxIterations) << long_run.FullReport();
-  EXPECT_GT(few, 0) << "the counter sees no allocation at all: the interposition is not working";
-  EXPECT_EQ(many, few) << "allocations: " << few << " for 2 iterations, " << many << " for 6";
+  AllocationTrace warm_up, trace;
+  TracedSolve(problem, options, 2, &warm_up);
+  const long before = allocations.load();
+  const SolveReport r = TracedSolve(problem, options, 12, &trace);
+  ASSERT_EQ(r.status, SolveStatus::kMaxIterations) << r.FullReport();
+  ASSERT_GE(trace.size, 6) << "too few accepted iterations to compare";
+  EXPECT_GT(allocations.load() - before, 0) << "the counter sees no allocation at all: the interposition is not working";
+  if (c.takes_gauss_newton_steps) {
+    EXPECT_GT(r.fallback_iterations, 0) << "the comparison path was not exercised";
+  }
+  EXPECT_EQ(trace.count[trace.size - 1], trace.count[0])
+      << "allocations between accepted iterations " << trace.iteration[0] << " and " << trace.iteration[trace.size - 1];
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Tasks, PddpAllocations,
-    ::testing::Values(AllocationCase{"pendulum", false, PddpOptions::SecondOrder::kFull},
-                      AllocationCase{"cartpole", true, PddpOptions::SecondOrder::kFull},
-                      AllocationCase{"quadrotor", false, PddpOptions::SecondOrder::kGaussNewton},
-                      AllocationCase{"quadrotor", true, PddpOptions::SecondOrder::kFull}),
+    ::testing::Values(AllocationCase{"pendulum", false, PddpOptions::SecondOrder::kFull, false},
+                      AllocationCase{"cartpole", true, PddpOptions::SecondOrder::kFull, true},
+                      AllocationCase{"quadrotor", false, PddpOptions::SecondOrder::kGaussNewton, false},
+                      AllocationCase{"quadrotor", true, PddpOptions::SecondOrder::kFull, false}),
     [](const auto& info) {
       return info.param.task + (info.param.optimize_parameters ? "_pddp" : "_ddp") +
              (info.param.order == PddpOptions::SecondOrder::kFull ? "" : "_gn");

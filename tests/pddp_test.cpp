@@ -7,6 +7,7 @@
 #include <Eigen/Cholesky>
 
 #include <cmath>
+#include <limits>
 
 #include "ocp/autodiff.h"
 #include "estimation_fixtures.h"
@@ -293,6 +294,29 @@ TEST(Pddp, WarmStartFromTheOptimumStopsAtOnce) {
   EXPECT_EQ(warm.status, SolveStatus::kConverged);
   EXPECT_LE(warm.iterations, 1);
   EXPECT_NEAR(warm.cost, cold.cost, 1e-12 * cold.cost);
+}
+
+TEST(Pddp, HeavilyRegularisedFullStepsAreComparedWithGaussNewtonSteps) {
+  // The cart-pole swing-up's full Q_uu is indefinite far from the optimum and needs μ ~ 0.1
+  // against Q_uu ~ 0.3: a damped gradient step. Line-searching the Gauss-Newton step beside it
+  // and keeping the lower J reaches the same optimum in fewer iterations (measured 252 -> 162);
+  // on the brachistochrone the Gauss-Newton steps lose and the solve is the full terms' own.
+  struct Case { Problem problem; bool gauss_newton_wins; };
+  for (const Case& c : {Case{tasks::MakeCartpole(), true}, Case{tasks::MakeBrachistochrone(), false}}) {
+    PddpOptions alone = Ddp();
+    alone.gauss_newton_regularization = std::numeric_limits<double>::infinity();
+    const SolveReport reference = PddpSolver(c.problem, alone).Solve();
+    const SolveReport r = PddpSolver(c.problem, Ddp()).Solve();
+    ASSERT_EQ(reference.status, SolveStatus::kConverged) << reference.reason;
+    ASSERT_EQ(r.status, SolveStatus::kConverged) << r.reason;
+    EXPECT_NEAR(r.cost, reference.cost, 1e-8 * reference.cost);
+    if (c.gauss_newton_wins) {
+      EXPECT_GT(r.fallback_iterations, 0);
+      EXPECT_LT(r.iterations, reference.iterations);
+    } else {
+      EXPECT_LE(r.iterations, reference.iterations + 2);
+    }
+  }
 }
 
 TEST(Pddp, RoundOffStopIsJudgedByTheUnregularisedModel) {

@@ -78,7 +78,7 @@ SolveReport AugmentedLagrangianSolver::SolveUnchecked(const Matrix& initial_cont
     report.reason = std::move(reason);
     if (report.fallback_iterations > 0)
       report.reason += " (" + std::to_string(report.fallback_iterations) +
-                       " inner iterations used Gauss-Newton terms: Q_uu indefinite beyond max_regularization)";
+                       " inner iterations used Gauss-Newton terms: Q_uu indefinite beyond gauss_newton_regularization)";
     timing.total_s = SecondsSince(start);
     return report;
   };

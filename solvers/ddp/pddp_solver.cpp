@@ -40,6 +40,7 @@ bool PddpOptions::IsValid(std::string* why) const {
   if (!(min_regularization > 0.0 && std::isfinite(min_regularization))) return fail("min_regularization must be finite and > 0");
   if (!(max_regularization > min_regularization)) return fail("max_regularization must exceed min_regularization");
   if (!(regularization_factor > 1.0)) return fail("regularization_factor must be > 1");
+  if (!(gauss_newton_regularization >= 0.0)) return fail("gauss_newton_regularization must be >= 0");
   if (!(armijo > 0.0 && armijo < 1.0)) return fail("armijo must lie in (0, 1)");
   if (max_line_search_steps < 1) return fail("max_line_search_steps must be >= 1");
   if (!(feasibility_tolerance > 0.0 && std::isfinite(feasibility_tolerance))) return fail("feasibility_tolerance must be finite and > 0");
@@ -133,7 +134,8 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
     report.fallback_iterations = gauss_newton_iterations;
     if (gauss_newton_iterations > 0)
       report.reason += " (" + std::to_string(gauss_newton_iterations) +
-                       " iterations used Gauss-Newton terms: Q_uu indefinite beyond max_regularization)";
+                       " iterations took Gauss-Newton steps: full terms indefinite, or regularised beyond "
+                       "gauss_newton_regularization and beaten)";
     report.cost = cost;
     report.theta = w.theta;
     report.states = w.X;
@@ -161,6 +163,10 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
   // model then predicts no decrease either, J is optimal to its round-off. μ itself says nothing
   // there: it is what earlier failures left (1e-10 against Q_uu's scale of 1 is no damping).
   bool newton_confirmation_tried = false;
+  // Full second order: where the full terms needed μ > gauss_newton_regularization, the
+  // Gauss-Newton step (its own μ, mu_gauss_newton) is line-searched too and the lower J wins.
+  const bool compare_gauss_newton = use_dynamics_hessian && options_.gauss_newton_fallback;
+  double mu_gauss_newton = 0.0;
   for (int iteration = 1;; ++iteration) {
     // Derivatives along the current trajectory and the reduced gradient: the stopping test.
     Clock::time_point phase = Clock::now();
@@ -235,49 +241,90 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
     // gaps' ℓ1 norm h. Once the gaps are closed (to feasibility_tolerance) the iteration is
     // single shooting's, Armijo on the expected decrease (TrialPoint leaves no gap to close).
     const bool use_filter = multiple && (!feasible || options_.linear_update);
-    double slope = 0.0, gap_l1 = 0.0;
-    if (use_filter) {
-      slope = pddp::LinearStep(p, w);
-      gap_l1 = w.gaps.lpNorm<1>();
-      if (!filter_started) filter.Reset(gap_l1);
-      filter_started = true;
-    }
+    const double gap_l1 = use_filter ? w.gaps.lpNorm<1>() : 0.0;
+    if (use_filter && !filter_started) filter.Reset(gap_l1);
+    filter_started = filter_started || use_filter;
 
     // Near the optimum the predicted decrease can fall below the round-off of J while the
     // Newton step still reduces the gradient: such steps are taken if they do not raise J by
     // more than round-off, a few times in a row at most; the gradient test decides.
     const double roundoff = 100.0 * std::numeric_limits<double>::epsilon() * scale;
-    const double predicted = use_filter ? kInf : -(w.expected_linear + w.expected_quadratic);
-    const bool below_roundoff = predicted <= roundoff;
 
-    // Line search with backtracking on ε: single shooting accepts when J's actual decrease is at
-    // least armijo × the expected one; multiple shooting asks the filter (filter_line_search.h).
-    phase = Clock::now();
-    double step = 1.0, new_cost = kInf;
-    bool accepted = false, h_type = false;
-    for (int trial = 0; trial < options_.max_line_search_steps && !accepted; ++trial) {
-      if (trial > 0) step *= 0.5;
-      double actual = 0.0, trial_gaps = kInf;
-      if (use_filter) {
-        new_cost = options_.linear_update ? pddp::LinearTrialPoint(p, step, w, &trial_gaps)
-                                          : pddp::TrialPoint(p, step, w, &trial_gaps);
-        actual = new_cost - cost;
-        const FilterLineSearch::Verdict verdict = filter.Judge(cost, gap_l1, slope, step, new_cost, trial_gaps);
-        accepted = verdict != FilterLineSearch::Verdict::kRejected;
-        h_type = verdict == FilterLineSearch::Verdict::kHType;
-      } else {
-        new_cost = multiple ? pddp::TrialPoint(p, step, w, &trial_gaps) : pddp::ForwardPass(p, step, w);
-        if (!std::isfinite(new_cost)) continue;
-        actual = new_cost - cost;
-        const double expected = step * w.expected_linear + step * step * w.expected_quadratic;
-        accepted = expected < 0.0 ? actual <= options_.armijo * expected : actual < 0.0;
+    // Line search with backtracking on ε, on the gains of the last backward pass: single
+    // shooting accepts when J's actual decrease is at least armijo × the expected one; multiple
+    // shooting asks the filter (filter_line_search.h). Writes the trial buffers.
+    struct LineSearch {
+      bool accepted = false, h_type = false, below_roundoff = false;
+      double step = 1.0, new_cost = kInf, predicted = kInf;
+    };
+    auto line_search = [&]() {
+      LineSearch r;
+      const double slope = use_filter ? pddp::LinearStep(p, w) : 0.0;
+      r.predicted = use_filter ? kInf : -(w.expected_linear + w.expected_quadratic);
+      r.below_roundoff = r.predicted <= roundoff;
+      for (int trial = 0; trial < options_.max_line_search_steps && !r.accepted; ++trial) {
+        if (trial > 0) r.step *= 0.5;
+        double actual = 0.0, trial_gaps = kInf;
+        if (use_filter) {
+          r.new_cost = options_.linear_update ? pddp::LinearTrialPoint(p, r.step, w, &trial_gaps)
+                                              : pddp::TrialPoint(p, r.step, w, &trial_gaps);
+          actual = r.new_cost - cost;
+          const FilterLineSearch::Verdict verdict = filter.Judge(cost, gap_l1, slope, r.step, r.new_cost, trial_gaps);
+          r.accepted = verdict != FilterLineSearch::Verdict::kRejected;
+          r.h_type = verdict == FilterLineSearch::Verdict::kHType;
+        } else {
+          r.new_cost = multiple ? pddp::TrialPoint(p, r.step, w, &trial_gaps) : pddp::ForwardPass(p, r.step, w);
+          if (!std::isfinite(r.new_cost)) continue;
+          actual = r.new_cost - cost;
+          const double expected = r.step * w.expected_linear + r.step * r.step * w.expected_quadratic;
+          r.accepted = expected < 0.0 ? actual <= options_.armijo * expected : actual < 0.0;
+        }
+        if (!r.accepted && r.below_roundoff && r.step == 1.0 && actual <= roundoff && roundoff_steps < 3) {
+          r.accepted = true;  // a full step at the round-off level (see above)
+        }
       }
-      if (!accepted && below_roundoff && step == 1.0 && actual <= roundoff && roundoff_steps < 3) {
-        accepted = true;  // a full step at the round-off level (see above)
+      return r;
+    };
+    phase = Clock::now();
+    LineSearch chosen = line_search();
+
+    // Q_uu + μI with μ large against Q_uu is a damped gradient step; the Gauss-Newton Q_uu keeps
+    // the cost's curvature but not the dynamics'. Which is the better model differs between
+    // tasks and along one solve (measured: the cart-pole's swing-up gains from Gauss-Newton far
+    // from the optimum, the brachistochrone loses), so both steps are tried and the lower J wins.
+    bool won_comparison = false;
+    double comparison_backward_s = 0.0;  // timed as backward, not as line search
+    if (compare_gauss_newton && w.contract_dynamics_hessians && mu > options_.gauss_newton_regularization) {
+      const Clock::time_point gn_phase = Clock::now();
+      w.X_trial.swap(w.X_alternative);  // keep the full step's trial point
+      w.U_trial.swap(w.U_alternative);
+      w.theta_trial.swap(w.theta_alternative);
+      w.contract_dynamics_hessians = false;
+      double mu_gn = mu_gauss_newton;
+      bool passed = false;
+      while (!(passed = pddp::BackwardPass(p, mu_gn, w)) && mu_gn < mu) {
+        for (int t = 0; t < T; ++t) w.k[t].setZero();
+        mu_gn = std::max(mu_gn * options_.regularization_factor, options_.min_regularization);
+      }
+      w.contract_dynamics_hessians = true;
+      comparison_backward_s = SecondsSince(gn_phase);
+      report.timing.backward_s += comparison_backward_s;
+      const LineSearch gauss_newton = passed ? line_search() : LineSearch();
+      if (gauss_newton.accepted && (!chosen.accepted || gauss_newton.new_cost < chosen.new_cost)) {
+        chosen = gauss_newton;
+        won_comparison = true;
+        mu_gauss_newton = mu_gn;
+        ++gauss_newton_iterations;
+      } else {
+        w.X_trial.swap(w.X_alternative);
+        w.U_trial.swap(w.U_alternative);
+        w.theta_trial.swap(w.theta_alternative);
       }
     }
+    const bool accepted = chosen.accepted, h_type = chosen.h_type, below_roundoff = chosen.below_roundoff;
+    const double step = chosen.step, new_cost = chosen.new_cost, predicted = chosen.predicted;
     roundoff_steps = below_roundoff && accepted ? roundoff_steps + 1 : 0;
-    report.timing.forward_s += SecondsSince(phase);
+    report.timing.forward_s += SecondsSince(phase) - comparison_backward_s;
 
     if (accepted) {
       if (h_type) filter.Add(cost, gap_l1);
@@ -289,13 +336,22 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
       if (!below_roundoff) newton_confirmation_tried = false;
       // Crocoddyl's rule: a long step says the model is trusted (less μ), a very short one that
       // it is not (more μ: shorter, better-conditioned steps, e.g. where feedback would drive
-      // many controls into their bounds).
-      if (step > 0.5) {
-        mu /= options_.regularization_factor;
-        if (mu < options_.min_regularization) mu = 0.0;
-      } else if (step <= 0.01) {
-        mu = std::min(std::max(mu * options_.regularization_factor, options_.min_regularization),
-                      options_.max_regularization);
+      // many controls into their bounds). A Gauss-Newton step that won the comparison updates
+      // its own μ, and a long one lets the full terms try less μ too.
+      auto update = [&](double& m) {
+        if (step > 0.5) {
+          m /= options_.regularization_factor;
+          if (m < options_.min_regularization) m = 0.0;
+        } else if (step <= 0.01) {
+          m = std::min(std::max(m * options_.regularization_factor, options_.min_regularization),
+                       options_.max_regularization);
+        }
+      };
+      if (won_comparison) {
+        update(mu_gauss_newton);
+        if (step > 0.5) update(mu);
+      } else {
+        update(mu);
       }
       report.history.push_back({iteration, SecondsSince(start), cost, 0.0, 0.0, step, mu});
       if (options_.iteration_callback) options_.iteration_callback(iteration, cost, w.theta);

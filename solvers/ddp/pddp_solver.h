@@ -22,8 +22,9 @@
 // failure when a failure pushes it above max_regularization — except in full second order with
 // gauss_newton_fallback, where that iteration's backward pass drops V'_x·F_zz instead (far from a
 // solution, large V'_x times the dynamics' curvature can make Q_uu indefinite beyond any μ;
-// the Gauss-Newton Q_uu is not) and the next iteration tries the full terms again; the reason
-// then counts such iterations. W_θθ is regularised
+// the Gauss-Newton Q_uu is not) and the next iteration tries the full terms again. Also, an
+// iteration whose full terms needed μ > gauss_newton_regularization line-searches the
+// Gauss-Newton step as well and keeps the lower J. The reason counts Gauss-Newton iterations. W_θθ is regularised
 // by its own μ_θ ≥ μ, raised ×10 (from 1e-8 of its largest entry) until the parameter QP is
 // convex, without repeating the backward pass. Full second order evaluates V'_x·F_zz at each
 // stage of the backward pass, once V'_x is known (one forward-over-reverse sweep per stage, no
@@ -86,8 +87,14 @@ struct PddpOptions {
   double max_regularization = 1e10;      // μ above this: numerical failure
   double regularization_factor = 10.0;   // LM multiplier (> 1)
   // Full second order: an iteration whose Q_uu stays indefinite up to max_regularization uses
-  // Gauss-Newton terms instead of failing (see above). False: numerical failure.
+  // Gauss-Newton terms instead of failing (see above); and where the full terms need μ above
+  // gauss_newton_regularization, the Gauss-Newton step (with its own μ, at most the full one's)
+  // is line-searched too and the lower J wins. False: neither (full terms only, or failure).
   bool gauss_newton_fallback = true;
+  // Q_uu + μI with μ large against Q_uu is a damped gradient step, the Gauss-Newton Q_uu a model
+  // without the dynamics' curvature; neither is better everywhere, so past this μ both are tried.
+  // ∞: never compare (the full terms alone, regularised up to max_regularization).
+  double gauss_newton_regularization = 1e-4;
   double armijo = 1e-4;                  // accept ε if actual/expected decrease ≥ this (in (0, 1))
   int max_line_search_steps = 30;        // ε = 1, ½, ¼, ... at most this many trials
   // Threads, the calling one included, for the per-stage derivative evaluation (Jacobians and

@@ -17,6 +17,11 @@ Workspace::Workspace(const Problem& p, int parameters_optimised, bool second_ord
   U_trial.resize(nu, T);
   theta.resize(np);
   theta_trial.resize(np);
+  if (second_order) {  // the comparison with the Gauss-Newton step keeps the full step's trial point
+    X_alternative.resize(nx, T + 1);
+    U_alternative.resize(nu, T);
+    theta_alternative.resize(np);
+  }
   jac.assign(T, Matrix(nx, nd));
   gaps = Matrix::Zero(nx, T);
   dX.resize(nx, T + 1);

@@ -34,6 +34,9 @@ struct Workspace {
   Matrix X, X_trial;          // states nx × (T+1): current and line-search trial
   Matrix U, U_trial;          // controls nu × T
   Vector theta, theta_trial;  // parameters np
+  // Full second order: the full step's trial point while the Gauss-Newton step is tried too.
+  Matrix X_alternative, U_alternative;
+  Vector theta_alternative;
   std::vector<Matrix> jac;        // [F_x F_u (F_θ)] per stage, nx × nd
   Matrix gaps;                    // multiple shooting: d_t = F(x_t, u_t, θ) - x_{t+1}, nx × T
   Matrix dX, dU;                  // multiple shooting: the full linear step (δX, δU), nx × (T+1), nu × T
