@@ -111,13 +111,17 @@ class WindowStageCost final : public CostModel {
 class WindowTerminalCost final : public CostModel {
  public:
   WindowTerminalCost(int nx, int np_theta, std::vector<int> selection, Vector y, Vector wy, bool measured,
-                     Vector arrival, Vector w0, Vector prior, Vector wtheta)
+                     Vector arrival, Vector w0, Vector prior, Vector wtheta, const Matrix& prior_root)
       : CostModel(nx, 0, np_theta + nx), q_(np_theta), S_(std::move(selection)), y_(std::move(y)), wy_(std::move(wy)),
         measured_(measured), arrival_(std::move(arrival)), w0_(std::move(w0)), prior_(std::move(prior)),
-        wtheta_(std::move(wtheta)) {}
+        wtheta_(std::move(wtheta)), information_(Matrix::Zero(np_theta, np_theta)) {
+    information_.diagonal() = wtheta_.array().square().matrix();
+    if (prior_root.size()) information_.noalias() += prior_root.transpose() * prior_root;
+  }
   double Evaluate(const ConstVectorRef& x, const ConstVectorRef&, const ConstVectorRef& p) const override {
-    double v = 0.5 * (w0_.array() * (p.tail(nx()) - arrival_).array()).square().sum() +
-               0.5 * (wtheta_.array() * (p.head(q_) - prior_).array()).square().sum();
+    double v = 0.5 * (w0_.array() * (p.tail(nx()) - arrival_).array()).square().sum();
+    for (int i = 0; i < q_; ++i)  // ½ dᵀΠd, d = θ − θ̄, without a temporary (called per iteration)
+      for (int j = 0; j < q_; ++j) v += 0.5 * (p[i] - prior_[i]) * information_(i, j) * (p[j] - prior_[j]);
     if (measured_)
       for (size_t k = 0; k < S_.size(); ++k) v += 0.5 * std::pow(wy_[k] * (y_[k] - x[S_[k]]), 2);
     return v;
@@ -127,7 +131,10 @@ class WindowTerminalCost final : public CostModel {
     g.setZero();
     if (measured_)
       for (size_t k = 0; k < S_.size(); ++k) g[S_[k]] -= wy_[k] * wy_[k] * (y_[k] - x[S_[k]]);
-    g.segment(nx(), q_) = wtheta_.array().square() * (p.head(q_) - prior_).array();
+    for (int i = 0; i < q_; ++i) {
+      g[nx() + i] = 0.0;
+      for (int j = 0; j < q_; ++j) g[nx() + i] += information_(i, j) * (p[j] - prior_[j]);
+    }
     g.tail(nx()) = w0_.array().square() * (p.tail(nx()) - arrival_).array();
     return Evaluate(x, u, p);
   }
@@ -136,7 +143,7 @@ class WindowTerminalCost final : public CostModel {
     h.setZero();
     if (measured_)
       for (size_t k = 0; k < S_.size(); ++k) h(S_[k], S_[k]) += wy_[k] * wy_[k];
-    for (int i = 0; i < q_; ++i) h(nx() + i, nx() + i) = wtheta_[i] * wtheta_[i];
+    h.block(nx(), nx(), q_, q_) = information_;
     for (int i = 0; i < nx(); ++i) h(nx() + q_ + i, nx() + q_ + i) = w0_[i] * w0_[i];
     return Gradient(x, u, p, g);
   }
@@ -148,6 +155,7 @@ class WindowTerminalCost final : public CostModel {
   Vector y_, wy_;
   bool measured_;
   Vector arrival_, w0_, prior_, wtheta_;
+  Matrix information_;  // diag(W_θ²) + RᵀR
 };
 
 // x_0(θ') = the last nx entries of θ'.
@@ -206,6 +214,9 @@ void ValidateEstimationWindow(const EstimationWindow& w) {
   Require((w.process_weight.array() > 0.0).all(), "process_weight", "must be > 0 (use a large weight for an exact model)");
   weight(w.arrival_weight, nx, "arrival_weight");
   weight(w.theta_prior_weight, np, "theta_prior_weight");
+  Require(w.theta_prior_root.size() == 0 ||
+              (w.theta_prior_root.rows() == np && w.theta_prior_root.cols() == np && w.theta_prior_root.allFinite()),
+          "theta_prior_root", "empty or np x np, finite");
   Require(w.arrival_state.size() == nx && w.arrival_state.allFinite(), "arrival_state", "size nx, finite");
   Require(w.theta_prior.size() == np && w.theta_prior.allFinite(), "theta_prior", "size np, finite");
   Require(w.theta_guess.size() == np && w.theta_guess.allFinite(), "theta_guess", "size np, finite");
@@ -270,6 +281,7 @@ double LeastSquaresForm::Objective(const Matrix& X, const ConstVectorRef& theta)
   }
   sum += (w.arrival_weight.array() * (X.col(0) - w.arrival_state).array()).square().sum();
   sum += (w.theta_prior_weight.array() * (theta - w.theta_prior).array()).square().sum();
+  if (w.theta_prior_root.size()) sum += (w.theta_prior_root * (theta - w.theta_prior)).squaredNorm();
   return 0.5 * sum;
 }
 
@@ -285,7 +297,7 @@ Problem LeastSquaresForm::ShootingProblem() const {
   }
   def.terminal_cost = std::make_shared<const WindowTerminalCost>(
       nx_, np_, selection_, w.measurements.col(H), w.measurement_weight, measured(H), w.arrival_state,
-      w.arrival_weight, w.theta_prior, w.theta_prior_weight);
+      w.arrival_weight, w.theta_prior, w.theta_prior_weight, w.theta_prior_root);
   def.initial_state = std::make_shared<const TrailingInitialState>(nx_, np_prime);
   const Matrix start = StartStates();
   def.theta.resize(np_prime);

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
+
 #include <cmath>
 #include <random>
 
@@ -235,6 +237,66 @@ TEST(LeastSquares, CeresSingleShootingOnAnUnstableModelConvergesOnlyAtAMinimum) 
   }
   EXPECT_GE(converged, 1);  // with the default tolerances at least
   std::printf("unstable single shooting: converged for %d of 4 stopping tolerances\n", converged);
+}
+
+TEST(LeastSquares, ThetaInformationIsTheCurvatureOfTheProfileCost) {
+  // At a zero-residual fit the Gauss-Newton Hessian is the exact one, so the information
+  // ThetaInformation returns must be the Hessian of the profile cost J*(θ) = min_X J(X, θ),
+  // here by central differences of Ceres fits with θ held by a stiff prior (weight 1e5: it
+  // moves J* by ½‖g‖²/1e10, far below what the differences resolve).
+  const EstimationWindow window = PendulumWindow(0.0, 1);
+  const Vector theta = (Vector(3) << 1.0, 1.0, 0.1).finished();
+  const LeastSquaresForm form(window);
+  const SolveReport fit = CeresEstimator(form).Solve();
+  ASSERT_EQ(fit.status, SolveStatus::kConverged) << fit.reason;
+  const Matrix information = ThetaInformation(form, fit.states, theta);
+  auto profile = [&](const Vector& th) {
+    EstimationWindow held = window;
+    held.theta_prior = th;
+    held.theta_prior_weight = Vector::Constant(3, 1e5);
+    held.theta_guess = th;
+    const SolveReport r = CeresEstimator(LeastSquaresForm(held)).Solve(fit.states, th);
+    EXPECT_TRUE(r.usable()) << r.reason;
+    return LeastSquaresForm(window).Objective(r.states, r.theta.head(3));
+  };
+  const double h = 1e-3;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      auto at = [&](double si, double sj) {
+        Vector th = theta;
+        th[i] += si * h;
+        th[j] += sj * h;
+        return profile(th);
+      };
+      const double fd = (at(1, 1) - at(1, -1) - at(-1, 1) + at(-1, -1)) / (4 * h * h);
+      EXPECT_NEAR(information(i, j), fd, 1e-3 * information.diagonal().maxCoeff()) << i << ", " << j;
+    }
+  EXPECT_GT(information.ldlt().vectorD().minCoeff(), 0.0) << "θ is identifiable from this window";
+}
+
+TEST(LeastSquares, ARootPriorWithDiagonalRootIsTheDiagonalPrior) {
+  // theta_prior_root = diag(W_θ) must be the same prior as theta_prior_weight = W_θ, for Ceres
+  // and for the shooting form (PDDP): the same estimates and costs.
+  EstimationWindow diagonal = PendulumWindow(0.01, 7);
+  diagonal.theta_prior = (Vector(3) << 1.2, 0.9, 0.2).finished();
+  diagonal.theta_prior_weight = (Vector(3) << 3.0, 1.0, 5.0).finished();
+  EstimationWindow root = diagonal;
+  root.theta_prior_weight.setZero();
+  root.theta_prior_root = diagonal.theta_prior_weight.asDiagonal();
+  PddpOptions po;
+  po.gradient_tolerance = 1e-12;
+  const SolveReport cd = CeresEstimator(LeastSquaresForm(diagonal)).Solve(), cr = CeresEstimator(LeastSquaresForm(root)).Solve();
+  const SolveReport pd = PddpSolver(LeastSquaresForm(diagonal).ShootingProblem(), po).Solve();
+  const SolveReport pr = PddpSolver(LeastSquaresForm(root).ShootingProblem(), po).Solve();
+  for (const SolveReport* r : {&cd, &cr, &pd, &pr}) ASSERT_EQ(r->status, SolveStatus::kConverged) << r->reason;
+  EXPECT_GT((cd.theta.head(3) - PendulumWindow(0.01, 7).theta_guess).norm(), 1e-3);
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_NEAR(cr.theta[i], cd.theta[i], 1e-8) << i;
+    EXPECT_NEAR(pr.theta[i], pd.theta[i], 1e-8) << i;
+    EXPECT_NEAR(pd.theta[i], cd.theta[i], 1e-5) << i;
+  }
+  EXPECT_NEAR(cr.cost, cd.cost, 1e-10 * cd.cost);
+  EXPECT_NEAR(LeastSquaresForm(root).Objective(cd.states, cd.theta.head(3)), cd.cost, 1e-10 * cd.cost);
 }
 
 TEST(LeastSquares, BadWindowsNameTheField) {

@@ -39,6 +39,9 @@ struct EstimationWindow {
   Vector arrival_weight;           // W_0 diagonal, size nx (zeros: no arrival cost)
   Vector theta_prior;              // θ̄, size np
   Vector theta_prior_weight;       // W_θ diagonal, size np (zeros: no prior)
+  // A prior with correlations, added to the diagonal one: ½‖R (θ − θ̄)‖², R np × np (RᵀR = the
+  // information Π of θ̄), e.g. an MHE's arrival cost carried from earlier windows. Empty: none.
+  Matrix theta_prior_root;
   Bounds theta_bounds;             // on θ (empty: unbounded)
   Vector theta_guess;              // starting θ, size np
   Vector x0_guess;                 // starting x_0, size nx (empty: x̄_0)

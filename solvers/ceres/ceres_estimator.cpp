@@ -2,6 +2,8 @@
 
 #include <ceres/ceres.h>
 
+#include <Eigen/Cholesky>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -153,6 +155,30 @@ class ShootingResidual final : public ceres::CostFunction {
   const LeastSquaresForm& form_;
 };
 
+// R (θ − θ̄): a prior with correlations (EstimationWindow::theta_prior_root).
+class RootPriorResidual final : public ceres::CostFunction {
+ public:
+  RootPriorResidual(Matrix root, Vector target) : root_(std::move(root)), target_(std::move(target)) {
+    set_num_residuals(static_cast<int>(root_.rows()));
+    mutable_parameter_block_sizes()->push_back(static_cast<int>(root_.cols()));
+  }
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    const int n = static_cast<int>(root_.cols());
+    for (int i = 0; i < n; ++i) {
+      residuals[i] = 0.0;
+      for (int j = 0; j < n; ++j) residuals[i] += root_(i, j) * (parameters[0][j] - target_[j]);
+    }
+    if (jacobians && jacobians[0])
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) jacobians[0][i * n + j] = root_(i, j);
+    return true;
+  }
+
+ private:
+  Matrix root_;
+  Vector target_;
+};
+
 std::vector<int> Iota(int n) {
   std::vector<int> v(n);
   for (int i = 0; i < n; ++i) v[i] = i;
@@ -244,6 +270,73 @@ std::vector<int> HeldByBounds(ceres::Problem& problem, double* block) {
 }
 }  // namespace
 
+namespace {
+// The residual blocks of the window on the parameter blocks X's columns (x_0 alone for single
+// shooting) and θ, which the problem must already hold (with their bounds).
+void AddWindowResiduals(const LeastSquaresForm& form, const CeresEstimatorOptions& options, bool shooting, Matrix& X,
+                        Vector& theta, ceres::Problem& problem) {
+  const EstimationWindow& w = form.window();
+  const int H = form.horizon(), nx = form.nx(), np = form.np();
+  if (shooting) {
+    // Only x_0 and θ are unknown: the other states follow the rollout (set after the solve).
+    if (np > 0)
+      problem.AddResidualBlock(new ShootingResidual(form), nullptr, X.col(0).data(), theta.data());
+    else
+      problem.AddResidualBlock(new ShootingResidual(form), nullptr, X.col(0).data());
+  } else {
+    for (int t = 0; t <= H; ++t) {
+      if (form.measured(t))
+        problem.AddResidualBlock(new LinearResidual(nx, form.selection(), w.measurements.col(t), w.measurement_weight),
+                                 nullptr, X.col(t).data());
+      if (t < H) {
+        ceres::CostFunction* process =
+            MakeProcessResidual(*w.dynamics[t], w.controls.col(t), w.process_weight, options.jacobians);
+        if (np > 0)
+          problem.AddResidualBlock(process, nullptr, X.col(t).data(), X.col(t + 1).data(), theta.data());
+        else
+          problem.AddResidualBlock(process, nullptr, X.col(t).data(), X.col(t + 1).data());
+      }
+    }
+  }
+  if ((w.arrival_weight.array() > 0.0).any())
+    problem.AddResidualBlock(new LinearResidual(nx, Iota(nx), w.arrival_state, w.arrival_weight), nullptr, X.col(0).data());
+  if (np > 0 && (w.theta_prior_weight.array() > 0.0).any())
+    problem.AddResidualBlock(new LinearResidual(np, Iota(np), w.theta_prior, w.theta_prior_weight), nullptr, theta.data());
+  if (np > 0 && w.theta_prior_root.size())
+    problem.AddResidualBlock(new RootPriorResidual(w.theta_prior_root, w.theta_prior), nullptr, theta.data());
+}
+}  // namespace
+
+Matrix ThetaInformation(const LeastSquaresForm& form, const Matrix& states, const Vector& theta,
+                        CeresEstimatorOptions::Jacobians jacobians) {
+  const int H = form.horizon(), nx = form.nx(), np = form.np();
+  if (states.rows() != nx || states.cols() != H + 1 || theta.size() != np || !states.allFinite() || !theta.allFinite())
+    throw InvalidProblemError("states, theta", "ThetaInformation needs finite states nx x (H + 1) and theta of size np");
+  Matrix X = states;
+  Vector th = theta;
+  ceres::Problem::Options problem_options;
+  problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
+  ceres::Problem problem(problem_options);
+  for (int t = 0; t <= H; ++t) problem.AddParameterBlock(X.col(t).data(), nx);
+  if (np > 0) problem.AddParameterBlock(th.data(), np);
+  CeresEstimatorOptions options;
+  options.jacobians = jacobians;
+  AddWindowResiduals(form, options, false, X, th, problem);
+  // JᵀJ over (x_0..x_H, θ) in the problem's block order, then the states eliminated.
+  ceres::CRSMatrix jacobian;
+  problem.Evaluate(ceres::Problem::EvaluateOptions(), nullptr, nullptr, nullptr, &jacobian);
+  const int n = jacobian.num_cols, ns = (H + 1) * nx;
+  Matrix J = Matrix::Zero(jacobian.num_rows, n);
+  for (int r = 0; r < jacobian.num_rows; ++r)
+    for (int k = jacobian.rows[r]; k < jacobian.rows[r + 1]; ++k) J(r, jacobian.cols[k]) = jacobian.values[k];
+  const Matrix normal = J.transpose() * J;
+  if (np == 0) return Matrix(0, 0);
+  const Eigen::LDLT<Matrix> states_block(normal.topLeftCorner(ns, ns));
+  Matrix information = normal.bottomRightCorner(np, np) -
+                       normal.bottomLeftCorner(np, ns) * states_block.solve(normal.topRightCorner(ns, np));
+  return 0.5 * (information + information.transpose());
+}
+
 SolveReport CeresEstimator::Solve(const Matrix& states, const Vector& theta_start) const {
   SolveReport report = SolveUnchecked(states, theta_start);
   ApplyStatusRule(&report);  // solve_report.h: one rule for every solver's status
@@ -287,31 +380,7 @@ SolveReport CeresEstimator::SolveUnchecked(const Matrix& states, const Vector& t
         if (std::isfinite(w.theta_bounds.upper[i])) problem.SetParameterUpperBound(theta.data(), i, w.theta_bounds.upper[i]);
       }
   }
-  if (shooting) {
-    // Only x_0 and θ are unknown: the other states follow the rollout (set after the solve).
-    if (np > 0)
-      problem.AddResidualBlock(new ShootingResidual(form_), nullptr, X.col(0).data(), theta.data());
-    else
-      problem.AddResidualBlock(new ShootingResidual(form_), nullptr, X.col(0).data());
-  } else {
-    for (int t = 0; t <= H; ++t) {
-      if (form_.measured(t))
-        problem.AddResidualBlock(new LinearResidual(nx, form_.selection(), w.measurements.col(t), w.measurement_weight),
-                                 nullptr, X.col(t).data());
-      if (t < H) {
-        ceres::CostFunction* process =
-            MakeProcessResidual(*w.dynamics[t], w.controls.col(t), w.process_weight, options_.jacobians);
-        if (np > 0)
-          problem.AddResidualBlock(process, nullptr, X.col(t).data(), X.col(t + 1).data(), theta.data());
-        else
-          problem.AddResidualBlock(process, nullptr, X.col(t).data(), X.col(t + 1).data());
-      }
-    }
-  }
-  if ((w.arrival_weight.array() > 0.0).any())
-    problem.AddResidualBlock(new LinearResidual(nx, Iota(nx), w.arrival_state, w.arrival_weight), nullptr, X.col(0).data());
-  if (np > 0 && (w.theta_prior_weight.array() > 0.0).any())
-    problem.AddResidualBlock(new LinearResidual(np, Iota(np), w.theta_prior, w.theta_prior_weight), nullptr, theta.data());
+  AddWindowResiduals(form_, options_, shooting, X, theta, problem);
 
   ceres::Solver::Options o;
   std::string upper = options_.linear_solver;
