@@ -6,6 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
+
 #include "mpc/cartpole_scenario.h"
 
 namespace ocp {
@@ -39,6 +42,48 @@ TEST(AdaptiveMpc, LostMeasurementsKeepTheLoopRunning) {
     EXPECT_LT(r.final_theta_error, 1e-3) << r.controller;
     for (const ClosedLoopStep& step : r.trace) EXPECT_TRUE(step.u.allFinite()) << r.controller << " step " << step.step;
   }
+}
+
+// The largest relative θ error over steps [from, steps], against the plant's θ at each step.
+double WorstThetaError(const AdaptiveMpcScenario& s, const ClosedLoopResult& r, int from) {
+  double worst = 0.0;
+  for (const ClosedLoopStep& step : r.trace) {
+    if (step.step < from) continue;
+    const Vector& truth = s.change_step >= 0 && step.step >= s.change_step ? s.theta_after : s.theta_true;
+    worst = std::max(worst, ((step.theta_estimate - truth).cwiseAbs().array() / truth.array()).maxCoeff());
+  }
+  return worst;
+}
+
+TEST(AdaptiveMpc, ArrivalInformationHoldsTheEstimateWhenThePoleIsBalanced) {
+  // Measurement noise σ = 0.01: once the pole is balanced the window carries no excitation, and
+  // an MHE that only pulls towards its last estimate fits the noise — the pole mass ran to its
+  // bound and the pole was lost (measured: cost 956, worst θ error 8.3 over the second half).
+  // Carrying the information of the data that left the window holds θ within 5 %.
+  CartpoleScenarioOptions o;
+  o.measurement_noise = 0.01;
+  AdaptiveMpcScenario s = MakeCartpoleAdaptiveScenario(o);
+  const ClosedLoopResult r = RunClosedLoop(s, AdaptiveController::kTwoStage);
+  std::printf("noisy MHE + DDP: success %d cost %.3f worst theta error (second half) %.3g\n", r.success, r.cost,
+              WorstThetaError(s, r, s.steps / 2));
+  EXPECT_TRUE(r.success);
+  EXPECT_LT(WorstThetaError(s, r, s.steps / 2), 0.05);
+  s.carry_theta_information = false;
+  const ClosedLoopResult without = RunClosedLoop(s, AdaptiveController::kTwoStage);
+  EXPECT_GT(WorstThetaError(s, without, s.steps / 2), 0.5) << "the case this test is about";
+}
+
+TEST(AdaptiveMpc, ArrivalInformationLetsGoWhenThePayloadDrops) {
+  // The pole's payload falls off half-way (m_p 0.4 -> 0.1): the first window whose fit is far
+  // worse than the earlier ones drops the carried information, so the estimate follows the
+  // plant instead of the old data.
+  CartpoleScenarioOptions o;
+  o.payload_drop = true;
+  const AdaptiveMpcScenario s = MakeCartpoleAdaptiveScenario(o);
+  const ClosedLoopResult r = RunClosedLoop(s, AdaptiveController::kTwoStage);
+  EXPECT_TRUE(r.success);
+  EXPECT_LT(r.final_theta_error, 1e-3);
+  EXPECT_LT(WorstThetaError(s, r, s.change_step + s.estimation_window + 5), 1e-3);
 }
 
 TEST(AdaptiveMpc, BadScenariosNameTheField) {

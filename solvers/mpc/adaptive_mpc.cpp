@@ -1,5 +1,7 @@
 #include "adaptive_mpc.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -89,6 +91,18 @@ class AugmentedCost final : public CostModel {
   Vector xt_, wx_, tt_, wt_;
 };
 
+// The positive semidefinite part of a symmetric matrix (round-off can leave an information
+// difference slightly indefinite), and a root R with RᵀR = that matrix.
+Matrix PositivePart(const Matrix& symmetric) {
+  const Eigen::SelfAdjointEigenSolver<Matrix> eigen(0.5 * (symmetric + symmetric.transpose()));
+  return eigen.eigenvectors() * eigen.eigenvalues().cwiseMax(0.0).asDiagonal() * eigen.eigenvectors().transpose();
+}
+Matrix SymmetricRoot(const Matrix& information) {
+  if (information.size() == 0 || information.isZero(0.0)) return Matrix();
+  const Eigen::SelfAdjointEigenSolver<Matrix> eigen(0.5 * (information + information.transpose()));
+  return eigen.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal() * eigen.eigenvectors().transpose();
+}
+
 double Median(std::vector<double> v) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -107,6 +121,8 @@ void Check(const AdaptiveMpcScenario& s) {
   require(s.estimation_window >= 1 && s.min_window >= 1, "estimation_window", "must be >= 1");
   require(s.measurement_weight.size() == nx && s.process_weight.size() == nx, "measurement_weight", "size nx");
   require(s.theta_prior_weight.size() == np, "theta_prior_weight", "size np");
+  require(s.theta_forgetting > 0.0 && s.theta_forgetting <= 1.0, "theta_forgetting", "must lie in (0, 1]");
+  require(s.change_detection_ratio > 1.0, "change_detection_ratio", "must be > 1");
   require(s.change_step < 0 || s.theta_after.size() == np, "theta_after", "size np when change_step is set");
   require(static_cast<bool>(s.success), "success", "a success test is required");
 }
@@ -147,6 +163,9 @@ ClosedLoopResult RunClosedLoop(const AdaptiveMpcScenario& s, AdaptiveController 
   Vector estimated_window_start = s.x0;
   bool have_window_start = false;  // the joint estimator's last estimate of its window's first state
   Vector previous_start = s.x0;    // where the last plan started (for predicting a lost measurement)
+  Matrix arrival_information = Matrix::Zero(np, np);  // two-stage MHE: Π of the data that left the window
+  double typical_fit = -1.0;  // two-stage MHE: running mean of the windows' data cost (−1: none yet)
+  int information_resumes = 0;  // after a detected change, no information from windows that straddle it
 
   auto planning_problem = [&](const Vector& x_start) {
     ProblemDefinition def;
@@ -198,13 +217,35 @@ ClosedLoopResult RunClosedLoop(const AdaptiveMpcScenario& s, AdaptiveController 
       w.arrival_weight = Vector::Zero(nx);
       w.theta_prior = theta_hat;
       w.theta_prior_weight = s.theta_prior_weight;
+      if (s.carry_theta_information) w.theta_prior_root = SymmetricRoot(arrival_information);
       w.theta_bounds = s.theta_bounds;
       w.theta_guess = theta_hat;
       w.x0_guess = start_states.col(0);
-      const SolveReport mhe = CeresEstimator(LeastSquaresForm(w), s.estimator).Solve(start_states, theta_hat);
+      const LeastSquaresForm form(w);
+      const SolveReport mhe = CeresEstimator(form, s.estimator).Solve(start_states, theta_hat);
       if (mhe.usable() && mhe.theta.allFinite()) {
         theta_hat = mhe.theta.head(np);
         x_start = mhe.states.col(h);
+        if (s.carry_theta_information && h == s.estimation_window) {  // a full window: its first stage leaves
+          // A fit far worse than the windows before says θ changed: the old information goes, and
+          // windows holding data from both sides of the change add none until they have passed it.
+          EstimationWindow data_only = w;
+          data_only.theta_prior_weight.setZero();
+          data_only.theta_prior_root.resize(0, 0);
+          const double fit = LeastSquaresForm(data_only).Objective(mhe.states, theta_hat);
+          if (typical_fit >= 0.0 && fit > s.change_detection_ratio * typical_fit + 1e-9) {
+            arrival_information.setZero();
+            information_resumes = k + h;
+            typical_fit = -1.0;
+          }
+          typical_fit = typical_fit < 0.0 || k < information_resumes ? fit : 0.9 * typical_fit + 0.1 * fit;
+        }
+        if (s.carry_theta_information && h == s.estimation_window && k >= information_resumes) {
+          Matrix window_information = ThetaInformation(form, mhe.states, theta_hat, s.estimator.jacobians);
+          window_information -= arrival_information;
+          window_information.diagonal() -= s.theta_prior_weight.array().square().matrix();
+          arrival_information = s.theta_forgetting * (arrival_information + PositivePart(window_information) / h);
+        }
       } else {
         ++result.estimator_failures;
         status = "estimator " + SolveStatusName(mhe.status) + "; ";

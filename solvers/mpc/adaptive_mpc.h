@@ -6,7 +6,8 @@
 // first control, shift and warm-start:
 //   kFixedWrong  DDP-MPC on the controller's initial (wrong) θ, never updated;
 //   kTwoStage    Ceres moving-horizon estimation of (θ, x) over the last H steps (full-state
-//                least squares with process noise), then DDP-MPC on the estimate from x̂_k;
+//                least squares with process noise, an arrival cost carrying θ's information
+//                from the data that left the window), then DDP-MPC on the estimate from x̂_k;
 //   kJoint       one PDDP problem per step: H estimation stages (past controls fixed by equal
 //                bounds, measurement residuals ½‖W_y (y − x)‖² as their cost) followed by the N
 //                planning stages, parameters θ' = (θ, x_{k−H}) — estimation and planning in one
@@ -49,6 +50,17 @@ struct AdaptiveMpcScenario {
   Vector measurement_weight;   // W_y for both estimators, size nx
   Vector process_weight;       // W_w of the two-stage MHE, size nx
   Vector theta_prior_weight;   // pull towards the previous estimate (both estimators), size np
+  // The two-stage MHE's arrival cost for θ: the information of the data that has left the
+  // window, carried as the prior ½‖R(θ − θ̂)‖² (RᵀR = Π) beside theta_prior_weight. Each step the
+  // window's own information (ThetaInformation, its priors taken out) is split evenly over its
+  // H stages, and the share of the stage that leaves is added: Π ← λ(Π + Π_window / H), λ =
+  // theta_forgetting, so that a θ that changes (a payload drop) is followed within ~1/(1 − λ)
+  // steps. Without it, a window that carries no excitation (a balanced pole) fits the noise.
+  // A change is detected when a window's data cost (priors left out) exceeds
+  // change_detection_ratio × the running mean of the earlier ones (+1e-9): Π is dropped then.
+  bool carry_theta_information = true;
+  double theta_forgetting = 0.98;
+  double change_detection_ratio = 4.0;
   std::vector<int> measurement_dropouts;  // steps whose measurement is lost (NaN): a sensor fault
   int change_step = -1;        // optional: θ_true becomes theta_after at this step (payload drop)
   Vector theta_after;
