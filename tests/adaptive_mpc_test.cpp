@@ -57,20 +57,24 @@ double WorstThetaError(const AdaptiveMpcScenario& s, const ClosedLoopResult& r, 
 
 TEST(AdaptiveMpc, ArrivalInformationHoldsTheEstimateWhenThePoleIsBalanced) {
   // Measurement noise σ = 0.01: once the pole is balanced the window carries no excitation, and
-  // an MHE that only pulls towards its last estimate fits the noise — the pole mass ran to its
-  // bound and the pole was lost (measured: cost 956, worst θ error 8.3 over the second half).
-  // Carrying the information of the data that left the window holds θ within 5 %.
+  // an estimator that only pulls towards its last estimate fits the noise (measured without the
+  // arrival cost: the MHE's pole mass ran to its bound and the pole was lost, cost 956; the joint
+  // PDDP kept the pole but ended with m_p = 1.53 for 0.4). Carrying the information of the data
+  // that left the window holds θ within 5 % over the second half, for both estimators.
   CartpoleScenarioOptions o;
   o.measurement_noise = 0.01;
   AdaptiveMpcScenario s = MakeCartpoleAdaptiveScenario(o);
-  const ClosedLoopResult r = RunClosedLoop(s, AdaptiveController::kTwoStage);
-  std::printf("noisy MHE + DDP: success %d cost %.3f worst theta error (second half) %.3g\n", r.success, r.cost,
-              WorstThetaError(s, r, s.steps / 2));
-  EXPECT_TRUE(r.success);
-  EXPECT_LT(WorstThetaError(s, r, s.steps / 2), 0.05);
-  s.carry_theta_information = false;
-  const ClosedLoopResult without = RunClosedLoop(s, AdaptiveController::kTwoStage);
-  EXPECT_GT(WorstThetaError(s, without, s.steps / 2), 0.5) << "the case this test is about";
+  for (auto controller : {AdaptiveController::kTwoStage, AdaptiveController::kJoint}) {
+    s.carry_theta_information = true;
+    const ClosedLoopResult r = RunClosedLoop(s, controller);
+    std::printf("noisy %s: success %d cost %.3f worst theta error (second half) %.3g\n", r.controller.c_str(),
+                r.success, r.cost, WorstThetaError(s, r, s.steps / 2));
+    EXPECT_TRUE(r.success) << r.controller;
+    EXPECT_LT(WorstThetaError(s, r, s.steps / 2), 0.05) << r.controller;
+    s.carry_theta_information = false;
+    const ClosedLoopResult without = RunClosedLoop(s, controller);
+    EXPECT_GT(WorstThetaError(s, without, s.steps / 2), 0.5) << r.controller << ": the case this test is about";
+  }
 }
 
 TEST(AdaptiveMpc, ArrivalInformationLetsGoWhenThePayloadDrops) {
@@ -80,10 +84,12 @@ TEST(AdaptiveMpc, ArrivalInformationLetsGoWhenThePayloadDrops) {
   CartpoleScenarioOptions o;
   o.payload_drop = true;
   const AdaptiveMpcScenario s = MakeCartpoleAdaptiveScenario(o);
-  const ClosedLoopResult r = RunClosedLoop(s, AdaptiveController::kTwoStage);
-  EXPECT_TRUE(r.success);
-  EXPECT_LT(r.final_theta_error, 1e-3);
-  EXPECT_LT(WorstThetaError(s, r, s.change_step + s.estimation_window + 5), 1e-3);
+  for (auto controller : {AdaptiveController::kTwoStage, AdaptiveController::kJoint}) {
+    const ClosedLoopResult r = RunClosedLoop(s, controller);
+    EXPECT_TRUE(r.success) << r.controller;
+    EXPECT_LT(r.final_theta_error, 1e-3) << r.controller;
+    EXPECT_LT(WorstThetaError(s, r, s.change_step + s.estimation_window + 5), 1e-3) << r.controller;
+  }
 }
 
 TEST(AdaptiveMpc, BadScenariosNameTheField) {

@@ -38,17 +38,25 @@ class PaddedDynamics final : public DynamicsModel {
   std::shared_ptr<const DynamicsModel> base_;
 };
 
-// base(x, u; θ'.head(np_base)) (or 0) + ½‖W_x (x − x̄)‖² + ½‖W_θ (θ'.head(np_base) − θ̄)‖².
+// base(x, u; θ'.head(np_base)) (or 0) + ½‖W_x (x − x̄)‖² + ½ dᵀΠ d, d = θ'.head(np_base) − θ̄,
+// Π = diag(W_θ²) + the optional information (an arrival cost's).
 class AugmentedCost final : public CostModel {
  public:
   AugmentedCost(std::shared_ptr<const CostModel> base, int nx, int nu, int np_base, int np_total, Vector x_target,
-                Vector x_weight, Vector theta_target, Vector theta_weight)
+                Vector x_weight, Vector theta_target, Vector theta_weight, const Matrix& theta_information = Matrix())
       : CostModel(nx, nu, np_total), base_(std::move(base)), q_(np_base), xt_(std::move(x_target)),
-        wx_(std::move(x_weight)), tt_(std::move(theta_target)), wt_(std::move(theta_weight)) {}
+        wx_(std::move(x_weight)), tt_(std::move(theta_target)) {
+    if (theta_weight.size()) {
+      pi_ = Matrix::Zero(q_, q_);
+      pi_.diagonal() = theta_weight.array().square().matrix();
+      if (theta_information.size()) pi_ += theta_information;
+    }
+  }
   double Evaluate(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p) const override {
     double v = base_ ? base_->Evaluate(x, u, p.head(q_)) : 0.0;
     if (wx_.size()) v += 0.5 * (wx_.array() * (x - xt_).array()).square().sum();
-    if (wt_.size()) v += 0.5 * (wt_.array() * (p.head(q_) - tt_).array()).square().sum();
+    for (int i = 0; i < pi_.rows(); ++i)  // without temporaries: evaluated in every iteration
+      for (int j = 0; j < pi_.cols(); ++j) v += 0.5 * (p[i] - tt_[i]) * pi_(i, j) * (p[j] - tt_[j]);
     return v;
   }
   double Gradient(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p, VectorRef g) const override {
@@ -59,7 +67,8 @@ class AugmentedCost final : public CostModel {
       g.head(base_->nz()) = gb;
     }
     if (wx_.size()) g.head(nx()) += (wx_.array().square() * (x - xt_).array()).matrix();
-    if (wt_.size()) g.segment(nx() + nu(), q_) += (wt_.array().square() * (p.head(q_) - tt_).array()).matrix();
+    for (int i = 0; i < pi_.rows(); ++i)
+      for (int j = 0; j < pi_.cols(); ++j) g[nx() + nu() + i] += pi_(i, j) * (p[j] - tt_[j]);
     return Evaluate(x, u, p);
   }
   double GradientAndHessian(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p, VectorRef g,
@@ -73,7 +82,7 @@ class AugmentedCost final : public CostModel {
       H.topLeftCorner(base_->nz(), base_->nz()) = hb;
     }
     for (int i = 0; i < wx_.size(); ++i) H(i, i) += wx_[i] * wx_[i];
-    for (int i = 0; i < wt_.size(); ++i) H(nx() + nu() + i, nx() + nu() + i) += wt_[i] * wt_[i];
+    if (pi_.size()) H.block(nx() + nu(), nx() + nu(), q_, q_) += pi_;
     return Gradient(x, u, p, g);
   }
   DerivativeSource derivative_source() const override {
@@ -88,7 +97,8 @@ class AugmentedCost final : public CostModel {
   }
   std::shared_ptr<const CostModel> base_;
   int q_;
-  Vector xt_, wx_, tt_, wt_;
+  Vector xt_, wx_, tt_;
+  Matrix pi_;  // Π (empty: no θ prior)
 };
 
 // The positive semidefinite part of a symmetric matrix (round-off can leave an information
@@ -102,6 +112,38 @@ Matrix SymmetricRoot(const Matrix& information) {
   const Eigen::SelfAdjointEigenSolver<Matrix> eigen(0.5 * (information + information.transpose()));
   return eigen.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal() * eigen.eigenvectors().transpose();
 }
+
+// θ's arrival cost: the information of the data that has left the estimation window (see
+// AdaptiveMpcScenario::carry_theta_information), shared by both estimators.
+class ThetaArrival {
+ public:
+  ThetaArrival(const AdaptiveMpcScenario& s, int np) : s_(s), information_(Matrix::Zero(np, np)) {}
+  const Matrix& information() const { return information_; }
+  // After step k's fit of a window of h stages: data_window holds its data and models with no
+  // prior and no arrival cost, (states, theta) the fit.
+  void Update(int k, int h, const EstimationWindow& data_window, const Matrix& states, const Vector& theta) {
+    if (!s_.carry_theta_information || h != s_.estimation_window) return;  // a full window: its first stage leaves
+    const LeastSquaresForm form(data_window);
+    // A fit far worse than the windows before says θ changed: the old information goes, and
+    // windows holding data from both sides of the change add none until they have passed it.
+    const double fit = form.Objective(states, theta);
+    if (typical_fit_ >= 0.0 && fit > s_.change_detection_ratio * typical_fit_ + 1e-9) {
+      information_.setZero();
+      resumes_ = k + h;
+      typical_fit_ = -1.0;
+    }
+    typical_fit_ = typical_fit_ < 0.0 || k < resumes_ ? fit : 0.9 * typical_fit_ + 0.1 * fit;
+    if (k < resumes_) return;
+    const Matrix window = ThetaInformation(form, states, theta, s_.estimator.jacobians);
+    information_ = s_.theta_forgetting * (information_ + PositivePart(window) / h);
+  }
+
+ private:
+  const AdaptiveMpcScenario& s_;
+  Matrix information_;       // Π
+  double typical_fit_ = -1;  // running mean of the windows' data cost (−1: none yet)
+  int resumes_ = 0;          // after a detected change, the first step whose window has passed it
+};
 
 double Median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -163,9 +205,7 @@ ClosedLoopResult RunClosedLoop(const AdaptiveMpcScenario& s, AdaptiveController 
   Vector estimated_window_start = s.x0;
   bool have_window_start = false;  // the joint estimator's last estimate of its window's first state
   Vector previous_start = s.x0;    // where the last plan started (for predicting a lost measurement)
-  Matrix arrival_information = Matrix::Zero(np, np);  // two-stage MHE: Π of the data that left the window
-  double typical_fit = -1.0;  // two-stage MHE: running mean of the windows' data cost (−1: none yet)
-  int information_resumes = 0;  // after a detected change, no information from windows that straddle it
+  ThetaArrival arrival(s, np);
 
   auto planning_problem = [&](const Vector& x_start) {
     ProblemDefinition def;
@@ -217,7 +257,7 @@ ClosedLoopResult RunClosedLoop(const AdaptiveMpcScenario& s, AdaptiveController 
       w.arrival_weight = Vector::Zero(nx);
       w.theta_prior = theta_hat;
       w.theta_prior_weight = s.theta_prior_weight;
-      if (s.carry_theta_information) w.theta_prior_root = SymmetricRoot(arrival_information);
+      w.theta_prior_root = SymmetricRoot(arrival.information());
       w.theta_bounds = s.theta_bounds;
       w.theta_guess = theta_hat;
       w.x0_guess = start_states.col(0);
@@ -226,26 +266,10 @@ ClosedLoopResult RunClosedLoop(const AdaptiveMpcScenario& s, AdaptiveController 
       if (mhe.usable() && mhe.theta.allFinite()) {
         theta_hat = mhe.theta.head(np);
         x_start = mhe.states.col(h);
-        if (s.carry_theta_information && h == s.estimation_window) {  // a full window: its first stage leaves
-          // A fit far worse than the windows before says θ changed: the old information goes, and
-          // windows holding data from both sides of the change add none until they have passed it.
-          EstimationWindow data_only = w;
-          data_only.theta_prior_weight.setZero();
-          data_only.theta_prior_root.resize(0, 0);
-          const double fit = LeastSquaresForm(data_only).Objective(mhe.states, theta_hat);
-          if (typical_fit >= 0.0 && fit > s.change_detection_ratio * typical_fit + 1e-9) {
-            arrival_information.setZero();
-            information_resumes = k + h;
-            typical_fit = -1.0;
-          }
-          typical_fit = typical_fit < 0.0 || k < information_resumes ? fit : 0.9 * typical_fit + 0.1 * fit;
-        }
-        if (s.carry_theta_information && h == s.estimation_window && k >= information_resumes) {
-          Matrix window_information = ThetaInformation(form, mhe.states, theta_hat, s.estimator.jacobians);
-          window_information -= arrival_information;
-          window_information.diagonal() -= s.theta_prior_weight.array().square().matrix();
-          arrival_information = s.theta_forgetting * (arrival_information + PositivePart(window_information) / h);
-        }
+        EstimationWindow data_only = w;
+        data_only.theta_prior_weight.setZero();
+        data_only.theta_prior_root.resize(0, 0);
+        arrival.Update(k, h, data_only, mhe.states, theta_hat);
       } else {
         ++result.estimator_failures;
         status = "estimator " + SolveStatusName(mhe.status) + "; ";
@@ -276,7 +300,8 @@ ClosedLoopResult RunClosedLoop(const AdaptiveMpcScenario& s, AdaptiveController 
         def.stages.push_back({padded, cost});
       }
       def.terminal_cost = std::make_shared<const AugmentedCost>(s.terminal_cost, nx, 0, np, np_prime, Vector(), Vector(),
-                                                                theta_hat, s.theta_prior_weight);
+                                                                theta_hat, s.theta_prior_weight,
+                                                                arrival.information());
       def.initial_state = MakeTrailingInitialState(nx, np_prime);
       def.theta.resize(np_prime);
       def.theta << theta_hat,
@@ -302,6 +327,26 @@ ClosedLoopResult RunClosedLoop(const AdaptiveMpcScenario& s, AdaptiveController 
         const int shift = h == s.estimation_window ? 1 : 0;
         estimated_window_start = r.states.col(shift);
         have_window_start = true;
+        // The window's data, for the arrival cost: the joint problem's model is exact (no
+        // process noise), which a process weight far above the measurements' stands for.
+        EstimationWindow data;
+        data.dynamics.assign(h, s.model);
+        data.controls = U_applied.middleCols(k - h, h);
+        data.measurements = Y.middleCols(k - h, h + 1);
+        data.measured.assign(h + 1, true);
+        for (int j = 0; j <= h; ++j)
+          if (!data.measurements.col(j).allFinite()) {
+            data.measured[j] = false;
+            data.measurements.col(j).setZero();
+          }
+        data.measurement_weight = s.measurement_weight;
+        data.process_weight = Vector::Constant(nx, 100.0 * s.measurement_weight.maxCoeff());
+        data.arrival_state = r.states.col(0);
+        data.arrival_weight = Vector::Zero(nx);
+        data.theta_prior = theta_hat;
+        data.theta_prior_weight = Vector::Zero(np);
+        data.theta_guess = theta_hat;
+        arrival.Update(k, h, data, r.states.leftCols(h + 1), theta_hat);
       } else {
         ++result.estimator_failures;
         status += "joint " + SolveStatusName(r.status) + "; ";

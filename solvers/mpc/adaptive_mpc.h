@@ -11,7 +11,7 @@
 //   kJoint       one PDDP problem per step: H estimation stages (past controls fixed by equal
 //                bounds, measurement residuals ½‖W_y (y − x)‖² as their cost) followed by the N
 //                planning stages, parameters θ' = (θ, x_{k−H}) — estimation and planning in one
-//                second-order sweep;
+//                second-order sweep — with the same arrival cost for θ;
 //   kOracle      DDP-MPC on θ_true.
 // Until H steps of history exist, the window is what there is (at least min_window steps; before
 // that the estimators keep the initial θ). An estimator whose solve fails keeps its last good
@@ -50,10 +50,11 @@ struct AdaptiveMpcScenario {
   Vector measurement_weight;   // W_y for both estimators, size nx
   Vector process_weight;       // W_w of the two-stage MHE, size nx
   Vector theta_prior_weight;   // pull towards the previous estimate (both estimators), size np
-  // The two-stage MHE's arrival cost for θ: the information of the data that has left the
-  // window, carried as the prior ½‖R(θ − θ̂)‖² (RᵀR = Π) beside theta_prior_weight. Each step the
-  // window's own information (ThetaInformation, its priors taken out) is split evenly over its
-  // H stages, and the share of the stage that leaves is added: Π ← λ(Π + Π_window / H), λ =
+  // Both estimators' arrival cost for θ: the information of the data that has left the window,
+  // carried as the prior ½(θ − θ̂)ᵀΠ(θ − θ̂) beside theta_prior_weight (the joint PDDP's exact
+  // model counted as a process weight 100× the measurements'). Each step the window's own
+  // information (ThetaInformation, without priors) is split evenly over its H stages, and the
+  // share of the stage that leaves is added: Π ← λ(Π + Π_window / H), λ =
   // theta_forgetting, so that a θ that changes (a payload drop) is followed within ~1/(1 − λ)
   // steps. Without it, a window that carries no excitation (a balanced pole) fits the noise.
   // A change is detected when a window's data cost (priors left out) exceeds
