@@ -1,7 +1,8 @@
 #include "ocp/least_squares_form.h"
 
-#include <algorithm>
+#include <Eigen/Cholesky>
 
+#include <algorithm>
 #include <cmath>
 
 #include "ocp/constraint_model.h"
@@ -283,6 +284,51 @@ double LeastSquaresForm::Objective(const Matrix& X, const ConstVectorRef& theta)
   sum += (w.theta_prior_weight.array() * (theta - w.theta_prior).array()).square().sum();
   if (w.theta_prior_root.size()) sum += (w.theta_prior_root * (theta - w.theta_prior)).squaredNorm();
   return 0.5 * sum;
+}
+
+Matrix LeastSquaresForm::ThetaInformation(const Matrix& X, const ConstVectorRef& theta) const {
+  const EstimationWindow& w = window_;
+  const int H = horizon(), n = nx_, q = np_;
+  Require(X.rows() == n && X.cols() == H + 1 && X.allFinite() && theta.size() == q && theta.allFinite(), "X, theta",
+          "ThetaInformation needs finite states nx x (H + 1) and theta of size np");
+  // JᵀJ is block-tridiagonal in x_0..x_H with a θ border; the states are eliminated in time
+  // order. S and g are x_t's diagonal block and θ border with x_0..x_{t-1} already eliminated.
+  Vector measured_information = Vector::Zero(n);
+  for (int k = 0; k < ny(); ++k) measured_information[selection_[k]] += std::pow(w.measurement_weight[k], 2);
+  Matrix information = Matrix::Zero(q, q);
+  information.diagonal() = w.theta_prior_weight.array().square().matrix();
+  if (w.theta_prior_root.size()) information += w.theta_prior_root.transpose() * w.theta_prior_root;
+  Matrix S = Matrix::Zero(n, n), g = Matrix::Zero(n, q);
+  S.diagonal() = w.arrival_weight.array().square().matrix();
+  Matrix F(n, n + nu_ + q), B(n, 2 * n + q), BtB(2 * n + q, 2 * n + q), Sinv_E(n, n), Sinv_g(n, q);
+  Vector next(n);
+  for (int t = 0; t <= H; ++t) {
+    if (measured(t)) S.diagonal() += measured_information;
+    if (t < H) {  // the process residual W_w (x_{t+1} − F_t(x_t; θ)) on (x_t, x_{t+1}, θ)
+      w.dynamics[t]->Jacobian(X.col(t), w.controls.col(t), theta, next, F);
+      B.leftCols(n) = -F.leftCols(n);
+      B.middleCols(n, n).setIdentity();
+      B.rightCols(q) = -F.rightCols(q);
+      B = w.process_weight.asDiagonal() * B;
+      BtB.noalias() = B.transpose() * B;
+      S += BtB.topLeftCorner(n, n);
+      g += BtB.topRightCorner(n, q);
+      information += BtB.bottomRightCorner(q, q);
+    }
+    const Eigen::LDLT<Matrix> factor(S);
+    Require(factor.info() == Eigen::Success && (factor.vectorD().array() > 0.0).all(), "X",
+            "the states block of JᵀJ is not positive definite at stage " + std::to_string(t));
+    Sinv_g = factor.solve(g);
+    information.noalias() -= g.transpose() * Sinv_g;
+    if (t == H) break;
+    const auto E = BtB.block(0, n, n, n);  // x_t with x_{t+1}
+    Sinv_E = factor.solve(E);
+    S = BtB.block(n, n, n, n);
+    S.noalias() -= E.transpose() * Sinv_E;
+    g = BtB.block(n, 2 * n, n, q);
+    g.noalias() -= E.transpose() * Sinv_g;
+  }
+  return 0.5 * (information + information.transpose());
 }
 
 Problem LeastSquaresForm::ShootingProblem() const {

@@ -249,7 +249,7 @@ TEST(LeastSquares, ThetaInformationIsTheCurvatureOfTheProfileCost) {
   const LeastSquaresForm form(window);
   const SolveReport fit = CeresEstimator(form).Solve();
   ASSERT_EQ(fit.status, SolveStatus::kConverged) << fit.reason;
-  const Matrix information = ThetaInformation(form, fit.states, theta);
+  const Matrix information = form.ThetaInformation(fit.states, theta);
   auto profile = [&](const Vector& th) {
     EstimationWindow held = window;
     held.theta_prior = th;

@@ -81,6 +81,12 @@ class LeastSquaresForm {
   Matrix Rollout(const ConstVectorRef& x0, const ConstVectorRef& theta) const;
   // The states every solver starts from (see EstimationWindow::start_from_measurements).
   Matrix StartStates() const;
+  // The information the window holds about θ at (X, θ): the Gauss-Newton Hessian JᵀJ of the
+  // residuals above (priors and arrival cost included) with the states eliminated, i.e. the
+  // inverse of θ's marginal covariance — what a moving-horizon estimator carries into its next
+  // window's arrival cost. np × np. JᵀJ is block-tridiagonal in the states with a θ border: they
+  // are eliminated in time order, O(H nx³); the Jacobians are the models' own.
+  Matrix ThetaInformation(const Matrix& X, const ConstVectorRef& theta) const;
 
   // The shooting-form problem (see the file comment): θ' = (θ, x_0), u = w.
   Problem ShootingProblem() const;

@@ -2,8 +2,6 @@
 
 #include <ceres/ceres.h>
 
-#include <Eigen/Cholesky>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -307,35 +305,6 @@ void AddWindowResiduals(const LeastSquaresForm& form, const CeresEstimatorOption
 }
 }  // namespace
 
-Matrix ThetaInformation(const LeastSquaresForm& form, const Matrix& states, const Vector& theta,
-                        CeresEstimatorOptions::Jacobians jacobians) {
-  const int H = form.horizon(), nx = form.nx(), np = form.np();
-  if (states.rows() != nx || states.cols() != H + 1 || theta.size() != np || !states.allFinite() || !theta.allFinite())
-    throw InvalidProblemError("states, theta", "ThetaInformation needs finite states nx x (H + 1) and theta of size np");
-  Matrix X = states;
-  Vector th = theta;
-  ceres::Problem::Options problem_options;
-  problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
-  ceres::Problem problem(problem_options);
-  for (int t = 0; t <= H; ++t) problem.AddParameterBlock(X.col(t).data(), nx);
-  if (np > 0) problem.AddParameterBlock(th.data(), np);
-  CeresEstimatorOptions options;
-  options.jacobians = jacobians;
-  AddWindowResiduals(form, options, false, X, th, problem);
-  // JᵀJ over (x_0..x_H, θ) in the problem's block order, then the states eliminated.
-  ceres::CRSMatrix jacobian;
-  problem.Evaluate(ceres::Problem::EvaluateOptions(), nullptr, nullptr, nullptr, &jacobian);
-  const int n = jacobian.num_cols, ns = (H + 1) * nx;
-  Matrix J = Matrix::Zero(jacobian.num_rows, n);
-  for (int r = 0; r < jacobian.num_rows; ++r)
-    for (int k = jacobian.rows[r]; k < jacobian.rows[r + 1]; ++k) J(r, jacobian.cols[k]) = jacobian.values[k];
-  const Matrix normal = J.transpose() * J;
-  if (np == 0) return Matrix(0, 0);
-  const Eigen::LDLT<Matrix> states_block(normal.topLeftCorner(ns, ns));
-  Matrix information = normal.bottomRightCorner(np, np) -
-                       normal.bottomLeftCorner(np, ns) * states_block.solve(normal.topRightCorner(ns, np));
-  return 0.5 * (information + information.transpose());
-}
 
 SolveReport CeresEstimator::Solve(const Matrix& states, const Vector& theta_start) const {
   SolveReport report = SolveUnchecked(states, theta_start);

@@ -55,14 +55,6 @@ struct CeresEstimatorOptions {
   bool IsValid(std::string* why) const;
 };
 
-// The information the window holds about θ at (states, θ): the Gauss-Newton Hessian JᵀJ of
-// its full-state residuals (priors and arrival cost included) with the states eliminated, the
-// inverse of θ's marginal covariance there — what a moving-horizon estimator carries into its
-// next window's arrival cost. np × np; throws InvalidProblemError on malformed input.
-// jacobians as in CeresEstimatorOptions (kNumericDiff for models that only evaluate).
-Matrix ThetaInformation(const LeastSquaresForm& form, const Matrix& states, const Vector& theta,
-                        CeresEstimatorOptions::Jacobians jacobians = CeresEstimatorOptions::Jacobians::kModel);
-
 class CeresEstimator {
  public:
   explicit CeresEstimator(LeastSquaresForm form, CeresEstimatorOptions options = {});

@@ -134,7 +134,7 @@ class ThetaArrival {
     }
     typical_fit_ = typical_fit_ < 0.0 || k < resumes_ ? fit : 0.9 * typical_fit_ + 0.1 * fit;
     if (k < resumes_) return;
-    const Matrix window = ThetaInformation(form, states, theta, s_.estimator.jacobians);
+    const Matrix window = form.ThetaInformation(states, theta);
     information_ = s_.theta_forgetting * (information_ + PositivePart(window) / h);
   }
 
