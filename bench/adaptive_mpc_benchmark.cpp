@@ -1,11 +1,16 @@
 // Closed-loop adaptive MPC: the four controllers on the cartpole scenario (solvers/mpc/
 // cartpole_scenario.h) in three runs — noiseless, measurement noise σ = 0.01 (seed 1), a payload
 // drop half-way — on the quadrotor with an unknown payload (quadrotor_scenario.h) and, where MuJoCo
-// is built in, on the ant with an unknown payload (ant_scenario.h), written as
-//   <dir>/adaptive_mpc.csv        run, controller, success, closed-loop cost, final relative θ error,
-//                                 solve time per step (median, max) [ms], estimator failures
+// is built in, on the ant with an unknown payload (ant_scenario.h). Variants: the scenario's
+// planner budget (variant "full", up to its max_iterations per step) and, except on the ant, the
+// real-time budgets of 1 and 3 DDP/PDDP iterations per step (variant "iterations=k": warm-started
+// from the shifted previous plan and θ̂, the rest carried to the next step). Written as
+//   <dir>/adaptive_mpc.csv        run, controller, variant, success, closed-loop cost, final and
+//                                 worst (second half) relative θ error, solve time per step
+//                                 (median, 95th percentile, max) [ms], its estimation part
+//                                 (median), the control rate 1 / p95 [Hz], estimator failures
 //   <dir>/adaptive_mpc_trace.csv  run, controller, step, time, x, u, theta (space-separated
-//                                 vectors), solve_ms, status
+//                                 vectors), solve_ms, estimation_ms, status (variant "full" only)
 // Plots: bench/plot_adaptive.py. Usage: adaptive_mpc_benchmark [dir, default results] [run name
 // prefix: only those runs]
 #include <cstdio>
@@ -26,8 +31,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "adaptive_mpc_benchmark: cannot write into %s\n", dir.c_str());
     return 2;
   }
-  table << "run,controller,success,cost,final_theta_error,solve_ms_median,solve_ms_max,estimator_failures\n";
-  trace << "run,controller,step,time,x,u,theta,solve_ms,status\n";
+  table << "run,controller,variant,success,cost,final_theta_error,theta_error_second_half,solve_ms_median,"
+           "solve_ms_p95,solve_ms_max,estimation_ms_median,control_rate_hz,estimator_failures\n";
+  trace << "run,controller,step,time,x,u,theta,solve_ms,estimation_ms,status\n";
   struct Run {
     std::string name;
     ocp::AdaptiveMpcScenario scenario;
@@ -48,19 +54,33 @@ int main(int argc, char** argv) {
   };
   for (const Run& run : runs) {
     if (run.name.rfind(only, 0) != 0) continue;
-    const ocp::AdaptiveMpcScenario& scenario = run.scenario;
-    for (auto controller : {ocp::AdaptiveController::kFixedWrong, ocp::AdaptiveController::kTwoStage,
-                            ocp::AdaptiveController::kJoint, ocp::AdaptiveController::kOracle}) {
-      const ocp::ClosedLoopResult r = ocp::RunClosedLoop(scenario, controller);
-      std::printf("%-22s %-16s success %d  cost %9.3f  final theta error %.3g  solve ms median %.2f max %.1f\n",
-                  run.name.c_str(), r.controller.c_str(), r.success, r.cost, r.final_theta_error, r.solve_ms_median,
-                  r.solve_ms_max);
-      std::fflush(stdout);
-      table << run.name << "," << r.controller << "," << r.success << "," << r.cost << "," << r.final_theta_error << ","
-            << r.solve_ms_median << "," << r.solve_ms_max << "," << r.estimator_failures << "\n";
-      for (const auto& s : r.trace) {
-        trace << run.name << "," << r.controller << "," << s.step << "," << s.time << "," << join(s.x) << ","
-              << join(s.u) << "," << join(s.theta_estimate) << "," << s.solve_ms << "," << s.status << "\n";
+    std::vector<int> budgets = {0};  // 0: the scenario's own planner budget
+    if (run.name.rfind("ant", 0) != 0) budgets.insert(budgets.end(), {1, 3});
+    for (const int budget : budgets) {
+      ocp::AdaptiveMpcScenario scenario = run.scenario;
+      if (budget > 0) scenario.planner.max_iterations = budget;
+      const std::string variant = budget > 0 ? "iterations=" + std::to_string(budget) : "full";
+      for (auto controller : {ocp::AdaptiveController::kFixedWrong, ocp::AdaptiveController::kTwoStage,
+                              ocp::AdaptiveController::kJoint, ocp::AdaptiveController::kOracle}) {
+        if (budget > 0 && (controller == ocp::AdaptiveController::kFixedWrong ||
+                           controller == ocp::AdaptiveController::kOracle))
+          continue;  // the real-time budgets are for the adaptive controllers
+        const ocp::ClosedLoopResult r = ocp::RunClosedLoop(scenario, controller);
+        std::printf("%-22s %-16s %-13s success %d  cost %9.3f  theta error final %.3g, 2nd half %.3g  solve ms "
+                    "median %.2f p95 %.2f max %.1f\n",
+                    run.name.c_str(), r.controller.c_str(), variant.c_str(), r.success, r.cost, r.final_theta_error,
+                    r.theta_error_second_half, r.solve_ms_median, r.solve_ms_p95, r.solve_ms_max);
+        std::fflush(stdout);
+        table << run.name << "," << r.controller << "," << variant << "," << r.success << "," << r.cost << ","
+              << r.final_theta_error << "," << r.theta_error_second_half << "," << r.solve_ms_median << ","
+              << r.solve_ms_p95 << "," << r.solve_ms_max << "," << r.estimation_ms_median << ","
+              << (r.solve_ms_p95 > 0.0 ? 1e3 / r.solve_ms_p95 : 0.0) << "," << r.estimator_failures << "\n";
+        if (budget > 0) continue;
+        for (const auto& s : r.trace) {
+          trace << run.name << "," << r.controller << "," << s.step << "," << s.time << "," << join(s.x) << ","
+                << join(s.u) << "," << join(s.theta_estimate) << "," << s.solve_ms << "," << s.estimation_ms << ","
+                << s.status << "\n";
+        }
       }
     }
   }

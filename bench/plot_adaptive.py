@@ -6,7 +6,9 @@ Writes adaptive_<run>.png: for cartpole runs the cart position, pole angle (wrap
 the pole mass and half-length estimates; for the quadrotor the altitude, the distance to the
 goal, the total thrust and the mass estimate; for the ant the torso's x, y and height, the
 distance to the goal and the torso-mass estimate — the four controllers against time (dotted:
-the plant's parameter).
+the plant's parameter); and adaptive_<run>_times.png, the distribution of the solve time per
+control step for each controller (log-spaced bins; the estimation part of the adaptive ones
+hatched).
 Uses Debian's python3-matplotlib.
 """
 import collections
@@ -72,6 +74,38 @@ def main():
         fig.savefig(path, dpi=100)
         plt.close(fig)
         print(f"wrote {path}")
+        plot_times(run, controllers, target)
+
+
+def plot_times(run, controllers, target):
+    """Histogram of the per-step solve times of each controller of one run."""
+    steps = {name: [r for r in rows if float(r["solve_ms"]) > 0.0] for name, rows in controllers.items()}
+    everything = [float(r["solve_ms"]) for rows in steps.values() for r in rows]
+    everything += [float(r.get("estimation_ms") or 0.0) for rows in steps.values() for r in rows]
+    everything = [v for v in everything if v > 0.0]
+    if not everything:
+        return
+    low, high = max(min(everything), 1e-2), max(everything)  # times under 10 µs fall into the first bin
+    bins = [low * (high / low) ** (k / 30) for k in range(31)] if high > low else 10
+    fig, ax = plt.subplots(figsize=(8, 3.5))
+    for name, rows in steps.items():
+        total = [float(r["solve_ms"]) for r in rows]
+        ax.hist(total, bins=bins, histtype="step", label=name)
+        estimation = [float(r.get("estimation_ms") or 0.0) for r in rows]
+        if any(e > 0.0 for e in estimation):
+            ax.hist([max(e, low) for e in estimation if e > 0.0], bins=bins, histtype="step", hatch="//", alpha=0.4,
+                    label=f"{name}: estimation part")
+    ax.set_xscale("log")
+    ax.set_xlabel("solve time per control step [ms]")
+    ax.set_ylabel("steps")
+    ax.legend(fontsize=7)
+    ax.grid(True, alpha=0.3)
+    ax.set_title(f"adaptive MPC, run '{run}': time per step")
+    fig.tight_layout()
+    path = os.path.join(target, f"adaptive_{run}_times.png")
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    print(f"wrote {path}")
 
 
 if __name__ == "__main__":

@@ -1,7 +1,8 @@
-// Closed-loop adaptive MPC on the cartpole scenario (fixed seed, noiseless): DDP-MPC on the wrong
-// model fails; PDDP joint estimation-and-planning and the oracle succeed; the estimators recover
-// θ_true. Lost measurements keep the loop running; bad scenarios name the field. Asserts on
-// success flags and parameter errors, never on time.
+// Closed-loop adaptive MPC on the cartpole scenario (fixed seed): DDP-MPC on the wrong model
+// fails; PDDP joint estimation-and-planning and the oracle succeed; the estimators recover θ_true,
+// hold it under measurement noise (arrival cost) and follow a payload drop; one PDDP iteration per
+// step suffices. Lost measurements keep the loop running; bad scenarios name the field. Asserts
+// on success flags and parameter errors, never on time.
 #include "mpc/adaptive_mpc.h"
 
 #include <gtest/gtest.h>
@@ -71,6 +72,10 @@ TEST(AdaptiveMpc, ArrivalInformationHoldsTheEstimateWhenThePoleIsBalanced) {
                 r.success, r.cost, WorstThetaError(s, r, s.steps / 2));
     EXPECT_TRUE(r.success) << r.controller;
     EXPECT_LT(WorstThetaError(s, r, s.steps / 2), 0.05) << r.controller;
+    EXPECT_DOUBLE_EQ(r.theta_error_second_half, WorstThetaError(s, r, s.steps / 2)) << r.controller;
+    EXPECT_LE(r.solve_ms_median, r.solve_ms_p95) << r.controller;
+    EXPECT_LE(r.solve_ms_p95, r.solve_ms_max) << r.controller;
+    EXPECT_GT(r.estimation_ms_median, 0.0) << r.controller;
     s.carry_theta_information = false;
     const ClosedLoopResult without = RunClosedLoop(s, controller);
     EXPECT_GT(WorstThetaError(s, without, s.steps / 2), 0.5) << r.controller << ": the case this test is about";
@@ -90,6 +95,20 @@ TEST(AdaptiveMpc, ArrivalInformationLetsGoWhenThePayloadDrops) {
     EXPECT_LT(r.final_theta_error, 1e-3) << r.controller;
     EXPECT_LT(WorstThetaError(s, r, s.change_step + s.estimation_window + 5), 1e-3) << r.controller;
   }
+}
+
+TEST(AdaptiveMpc, OneIterationPerStepIsEnoughForTheJointPddp) {
+  // A real-time-iteration budget: one PDDP iteration per control step, warm-started from the
+  // shifted plan and θ̂, the rest carried to the next step. On the noisy cart-pole the joint
+  // controller still balances the pole with θ within 5 % over the second half.
+  CartpoleScenarioOptions o;
+  o.measurement_noise = 0.01;
+  AdaptiveMpcScenario s = MakeCartpoleAdaptiveScenario(o);
+  s.planner.max_iterations = 1;
+  const ClosedLoopResult r = RunClosedLoop(s, AdaptiveController::kJoint);
+  EXPECT_TRUE(r.success);
+  EXPECT_LT(r.theta_error_second_half, 0.05);
+  EXPECT_EQ(r.estimator_failures, 0);
 }
 
 TEST(AdaptiveMpc, BadScenariosNameTheField) {

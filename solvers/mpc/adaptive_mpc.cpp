@@ -145,10 +145,11 @@ class ThetaArrival {
   int resumes_ = 0;          // after a detected change, the first step whose window has passed it
 };
 
-double Median(std::vector<double> v) {
+// The q-quantile (nearest rank) of v; 0 for an empty v.
+double Quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
+  return v[std::min(v.size() - 1, static_cast<size_t>(std::ceil(q * v.size())) - (q > 0.0 ? 1 : 0))];
 }
 
 void Check(const AdaptiveMpcScenario& s) {
@@ -201,7 +202,7 @@ ClosedLoopResult RunClosedLoop(const AdaptiveMpcScenario& s, AdaptiveController 
   if (s.control_bounds.size()) guess = guess.cwiseMax(s.control_bounds.lower).cwiseMin(s.control_bounds.upper);
   const Matrix cold_plan = guess.replicate(1, N);
   Matrix plan = cold_plan;
-  std::vector<double> solve_ms;
+  std::vector<double> solve_ms, estimation_ms;
   Vector estimated_window_start = s.x0;
   bool have_window_start = false;  // the joint estimator's last estimate of its window's first state
   Vector previous_start = s.x0;    // where the last plan started (for predicting a lost measurement)
@@ -226,6 +227,7 @@ ClosedLoopResult RunClosedLoop(const AdaptiveMpcScenario& s, AdaptiveController 
     if (k == s.change_step) theta_plant = s.theta_after;
     if (controller == AdaptiveController::kOracle) theta_hat = theta_plant;
     const auto t0 = Clock::now();
+    double estimation_s = 0.0;  // the estimator's part of this step (the joint PDDP: its arrival update)
     const int h = std::min(s.estimation_window, k);
     const bool estimate = (controller == AdaptiveController::kTwoStage || controller == AdaptiveController::kJoint) &&
                           h >= s.min_window;
@@ -238,6 +240,7 @@ ClosedLoopResult RunClosedLoop(const AdaptiveMpcScenario& s, AdaptiveController 
       s.model->Evaluate(previous_start, U_applied.col(k - 1), theta_hat, x_start);
     }
     if (estimate && controller == AdaptiveController::kTwoStage) {
+      const auto estimation_start = Clock::now();
       EstimationWindow w;
       w.name = s.name + "_mhe";
       w.dynamics.assign(h, s.model);
@@ -274,6 +277,7 @@ ClosedLoopResult RunClosedLoop(const AdaptiveMpcScenario& s, AdaptiveController 
         ++result.estimator_failures;
         status = "estimator " + SolveStatusName(mhe.status) + "; ";
       }
+      estimation_s = SecondsSince(estimation_start);
     }
     if (estimate && controller == AdaptiveController::kJoint) {
       // Window stages (controls fixed by equal bounds, measurement residuals), then the plan.
@@ -346,7 +350,9 @@ ClosedLoopResult RunClosedLoop(const AdaptiveMpcScenario& s, AdaptiveController 
         data.theta_prior = theta_hat;
         data.theta_prior_weight = Vector::Zero(np);
         data.theta_guess = theta_hat;
+        const auto update_start = Clock::now();
         arrival.Update(k, h, data, r.states.leftCols(h + 1), theta_hat);
+        estimation_s = SecondsSince(update_start);
       } else {
         ++result.estimator_failures;
         status += "joint " + SolveStatusName(r.status) + "; ";
@@ -371,6 +377,7 @@ ClosedLoopResult RunClosedLoop(const AdaptiveMpcScenario& s, AdaptiveController 
     previous_start = x_start;
     const double ms = 1e3 * SecondsSince(t0);
     solve_ms.push_back(ms);
+    estimation_ms.push_back(1e3 * estimation_s);
     // Shift the plan for the next warm start (repeat the last control).
     if (plan.cols() != N) plan = cold_plan;
     Matrix shifted(nu, N);
@@ -385,16 +392,27 @@ ClosedLoopResult RunClosedLoop(const AdaptiveMpcScenario& s, AdaptiveController 
     if (std::find(s.measurement_dropouts.begin(), s.measurement_dropouts.end(), k + 1) != s.measurement_dropouts.end())
       Y.col(k + 1).setConstant(NAN);
     result.cost += s.stage_cost->Evaluate(X.col(k), u, theta_plant);
-    result.trace.push_back({k, k * s.time_step, X.col(k), Y.col(k), u, theta_hat, ms, status});
+    result.trace.push_back({k, k * s.time_step, X.col(k), Y.col(k), u, theta_hat, ms, 1e3 * estimation_s, status});
   }
   result.cost += s.terminal_cost->Evaluate(X.col(s.steps), Vector(), theta_plant);
   result.trace.push_back({s.steps, s.steps * s.time_step, X.col(s.steps), Y.col(s.steps), Vector::Zero(nu), theta_hat,
-                          0.0, ""});
+                          0.0, 0.0, ""});
   result.success = s.success(X);
   result.final_theta_error =
       (theta_hat - theta_plant).lpNorm<Eigen::Infinity>() / std::max(1e-12, theta_plant.lpNorm<Eigen::Infinity>());
-  result.solve_ms_median = Median(solve_ms);
-  result.solve_ms_max = solve_ms.empty() ? 0.0 : *std::max_element(solve_ms.begin(), solve_ms.end());
+  // From the run's midpoint, or once the window holds only data after a change of θ.
+  const int judged_from = std::max(s.steps / 2, s.change_step >= 0 ? s.change_step + s.estimation_window : 0);
+  for (const ClosedLoopStep& step : result.trace) {
+    if (step.step < judged_from) continue;
+    const Vector& truth = s.change_step >= 0 && step.step >= s.change_step ? s.theta_after : s.theta_true;
+    result.theta_error_second_half =
+        std::max(result.theta_error_second_half,
+                 ((step.theta_estimate - truth).cwiseAbs().array() / truth.cwiseAbs().array().max(1e-12)).maxCoeff());
+  }
+  result.solve_ms_median = Quantile(solve_ms, 0.5);
+  result.solve_ms_p95 = Quantile(solve_ms, 0.95);
+  result.solve_ms_max = Quantile(solve_ms, 1.0);
+  result.estimation_ms_median = Quantile(estimation_ms, 0.5);
   return result;
 }
 

@@ -77,7 +77,8 @@ struct ClosedLoopStep {
   int step;
   double time;
   Vector x, y, u, theta_estimate;
-  double solve_ms;
+  double solve_ms;       // the whole step: estimation and planning
+  double estimation_ms;  // its estimation part (MHE + arrival update; the joint PDDP: the arrival update)
   std::string status;  // the planner's (or estimator's, if it failed) status at this step
 };
 
@@ -86,7 +87,12 @@ struct ClosedLoopResult {
   bool success = false;
   double cost = 0.0;            // Σ stage cost of the executed trajectory + terminal cost (θ_true)
   double final_theta_error = 0.0;  // ‖θ̂ − θ_true‖∞ / ‖θ_true‖∞ at the end
-  double solve_ms_median = 0.0, solve_ms_max = 0.0;
+  // Max over the second half of the run of the largest relative error of θ̂'s components
+  // (against the plant's θ at each step; after a change of θ, from the first step whose window
+  // holds only data after it).
+  double theta_error_second_half = 0.0;
+  double solve_ms_median = 0.0, solve_ms_p95 = 0.0, solve_ms_max = 0.0;  // per step, nearest-rank quantiles
+  double estimation_ms_median = 0.0;
   int estimator_failures = 0;   // steps that kept the previous estimate
   std::vector<ClosedLoopStep> trace;
 };
