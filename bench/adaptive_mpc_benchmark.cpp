@@ -1,6 +1,6 @@
 // Closed-loop adaptive MPC: the four controllers on the cartpole scenario (solvers/mpc/
-// cartpole_scenario.h) in three runs — noiseless, measurement noise σ = 0.01 (seed 1), a payload
-// drop half-way — on the quadrotor with an unknown payload (quadrotor_scenario.h) and, where MuJoCo
+// cartpole_scenario.h) in four runs — noiseless, measurement noise σ = 0.01 (seed 1), a payload
+// drop half-way, an unknown 2 N wind force on the cart (estimated as a fourth parameter) — on the quadrotor with an unknown payload (quadrotor_scenario.h) and, where MuJoCo
 // is built in, on the ant with an unknown payload (ant_scenario.h). Variants: the scenario's
 // planner budget (variant "full", up to its max_iterations per step) and, except on the ant, the
 // real-time budgets of 1 and 3 DDP/PDDP iterations per step (variant "iterations=k": warm-started
@@ -38,12 +38,14 @@ int main(int argc, char** argv) {
     std::string name;
     ocp::AdaptiveMpcScenario scenario;
   };
-  ocp::CartpoleScenarioOptions noisy, drop;
+  ocp::CartpoleScenarioOptions noisy, drop, wind;
   noisy.measurement_noise = 0.01;
   drop.payload_drop = true;
+  wind.wind_force = 2.0;
   std::vector<Run> runs = {{"cartpole_noiseless", ocp::MakeCartpoleAdaptiveScenario()},
                            {"cartpole_noise_0.01", ocp::MakeCartpoleAdaptiveScenario(noisy)},
                            {"cartpole_payload_drop", ocp::MakeCartpoleAdaptiveScenario(drop)},
+                           {"cartpole_wind_2N", ocp::MakeCartpoleAdaptiveScenario(wind)},
                            {"quadrotor_payload", ocp::MakeQuadrotorAdaptiveScenario()}};
   if (ocp::tasks::HaveMujoco()) runs.push_back({"ant_payload", ocp::MakeAntAdaptiveScenario()});
   else std::fprintf(stderr, "adaptive_mpc_benchmark: no MuJoCo in this build, the ant run is left out\n");

@@ -40,11 +40,14 @@ def panels(run):
                 ("distance to goal [m]", lambda r: math.dist(vec(r["x"])[:3], goal), None),
                 ("total thrust [N]", lambda r: sum(vec(r["u"])), None),
                 ("mass estimate [kg]", lambda r: vec(r["theta"])[0], 0.7)]
-    return [("cart position [m]", lambda r: vec(r["x"])[0], None),
-            ("pole angle [rad]", lambda r: math.remainder(vec(r["x"])[1], 2 * math.pi), None),
-            ("force [N]", lambda r: vec(r["u"])[0], None),
-            ("pole mass estimate [kg]", lambda r: vec(r["theta"])[1], None if "drop" in run else 0.4),
-            ("half-length estimate [m]", lambda r: vec(r["theta"])[2], 0.8)]
+    cartpole = [("cart position [m]", lambda r: vec(r["x"])[0], None),
+                ("pole angle [rad]", lambda r: math.remainder(vec(r["x"])[1], 2 * math.pi), None),
+                ("force [N]", lambda r: vec(r["u"])[0], None),
+                ("pole mass estimate [kg]", lambda r: vec(r["theta"])[1], None if "drop" in run else 0.4),
+                ("half-length estimate [m]", lambda r: vec(r["theta"])[2], 0.8)]
+    if "wind" in run:  # the fourth parameter: the wind force on the cart (2 N in the benchmark run)
+        cartpole.append(("wind force estimate [N]", lambda r: vec(r["theta"])[3], 2.0))
+    return cartpole
 
 
 def main():

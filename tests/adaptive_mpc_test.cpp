@@ -97,6 +97,23 @@ TEST(AdaptiveMpc, ArrivalInformationLetsGoWhenThePayloadDrops) {
   }
 }
 
+TEST(AdaptiveMpc, AnUnknownWindForceIsEstimatedAndCompensated) {
+  // A constant 2 N force on the cart that the model does not know (θ's fourth component, believed
+  // 0; the payload is known here): DDP on the belief balances the pole off the origin and fails
+  // the |a| < 0.1 m test, both estimators find the force and hold the cart at the origin.
+  CartpoleScenarioOptions o;
+  o.wind_force = 2.0;
+  const AdaptiveMpcScenario s = MakeCartpoleAdaptiveScenario(o);
+  ASSERT_EQ(s.model->np(), 4);
+  EXPECT_FALSE(RunClosedLoop(s, AdaptiveController::kFixedWrong).success);
+  EXPECT_TRUE(RunClosedLoop(s, AdaptiveController::kOracle).success);
+  for (auto controller : {AdaptiveController::kTwoStage, AdaptiveController::kJoint}) {
+    const ClosedLoopResult r = RunClosedLoop(s, controller);
+    EXPECT_TRUE(r.success) << r.controller;
+    EXPECT_NEAR(r.trace.back().theta_estimate[3], 2.0, 1e-3) << r.controller;
+  }
+}
+
 TEST(AdaptiveMpc, OneIterationPerStepIsEnoughForTheJointPddp) {
   // A real-time-iteration budget: one PDDP iteration per control step, warm-started from the
   // shifted plan and θ̂, the rest carried to the next step. On the noisy cart-pole the joint
