@@ -72,12 +72,15 @@ def main():
         axes[0].legend(fontsize=7)
         axes[-1].set_xlabel("time [s]")
         fig.suptitle(f"adaptive MPC, run '{run}' (dotted: plant)")
-        fig.tight_layout()
-        path = os.path.join(target, f"adaptive_{run}.png")
-        fig.savefig(path, dpi=100)
-        plt.close(fig)
-        print(f"wrote {path}")
+        save(fig, os.path.join(target, f"adaptive_{run}.png"))
         plot_times(run, controllers, target)
+
+
+def save(fig, path):
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    print(f"wrote {path}")
 
 
 def plot_times(run, controllers, target):
@@ -104,11 +107,7 @@ def plot_times(run, controllers, target):
     ax.legend(fontsize=7)
     ax.grid(True, alpha=0.3)
     ax.set_title(f"adaptive MPC, run '{run}': time per step")
-    fig.tight_layout()
-    path = os.path.join(target, f"adaptive_{run}_times.png")
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    print(f"wrote {path}")
+    save(fig, os.path.join(target, f"adaptive_{run}_times.png"))
 
 
 if __name__ == "__main__":
