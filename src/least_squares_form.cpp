@@ -1,6 +1,6 @@
 #include "ocp/least_squares_form.h"
 
-#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
@@ -306,6 +306,7 @@ Matrix LeastSquaresForm::ThetaInformation(const Matrix& X, const ConstVectorRef&
     if (measured(t)) S.diagonal() += measured_information;
     if (t < H) {  // the process residual W_w (x_{t+1} − F_t(x_t; θ)) on (x_t, x_{t+1}, θ)
       w.dynamics[t]->Jacobian(X.col(t), w.controls.col(t), theta, next, F);
+      Require(F.allFinite(), "dynamics[" + std::to_string(t) + "]", "Jacobian not finite at the given (X, theta)");
       B.leftCols(n) = -F.leftCols(n);
       B.middleCols(n, n).setIdentity();
       B.rightCols(q) = -F.rightCols(q);
@@ -315,14 +316,19 @@ Matrix LeastSquaresForm::ThetaInformation(const Matrix& X, const ConstVectorRef&
       g += BtB.topRightCorner(n, q);
       information += BtB.bottomRightCorner(q, q);
     }
-    const Eigen::LDLT<Matrix> factor(S);
-    Require(factor.info() == Eigen::Success && (factor.vectorD().array() > 0.0).all(), "X",
-            "the states block of JᵀJ is not positive definite at stage " + std::to_string(t));
-    Sinv_g = factor.solve(g);
+    // S is positive semidefinite; a direction the data do not see (no measurement, no arrival
+    // cost, a singular F_x) carries no information about θ either: a pseudo-inverse.
+    const Eigen::SelfAdjointEigenSolver<Matrix> eigen(S);
+    const double floor = 1e-12 * std::max(eigen.eigenvalues().cwiseAbs().maxCoeff(), 1e-300);
+    const Vector inverse = eigen.eigenvalues().unaryExpr([floor](double v) { return v > floor ? 1.0 / v : 0.0; });
+    auto solve = [&](const auto& rhs) {
+      return Matrix(eigen.eigenvectors() * inverse.asDiagonal() * (eigen.eigenvectors().transpose() * rhs));
+    };
+    Sinv_g = solve(g);
     information.noalias() -= g.transpose() * Sinv_g;
     if (t == H) break;
     const auto E = BtB.block(0, n, n, n);  // x_t with x_{t+1}
-    Sinv_E = factor.solve(E);
+    Sinv_E = solve(E);
     S = BtB.block(n, n, n, n);
     S.noalias() -= E.transpose() * Sinv_E;
     g = BtB.block(n, 2 * n, n, q);

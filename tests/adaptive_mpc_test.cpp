@@ -1,8 +1,8 @@
 // Closed-loop adaptive MPC on the cartpole scenario (fixed seed): DDP-MPC on the wrong model
 // fails; PDDP joint estimation-and-planning and the oracle succeed; the estimators recover θ_true,
 // hold it under measurement noise (arrival cost) and follow a payload drop; one PDDP iteration per
-// step suffices. Lost measurements keep the loop running; bad scenarios name the field. Asserts
-// on success flags and parameter errors, never on time.
+// step suffices; the quadrotor's payload is found. Lost measurements keep the loop running; bad
+// scenarios name the field. Asserts on success flags and parameter errors, never on time.
 #include "mpc/adaptive_mpc.h"
 
 #include <gtest/gtest.h>
@@ -11,6 +11,7 @@
 #include <cstdio>
 
 #include "mpc/cartpole_scenario.h"
+#include "mpc/quadrotor_scenario.h"
 
 namespace ocp {
 namespace {
@@ -111,6 +112,21 @@ TEST(AdaptiveMpc, AnUnknownWindForceIsEstimatedAndCompensated) {
     const ClosedLoopResult r = RunClosedLoop(s, controller);
     EXPECT_TRUE(r.success) << r.controller;
     EXPECT_NEAR(r.trace.back().theta_estimate[3], 2.0, 1e-3) << r.controller;
+  }
+}
+
+TEST(AdaptiveMpc, QuadrotorWithAnUnknownPayload) {
+  // 0.7 kg flown on a 0.468 kg belief: the wrong model settles low and fails, both estimators
+  // find the mass and hover at the goal — with the full solve and with one iteration per step.
+  AdaptiveMpcScenario s = MakeQuadrotorAdaptiveScenario();
+  EXPECT_FALSE(RunClosedLoop(s, AdaptiveController::kFixedWrong).success);
+  for (int budget : {s.planner.max_iterations, 1}) {
+    s.planner.max_iterations = budget;
+    for (auto controller : {AdaptiveController::kTwoStage, AdaptiveController::kJoint}) {
+      const ClosedLoopResult r = RunClosedLoop(s, controller);
+      EXPECT_TRUE(r.success) << r.controller << ", " << budget << " iterations per step";
+      EXPECT_LT(r.theta_error_second_half, 1e-3) << r.controller << ", " << budget << " iterations per step";
+    }
   }
 }
 

@@ -274,6 +274,66 @@ TEST(LeastSquares, ThetaInformationIsTheCurvatureOfTheProfileCost) {
   EXPECT_GT(information.ldlt().vectorD().minCoeff(), 0.0) << "θ is identifiable from this window";
 }
 
+// x⁺ = x + p·u with a Jacobian that is NaN where x[0] > 1 (a physics engine's unstable step).
+class NanJacobianAboveOne final : public DynamicsModel {
+ public:
+  NanJacobianAboveOne() : DynamicsModel(1, 1, 1) {}
+  void Evaluate(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p, VectorRef out) const override {
+    out[0] = x[0] + p[0] * u[0];
+  }
+  void Jacobian(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p, VectorRef out,
+                MatrixRef J) const override {
+    Evaluate(x, u, p, out);
+    J << 1.0, p[0], u[0];
+    if (x[0] > 1.0) J.setConstant(NAN);
+  }
+  void WeightedHessian(const ConstVectorRef&, const ConstVectorRef&, const ConstVectorRef&, const ConstVectorRef&,
+                       MatrixRef H) const override {
+    H.setZero();
+  }
+  DerivativeSource derivative_source() const override { return DerivativeSource::kAnalytic; }
+};
+
+TEST(LeastSquares, ThetaInformationOfAnUnmeasuredOrBrokenWindow) {
+  EstimationWindow w;
+  w.dynamics.assign(3, std::make_shared<const NanJacobianAboveOne>());
+  w.controls = Matrix::Constant(1, 3, 1.0);
+  w.measurements = Matrix::Zero(1, 4);
+  w.measured = {true, false, false, true};  // x_1, x_2 unmeasured: seen only through the dynamics
+  w.measurement_weight = Vector::Constant(1, 1.0);
+  w.process_weight = Vector::Constant(1, 1.0);
+  w.arrival_state = Vector::Zero(1);
+  w.arrival_weight = Vector::Zero(1);
+  w.theta_prior = Vector::Zero(1);
+  w.theta_prior_weight = Vector::Zero(1);
+  w.theta_guess = Vector::Constant(1, 0.1);
+  const LeastSquaresForm form(w);
+  Matrix X(1, 4);
+  X << 0.0, 0.1, 0.2, 0.3;
+  const Matrix information = form.ThetaInformation(X, Vector::Constant(1, 0.1));
+  // Linear in (x, θ): the Schur complement of the 5 × 5 normal matrix, formed here by hand
+  // (x_1 and x_2 are seen only through the process residuals).
+  Matrix J = Matrix::Zero(5, 5);  // rows: y_0, y_3, w_0, w_1, w_2; columns x_0..x_3, θ
+  J(0, 0) = 1.0;
+  J(1, 3) = 1.0;
+  for (int t = 0; t < 3; ++t) {
+    J(2 + t, t) = -1.0;
+    J(2 + t, t + 1) = 1.0;
+    J(2 + t, 4) = -1.0;
+  }
+  const Matrix N = J.transpose() * J;
+  const Vector border = N.block(0, 4, 4, 1);
+  const double expected = N(4, 4) - border.dot(N.topLeftCorner(4, 4).ldlt().solve(border));
+  EXPECT_NEAR(information(0, 0), expected, 1e-12);
+  X(0, 2) = 2.0;  // where the model's Jacobian is NaN: named, not propagated
+  try {
+    form.ThetaInformation(X, Vector::Constant(1, 0.1));
+    ADD_FAILURE() << "expected InvalidProblemError";
+  } catch (const InvalidProblemError& e) {
+    EXPECT_EQ(e.field(), "dynamics[2]");
+  }
+}
+
 TEST(LeastSquares, ARootPriorWithDiagonalRootIsTheDiagonalPrior) {
   // theta_prior_root = diag(W_θ) must be the same prior as theta_prior_weight = W_θ, for Ceres
   // and for the shooting form (PDDP): the same estimates and costs.

@@ -120,9 +120,20 @@ class ThetaArrival {
   ThetaArrival(const AdaptiveMpcScenario& s, int np) : s_(s), information_(Matrix::Zero(np, np)) {}
   const Matrix& information() const { return information_; }
   // After step k's fit of a window of h stages: data_window holds its data and models with no
-  // prior and no arrival cost, (states, theta) the fit.
-  void Update(int k, int h, const EstimationWindow& data_window, const Matrix& states, const Vector& theta) {
-    if (!s_.carry_theta_information || h != s_.estimation_window) return;  // a full window: its first stage leaves
+  // prior and no arrival cost, (states, theta) the fit. Returns an empty string, or why the
+  // information was left as it was (e.g. a model Jacobian that is not finite there).
+  std::string Update(int k, int h, const EstimationWindow& data_window, const Matrix& states, const Vector& theta) {
+    if (!s_.carry_theta_information || h != s_.estimation_window) return "";  // a full window: its first stage leaves
+    try {
+      Accumulate(k, h, data_window, states, theta);
+    } catch (const InvalidProblemError& e) {
+      return std::string("arrival cost kept (") + e.what() + "); ";
+    }
+    return "";
+  }
+
+ private:
+  void Accumulate(int k, int h, const EstimationWindow& data_window, const Matrix& states, const Vector& theta) {
     const LeastSquaresForm form(data_window);
     // A fit far worse than the windows before says θ changed: the old information goes, and
     // windows holding data from both sides of the change add none until they have passed it.
@@ -138,7 +149,6 @@ class ThetaArrival {
     information_ = s_.theta_forgetting * (information_ + PositivePart(window) / h);
   }
 
- private:
   const AdaptiveMpcScenario& s_;
   Matrix information_;       // Π
   double typical_fit_ = -1;  // running mean of the windows' data cost (−1: none yet)
@@ -272,7 +282,7 @@ ClosedLoopResult RunClosedLoop(const AdaptiveMpcScenario& s, AdaptiveController 
         EstimationWindow data_only = w;
         data_only.theta_prior_weight.setZero();
         data_only.theta_prior_root.resize(0, 0);
-        arrival.Update(k, h, data_only, mhe.states, theta_hat);
+        status += arrival.Update(k, h, data_only, mhe.states, theta_hat);
       } else {
         ++result.estimator_failures;
         status = "estimator " + SolveStatusName(mhe.status) + "; ";
@@ -351,7 +361,7 @@ ClosedLoopResult RunClosedLoop(const AdaptiveMpcScenario& s, AdaptiveController 
         data.theta_prior_weight = Vector::Zero(np);
         data.theta_guess = theta_hat;
         const auto update_start = Clock::now();
-        arrival.Update(k, h, data, r.states.leftCols(h + 1), theta_hat);
+        status.insert(0, arrival.Update(k, h, data, r.states.leftCols(h + 1), theta_hat));
         estimation_s = SecondsSince(update_start);
       } else {
         ++result.estimator_failures;
