@@ -5,8 +5,8 @@
 //   J = ∫_0^1 x1² + x2² + 0.005 u² dt,
 //   x2(t) ≤ 8 (t − 0.5)² − 0.5   (active around t = 0.5).
 // Published optimum: J = 0.1698243 (PROPT, 50 collocation points). Discretisation: the integral
-// is a third state x3 (ẋ3 = the integrand, J = x3(1)), integrated with the dynamics by the
-// chosen integrator; u piecewise constant; the constraint g_t = x2_t − 8(t_k − 0.5)² + 0.5 ≤ 0 is a
+// is integrated along the dynamics by the chosen integrator's own quadrature (running_cost.h;
+// the value a third state ẋ3 = the integrand would give); u piecewise constant; the constraint g_t = x2_t − 8(t_k − 0.5)² + 0.5 ≤ 0 is a
 // path inequality at every grid point t_k = k Δt, k = 0..T−1 (it holds with a margin at t = 1).
 // T = 100 stages (chosen). No parameters (np = 0). Initial guess (chosen): u = 0, which is
 // feasible (x2 = −e^{−t} stays below the boundary); the unconstrained optimum is not.

@@ -51,13 +51,24 @@ struct DiagonalQuadraticTerminalCost {
   }
 };
 
-// ℓ = 0: for tasks whose whole cost is terminal (minimum time, running cost as a state).
+// ℓ = 0: for tasks whose whole cost is terminal (minimum time, a Mayer cost).
 template <int NX, int NU, int NP>
 struct ZeroStageCost {
   static constexpr int kNx = NX, kNu = NU, kNp = NP;
   static constexpr bool kConstantHessian = true;
   template <class T>
   T operator()(const T*, const T*, const T*) const {
+    return T(0.0);
+  }
+};
+
+// Φ = 0: for tasks whose whole cost is a running cost.
+template <int NX, int NP>
+struct ZeroTerminalCost {
+  static constexpr int kNx = NX, kNp = NP;
+  static constexpr bool kConstantHessian = true;
+  template <class T>
+  T operator()(const T*, const T*) const {
     return T(0.0);
   }
 };

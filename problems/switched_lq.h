@@ -8,9 +8,9 @@
 // Published optimum: t1 ≈ 0.18967, J ≈ 9.7665.
 // Discretisation: each mode gets T/2 stages in normalised time τ ∈ [0, 1] with step 1/(T/2),
 // its dynamics scaled by the mode's duration (t1 or 2 - t1) — the switching-time form
-// x⁺ = x + θ_i f^(i) Δτ of DESIGN.md §2, integrated by RK4. The running cost is integrated as a
-// third state q̇ = ½((x2 - 2)² + u²) by the same RK4 (accurate to the discretisation, unlike a
-// rectangle rule), and Φ = q(2) + the terminal terms. Initial guess (chosen): t1 = 1, u = 0.
+// x⁺ = x + θ_i f^(i) Δτ of DESIGN.md §2, integrated by RK4. The running cost is integrated along
+// the same RK4 steps (running_cost.h: the value a cost state q̇ = ½((x2 - 2)² + u²) would have,
+// accurate to the discretisation, unlike a rectangle rule), and Φ = the terminal terms. Initial guess (chosen): t1 = 1, u = 0.
 #pragma once
 
 #include "ocp/problem.h"
@@ -18,19 +18,33 @@
 
 namespace ocp::tasks {
 
+// One mode in normalised time: dx/dτ = d (A x + B u), d = t1 or 2 - t1.
 struct SwitchedLqMode {
-  static constexpr int kNx = 3, kNu = 1, kNp = 1;
+  static constexpr int kNx = 2, kNu = 1, kNp = 1;
   double a11, a12, a21, a22, b1, b2;  // the mode's A and B
   bool first;                         // mode 1 lasts t1, mode 2 lasts 2 - t1
   double total_time = 2.0;
 
   template <class T>
+  T Duration(const T* p) const {
+    return first ? T(p[0]) : T(total_time - p[0]);
+  }
+  template <class T>
   void operator()(const T* x, const T* u, const T* p, T* xdot) const {
-    const T duration = first ? T(p[0]) : T(total_time - p[0]);
-    const T e = x[1] - 2.0;
+    const T duration = Duration(p);
     xdot[0] = duration * (a11 * x[0] + a12 * x[1] + b1 * u[0]);
     xdot[1] = duration * (a21 * x[0] + a22 * x[1] + b2 * u[0]);
-    xdot[2] = duration * (0.5 * (e * e + u[0] * u[0]));
+  }
+};
+
+// The running cost per unit of normalised time: d · ½((x2 - 2)² + u²).
+struct SwitchedLqRunning {
+  static constexpr int kNx = 2, kNu = 1, kNp = 1;
+  SwitchedLqMode mode;
+  template <class T>
+  T operator()(const T* x, const T* u, const T* p) const {
+    const T e = x[1] - 2.0;
+    return mode.Duration(p) * (0.5 * (e * e + u[0] * u[0]));
   }
 };
 

@@ -5,7 +5,7 @@
 //   running cost L = ½((x2 − 2)² + u²) in both modes; no end-of-mode cost for mode 1; mode 2's
 //   end cost ½(x1 − 4)² + ½(x2 − 2)² is the terminal cost.
 // RK4 with its own quadrature of L: at the same T this is the same discretisation as
-// switched_lq (which integrates the cost as a third state), so both give the same optimum.
+// switched_lq (the same quadrature, running_cost.h), so both give the same optimum.
 // T = 200 (100 stages per mode); initial guess d = (1, 1), u = 0. Published optimum t1 ≈ 0.18967,
 // J ≈ 9.7665.
 #pragma once

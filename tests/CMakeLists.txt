@@ -10,6 +10,7 @@ endfunction()
 
 ocp_test(second_order_jet_test)
 ocp_test(integrator_test)
+ocp_test(running_cost_test)
 ocp_test(problem_test)
 ocp_test(finite_difference_test)
 ocp_test(task_derivatives_test)

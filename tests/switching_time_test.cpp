@@ -43,7 +43,7 @@ TEST(SwitchingTime, Exp0DurationsReachThePublishedOptimumAndMatchTheSwitchTimeFo
   EXPECT_NEAR(al.theta[0] + al.theta[1], 2.0, 1e-8);
   EXPECT_NEAR(al.theta[0], ipopt.theta[0], 1e-6);
   EXPECT_NEAR(al.cost, ipopt.cost, 1e-6 * ipopt.cost);
-  // The same discretisation as switched_lq (θ = t1, cost as a state): the same optimum.
+  // The same discretisation as switched_lq (θ = t1, the same quadrature of the cost): the same optimum.
   const SolveReport single = PddpSolver(tasks::MakeSwitchedLq({T})).Solve();
   ASSERT_EQ(single.status, SolveStatus::kConverged) << single.reason;
   EXPECT_NEAR(al.theta[0], single.theta[0], 1e-6);

@@ -143,12 +143,14 @@ TEST(TranscriptionForm, LayoutAndBounds) {
 TEST(TranscriptionForm, PathInequalitiesBecomeSlackedRows) {
   const Problem p = tasks::FindTask("path_constrained_lq").make({5});
   const TranscriptionForm form(p);
-  const int slacks = 5;  // one row per stage
-  EXPECT_EQ(form.num_variables(), 5 * 4 + 3 + slacks);
-  EXPECT_EQ(form.num_constraints(), 6 * 3 + slacks);
+  const int slacks = 5;         // one row per stage
+  const int nx = p.nx();        // 2 states, 1 control, no θ
+  ASSERT_EQ(p.nu(), 1);
+  EXPECT_EQ(form.num_variables(), 6 * nx + 5 + slacks);
+  EXPECT_EQ(form.num_constraints(), 6 * nx + slacks);
   EXPECT_EQ(form.slack_offset(0), form.theta_offset());
   EXPECT_EQ(form.slack_offset(4), form.theta_offset() + 4);
-  EXPECT_EQ(form.path_row_offset(2), 6 * 3 + 2);
+  EXPECT_EQ(form.path_row_offset(2), 6 * nx + 2);
   Vector lower, upper;
   form.VariableBounds(lower, upper);
   EXPECT_EQ(upper[form.slack_offset(3)], 0.0);

@@ -47,4 +47,30 @@ void IntegrateStep(const Model& f, Integrator integrator, double dt, const T* x,
   for (int i = 0; i < nx; ++i) x_next[i] = x[i] + sixth_dt * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
 }
 
+// ∫_0^dt ℓ(x(s), u; θ) ds over one step of `integrator` from x, u held: exactly the value the
+// integrator would give a cost carried as an extra state q̇ = ℓ (Euler: dt ℓ(x); RK4:
+// dt/6 (ℓ1 + 2 ℓ2 + 2 ℓ3 + ℓ4) at the RK4 nodes of IntegrateStep), so the cost is as accurate as the
+// state (RK4: O(dt⁴) over a horizon) without the extra state. The fourth node needs only k3, so
+// this costs three model calls, not four. Running is a stage cost: kNx, kNu, kNp and
+// operator()(x, u, p) returning ℓ per unit time.
+template <class Model, class Running, class T>
+T IntegrateRunningCost(const Model& f, const Running& running, Integrator integrator, double dt, const T* x,
+                       const T* u, const T* p) {
+  constexpr int nx = Model::kNx;
+  if (integrator == Integrator::kExplicitEuler) return dt * running(x, u, p);
+  const double half_dt = 0.5 * dt;
+  std::array<T, nx> k, xs;
+  T weighted_sum = running(x, u, p);
+  f(x, u, p, k.data());
+  for (int i = 0; i < nx; ++i) xs[i] = x[i] + half_dt * k[i];
+  weighted_sum += 2.0 * running(xs.data(), u, p);
+  f(xs.data(), u, p, k.data());
+  for (int i = 0; i < nx; ++i) xs[i] = x[i] + half_dt * k[i];
+  weighted_sum += 2.0 * running(xs.data(), u, p);
+  f(xs.data(), u, p, k.data());
+  for (int i = 0; i < nx; ++i) xs[i] = x[i] + dt * k[i];
+  weighted_sum += running(xs.data(), u, p);
+  return (dt / 6.0) * weighted_sum;
+}
+
 }  // namespace ocp

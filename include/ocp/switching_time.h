@@ -29,6 +29,7 @@
 #include "ocp/autodiff.h"
 #include "ocp/integrator.h"
 #include "ocp/problem.h"
+#include "ocp/running_cost.h"
 
 namespace ocp {
 
@@ -59,32 +60,16 @@ struct DurationScaled {
   }
 };
 
-// ∫ d_i L over one stage by the integrator's own quadrature (see the file comment).
-template <class F, class L, int M>
-struct StageQuadrature {
-  static constexpr int kNx = F::kNx, kNu = F::kNu, kNp = M + F::kNp;
-  F f;
+// d_i L(x, u; φ): the running cost per unit of normalised time τ, integrated along DurationScaled
+// by running_cost.h's quadrature (the file comment's ∫ d_i L dτ).
+template <class L, int M>
+struct DurationScaledCost {
+  static constexpr int kNx = L::kNx, kNu = L::kNu, kNp = M + L::kNp;
   L l;
   int mode;
-  double dtau;
-  Integrator integrator;
   template <class T>
   T operator()(const T* x, const T* u, const T* p) const {
-    const T* phi = p + M;
-    const T h = p[mode] * dtau;
-    if (integrator == Integrator::kExplicitEuler) return h * l(x, u, phi);
-    std::array<T, kNx> k, xs;
-    f(x, u, phi, k.data());
-    T sum = l(x, u, phi);
-    for (int i = 0; i < kNx; ++i) xs[i] = x[i] + 0.5 * h * k[i];
-    sum += 2.0 * l(xs.data(), u, phi);
-    f(xs.data(), u, phi, k.data());
-    for (int i = 0; i < kNx; ++i) xs[i] = x[i] + 0.5 * h * k[i];
-    sum += 2.0 * l(xs.data(), u, phi);
-    f(xs.data(), u, phi, k.data());
-    for (int i = 0; i < kNx; ++i) xs[i] = x[i] + h * k[i];
-    sum += l(xs.data(), u, phi);
-    return h / 6.0 * sum;
+    return p[mode] * l(x, u, p + M);
   }
 };
 
@@ -136,8 +121,9 @@ Mode MakeMode(std::string name, int index, int stages, Dynamics f, RunningCost r
   mode.name = std::move(name);
   mode.stages = stages;
   mode.dynamics = MakeDiscretizedDynamics(in::DurationScaled<Dynamics, M>{f, index}, integrator, dtau);
-  mode.running_cost =
-      MakeAutoDiffStageCost(in::StageQuadrature<Dynamics, RunningCost, M>{f, running, index, dtau, integrator});
+  mode.running_cost = MakeIntegratedRunningCost(in::DurationScaled<Dynamics, M>{f, index},
+                                                in::DurationScaledCost<RunningCost, M>{running, index},
+                                                integrator, dtau);
   mode.end_cost_as_stage = MakeAutoDiffStageCost(in::EndAsStage<EndCost, M, Dynamics::kNu>{end});
   mode.end_cost_as_terminal = MakeAutoDiffTerminalCost(in::EndAsTerminal<EndCost, M>{end});
   mode.control_bounds = std::move(control_bounds);
