@@ -15,6 +15,9 @@
 //   ocpbench plan bench/plans/default.yaml --count  the number of cases (the most shards)
 //   ocpbench merge a.csv b.csv ... -o all.csv      result tables, or history / trajectory tables
 //   ocpbench merge --plan PLAN --shards N          all of a plan's shard files (shard_merge.h)
+//   ocpbench convergence --task NAME --solver NAME --horizons 25,50,100,200 [--out c.csv]
+//                [--set ...] [--integrator rk4]   observed order and Richardson extrapolation
+//                                                 (convergence_study.h); exit 1 if a solve failed
 //
 // With --shard K/N (N > 1) the output names get ".shardKofN" before their extension, so the N
 // array jobs of a sweep write distinct files for `merge`.
@@ -29,6 +32,7 @@
 
 #include "cli/atomic_file.h"
 #include "cli/benchmark_plan.h"
+#include "cli/convergence_study.h"
 #include "cli/plan_runner.h"
 #include "cli/results_csv.h"
 #include "cli/shard_merge.h"
@@ -225,6 +229,44 @@ int Merge(std::vector<std::string> inputs, std::string output, const std::string
   return 0;
 }
 
+// Comma-separated horizons, each a non-negative integer up to kMaxHorizon.
+std::vector<int> ParseHorizons(const std::string& text, const std::string& option) {
+  std::vector<int> horizons;
+  for (const std::string& h : SplitCommas(text, option)) {
+    try {
+      size_t used = 0;
+      horizons.push_back(std::stoi(h, &used));
+      if (used != h.size() || horizons.back() < 0) throw std::invalid_argument("");
+    } catch (const std::exception&) {
+      throw PlanError(option + ": '" + h.substr(0, 40) + "' is not a non-negative integer");
+    }
+    if (horizons.back() > ocp::bench::kMaxHorizon)
+      throw PlanError(option + ": " + h + " stages is more than " + std::to_string(ocp::bench::kMaxHorizon));
+  }
+  return horizons;
+}
+
+int Convergence(const std::string& task, const std::string& solver, const std::string& horizons_text,
+                const std::vector<std::string>& sets, const std::string& integrator, const std::string& out) {
+  const std::vector<int> horizons = ParseHorizons(horizons_text, "--horizons");
+  const ocp::SolverSettings settings = SettingsFor(solver, sets);
+  const ocp::Integrator rule = ocp::ParseIntegrator(integrator);
+  if (!out.empty()) {
+    ocp::bench::CheckOutputPaths({out});
+    ocp::bench::RequireRegularFile(out, "--out");
+  }
+  const ocp::bench::ConvergenceStudy study = ocp::bench::StudyConvergence(task, solver, horizons, settings, rule);
+  std::printf("%s", study.Text().c_str());
+  if (!out.empty()) {
+    ocp::bench::AtomicFile file(out);
+    file.stream() << study.Csv();
+    file.Commit();
+  }
+  for (const auto& row : study.rows)
+    if (row.status != ocp::SolveStatus::kConverged) return 1;
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -290,11 +332,22 @@ int main(int argc, char** argv) {
   bool replace_duplicates = false;
   merge->add_flag("--replace-duplicates", replace_duplicates, "a case in two inputs: keep the later row (default: error)");
 
+  auto* convergence = app.add_subcommand(
+      "convergence", "solve a task at several horizons: observed order and Richardson extrapolation of its cost");
+  std::string study_horizons, study_out;
+  convergence->add_option("--task", task, "task name (see `ocpbench list`)")->required();
+  convergence->add_option("--solver", solver, "solver name (see `ocpbench list`)")->required();
+  convergence->add_option("--horizons", study_horizons, "comma-separated horizons growing by one factor, e.g. 25,50,100,200")
+      ->required();
+  convergence->add_option("--set", sets, "solver.option=value (repeatable)");
+  convergence->add_option("--integrator", integrator, "euler or rk4")->capture_default_str();
+  convergence->add_option("--out", study_out, "CSV of the table (optional)");
+
   if (argc > 1 && argv[1][0] != '-') {  // CLI11 would only say "a subcommand is required"
     bool known = false;
     for (const CLI::App* sub : app.get_subcommands({})) known = known || sub->get_name() == argv[1];
     if (!known) {
-      std::fprintf(stderr, "ocpbench: unknown command '%.60s' (known: list, check, solve, run, plan, merge)\n", argv[1]);
+      std::fprintf(stderr, "ocpbench: unknown command '%.60s' (known: list, check, solve, run, plan, merge, convergence)\n", argv[1]);
       return 2;
     }
   }
@@ -318,19 +371,7 @@ int main(int argc, char** argv) {
       plan.history = history;
       plan.trajectories = trajectories;
       std::vector<int> horizons;
-      if (run->count("--horizon") > 0) {
-        for (const std::string& h : SplitCommas(horizons_text, "--horizon")) {
-          try {
-            size_t used = 0;
-            horizons.push_back(std::stoi(h, &used));
-            if (used != h.size() || horizons.back() < 0) throw std::invalid_argument("");
-          } catch (const std::exception&) {
-            throw PlanError("--horizon: '" + h.substr(0, 40) + "' is not a non-negative integer");
-          }
-          if (horizons.back() > ocp::bench::kMaxHorizon)
-            throw PlanError("--horizon: " + h + " stages is more than " + std::to_string(ocp::bench::kMaxHorizon));
-        }
-      }
+      if (run->count("--horizon") > 0) horizons = ParseHorizons(horizons_text, "--horizon");
       for (const std::string& t : SplitCommas(tasks_text, "--task")) {
         ocp::bench::PlanEntry entry;
         entry.task = t;
@@ -354,6 +395,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*plan_cmd) return RunPlan(ocp::bench::LoadPlan(plan_path), shard, quiet, resume);
+    if (*convergence) return Convergence(task, solver, study_horizons, sets, integrator, study_out);
     if (*merge) return Merge(inputs, out, merge_plan, merge_shards, replace_duplicates);
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "ocpbench: out of memory (a horizon or plan too large for this machine?)\n");

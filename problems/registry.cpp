@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "problems/acrobot.h"
+#include "problems/alpha_pinene.h"
 #include "problems/ant.h"
 #include "problems/brachistochrone.h"
 #include "problems/bryson_denham.h"
@@ -38,7 +39,8 @@ const std::vector<TaskInfo>& AllTasks() {
       {"cartpole_window", "MHE window: cart-pole theta = (m_c, m_p, l) and x_0 from noisy states (sigma 0.01), H stages of 0.02 s",
        MakeCartpoleWindowTask},
       {"alpha_pinene", "COPS alpha-pinene kinetics fit (Box et al. 1973 data): 5 rate constants; published SSQ 19.872",
-       MakeAlphaPineneTask},
+       MakeAlphaPineneTask,
+       {AlphaPineneConstants{}.published_sum_of_squares / 2.0, "COPS 3.0: sum of squares 19.872, the cost is half of it"}},
       {"cartpole_sto", "cart-pole swing-up then balance, mode durations theta = (d1, d2), d1 + d2 = 4 s",
        MakeCartpoleSto},
       {"acrobot", "elbow-actuated acrobot swing-up (Spong/Drake); theta = (m1, m2, l1, l2)", MakeAcrobot},
@@ -50,21 +52,25 @@ const std::vector<TaskInfo>& AllTasks() {
        MakeLiftCruise},
       {"lift_cruise_landing", "Lift+Cruise vehicle: cruise, transition, hover, vertical landing on a pad; mode durations theta",
        MakeLiftCruiseLanding},
-      {"brachistochrone", "minimum-time bead descent to x = 1, free final time; theta = (t_f)", MakeBrachistochrone},
+      {"brachistochrone", "minimum-time bead descent to x = 1, free final time; theta = (t_f)",
+       MakeBrachistochrone, {BrachistochroneConstants::OptimalFinalTime(), "analytic: t_f = sqrt(pi x_f / g)"}},
       {"brachistochrone_constrained", "brachistochrone with x(t_f) = 1 as a hard terminal constraint; theta = (t_f)",
-       MakeBrachistochroneConstrained},
+       MakeBrachistochroneConstrained, {BrachistochroneConstants::OptimalFinalTime(), "analytic: t_f = sqrt(pi x_f / g)"}},
       {"bryson_denham", "state-constrained double integrator x <= 1/9, terminal constraints (J* = 4); no theta",
-       MakeBrysonDenham},
+       MakeBrysonDenham, {BrysonDenhamConstants::OptimalCost(), "analytic (Bryson & Ho): J = 4 / (9 l), l = 1/9"}},
       {"path_constrained_lq", "LQ problem with the time-varying path constraint x2 <= 8(t-0.5)^2 - 0.5 (MISER3, J* = 0.16982); no theta",
-       MakePathConstrainedLq},
+       MakePathConstrainedLq, {PathConstrainedLqConstants::kPublishedOptimum, "TOMLAB PROPT example 27 / MISER3 problem 2"}},
       {"catalyst_mixing", "two-catalyst plug-flow reactor, bang-singular-bang control (COPS); no theta",
-       MakeCatalystMixing},
+       MakeCatalystMixing,
+       {CatalystMixingConstants{}.ContinuousOptimum(), "COPS 3.0 trapezoid optima at 100 and 200 intervals, Richardson-extrapolated"}},
       {"min_time_double_integrator", "time-optimal double integrator, |u| <= 1, to rest at the origin (t_f* = 2 sqrt 2); theta = (t_f)",
-       MakeMinTimeDoubleIntegrator},
-      {"steering", "linear-tangent steering to a terminal manifold, minimum time (COPS); theta = (t_f)", MakeSteering},
-      {"switched_lq", "two-mode switched LQ of Xu & Antsaklis (OCS2 EXP0); theta = (switch time t1)", MakeSwitchedLq},
+       MakeMinTimeDoubleIntegrator, {MinTimeDoubleIntegratorConstants{}.OptimalFinalTime(), "analytic: t_f = 2 sqrt(p0)"}},
+      {"steering", "linear-tangent steering to a terminal manifold, minimum time (COPS); theta = (t_f)",
+       MakeSteering, {SteeringConstants{}.reference_final_time, "COPS 3.0: continuous optimum t_f"}},
+      {"switched_lq", "two-mode switched LQ of Xu & Antsaklis (OCS2 EXP0); theta = (switch time t1)",
+       MakeSwitchedLq, {SwitchedLqConstants{}.reference_cost, "Xu & Antsaklis 2004, example 1 (5 digits)"}},
       {"switched_lq_sto", "the same as a multi-mode problem: theta = (d1, d2), d1 + d2 = 2 as a constraint",
-       MakeSwitchedLqSto},
+       MakeSwitchedLqSto, {SwitchedLqConstants{}.reference_cost, "Xu & Antsaklis 2004, example 1 (5 digits)"}},
     };
     if (HaveMujoco())  // built with MuJoCo only (libmujoco-dev)
       all.push_back({"ant", "MuJoCo quadruped to x = 0.5 m, black-box step with finite differences; theta = (torso mass)",

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -10,10 +11,19 @@
 
 namespace ocp::tasks {
 
+// A published or analytic value of the continuous problem's optimal cost (the limit Δt → 0, not
+// the value at any one horizon), for convergence studies.
+struct TaskReference {
+  double cost = std::numeric_limits<double>::quiet_NaN();  // NaN: none known
+  std::string source;                                      // where it comes from, one line
+  bool known() const { return cost == cost; }
+};
+
 struct TaskInfo {
   std::string name;         // what `ocpbench run --task` takes
   std::string description;  // one line
   std::function<Problem(const TaskOptions&)> make;  // builds the problem
+  TaskReference reference = {};  // the continuous optimum's cost, if published
 };
 
 // All built-in tasks, in a fixed order.

@@ -22,6 +22,19 @@ if ./build/bench/ocpbench list | grep -q '^  ant '; then ./build/bench/ocpbench 
 # status of every solver family per task.
 /usr/bin/python3 bench/convergence_table.py results/default_summary.csv \
   $([ -f results/ant_summary.csv ] && echo results/ant_summary.csv) --out results/convergence.md --readme README.md
+# Discretisation error against published continuous optima: each task at T = 25..400 by Ipopt,
+# the observed order of the cost and its Richardson extrapolation (results/discretisation.md, and
+# results/discretisation_<task>.csv).
+{
+  echo "# Convergence in the step against published optima (\`ocpbench convergence\`, Ipopt, RK4)"
+  for task in steering brachistochrone_constrained bryson_denham path_constrained_lq catalyst_mixing \
+              switched_lq min_time_double_integrator; do
+    echo; echo '```'
+    ./build/bench/ocpbench convergence --task "$task" --solver ipopt --horizons 25,50,100,200,400 \
+      --out "results/discretisation_$task.csv" || echo "(a solve did not converge: see its status)"
+    echo '```'
+  done
+} > results/discretisation.md
 # Switching-time tasks in physical time, with the durations over the iterations.
 ./build/bench/sto_report results
 /usr/bin/python3 bench/plot_sto.py results results/plots

@@ -125,6 +125,15 @@ TEST(CliProcess, BadInputExitsTwoNamingTheCulprit) {
   for (const auto& [name, text] : plans) WriteAll(dir + "/" + name + ".yaml", text);
   std::vector<BadInput> catalogue = {
       {"solve --task segway", 2, "unknown task 'segway'"},
+      {"convergence --task steering --solver ipopt --horizons 25,50,75", 2, "must grow by one constant factor"},
+      {"convergence --task steering --solver ipopt --horizons 50", 2, "at least 2 horizons"},
+      {"convergence --task steering --solver ipopt --horizons 50,25", 2, "must increase (50 then 25)"},
+      {"convergence --task steering --solver ipopt --horizons 0,10", 2, "0 is not a positive horizon"},
+      {"convergence --task steering --solver ipopt --horizons 10,2x", 2, "--horizons: '2x' is not"},
+      {"convergence --task segway --solver ipopt --horizons 10,20", 2, "unknown task 'segway'"},
+      {"convergence --task steering --solver newton --horizons 10,20", 2, "unknown solver 'newton'"},
+      {"convergence --task steering --solver ipopt --horizons 10,20 --set ddp.max_iterations=3", 2, "names solver ddp"},
+      {"convergence --task steering --solver ipopt", 2, "--horizons is required"},
       {"solve --task pendulum --solver newton", 2, "unknown solver 'newton'"},
       {"solve --task pendulum --solver ddp --set ddp.max_iterations=-5", 2, "max_iterations"},
       {"solve --task pendulum --solver ddp --set ddp.max_iterations=many", 2, "'many' is not an integer"},
