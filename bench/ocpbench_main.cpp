@@ -15,7 +15,7 @@
 //   ocpbench plan bench/plans/default.yaml --count  the number of cases (the most shards)
 //   ocpbench merge a.csv b.csv ... -o all.csv      result tables, or history / trajectory tables
 //   ocpbench merge --plan PLAN --shards N          all of a plan's shard files (shard_merge.h)
-//   ocpbench convergence --task NAME --solver NAME --horizons 25,50,100,200 [--out c.csv]
+//   ocpbench converge --task NAME --solver NAME --horizons 25,50,100,200 [--out c.csv]
 //                [--set ...] [--integrator rk4]   observed order and Richardson extrapolation
 //                                                 (convergence_study.h); exit 1 if a solve failed
 //
@@ -333,7 +333,7 @@ int main(int argc, char** argv) {
   merge->add_flag("--replace-duplicates", replace_duplicates, "a case in two inputs: keep the later row (default: error)");
 
   auto* convergence = app.add_subcommand(
-      "convergence", "solve a task at several horizons: observed order and Richardson extrapolation of its cost");
+      "converge", "solve a task at several horizons: observed order and Richardson extrapolation of its cost");
   std::string study_horizons, study_out;
   convergence->add_option("--task", task, "task name (see `ocpbench list`)")->required();
   convergence->add_option("--solver", solver, "solver name (see `ocpbench list`)")->required();
@@ -347,7 +347,7 @@ int main(int argc, char** argv) {
     bool known = false;
     for (const CLI::App* sub : app.get_subcommands({})) known = known || sub->get_name() == argv[1];
     if (!known) {
-      std::fprintf(stderr, "ocpbench: unknown command '%.60s' (known: list, check, solve, run, plan, merge, convergence)\n", argv[1]);
+      std::fprintf(stderr, "ocpbench: unknown command '%.60s' (known: list, check, solve, run, plan, merge, converge)\n", argv[1]);
       return 2;
     }
   }

@@ -26,11 +26,11 @@ if ./build/bench/ocpbench list | grep -q '^  ant '; then ./build/bench/ocpbench 
 # the observed order of the cost and its Richardson extrapolation (results/discretisation.md, and
 # results/discretisation_<task>.csv).
 {
-  echo "# Convergence in the step against published optima (\`ocpbench convergence\`, Ipopt, RK4)"
+  echo "# Convergence in the step against published optima (\`ocpbench converge\`, Ipopt, RK4)"
   for task in steering brachistochrone_constrained bryson_denham path_constrained_lq catalyst_mixing \
               switched_lq min_time_double_integrator; do
     echo; echo '```'
-    ./build/bench/ocpbench convergence --task "$task" --solver ipopt --horizons 25,50,100,200,400 \
+    ./build/bench/ocpbench converge --task "$task" --solver ipopt --horizons 25,50,100,200,400 \
       --out "results/discretisation_$task.csv" || echo "(a solve did not converge: see its status)"
     echo '```'
   done

@@ -12,6 +12,8 @@
 #include "cli/convergence_study.h"
 #include "problems/brachistochrone.h"
 #include "problems/steering.h"
+#include "problems/quadratic_costs.h"
+#include "ocp/running_cost.h"
 
 namespace ocp::bench {
 namespace {
@@ -92,6 +94,57 @@ TEST(ConvergenceStudy, ExtrapolationMeetsPublishedContinuousOptima) {
     EXPECT_NEAR(finest.observed_order, 2.0, 0.05) << c.task;
     EXPECT_GT(std::abs(finest.reference_error), 3e-7) << c.task;
     EXPECT_NEAR(finest.extrapolated, c.published, 1e-8) << c.task << "\n" << study.Text();
+  }
+}
+
+// ẋ = −θ x + u with u pinned to 0 and J(θ) = ∫_0^1 (x − ½)² dt + ½·10⁻²(θ − 1)²: θ alone is
+// optimised, so no control is discretised and the optimum converges at RK4's own order, h⁴.
+struct Decay {
+  static constexpr int kNx = 1, kNu = 1, kNp = 1;
+  template <class T>
+  void operator()(const T* x, const T* u, const T* p, T* xdot) const {
+    xdot[0] = -p[0] * x[0] + u[0];
+  }
+};
+struct DistanceFromHalf {
+  static constexpr int kNx = 1, kNu = 1, kNp = 1;
+  template <class T>
+  T operator()(const T* x, const T*, const T*) const {
+    return (x[0] - 0.5) * (x[0] - 0.5);
+  }
+};
+struct ThetaPrior {
+  static constexpr int kNx = 1, kNp = 1;
+  template <class T>
+  T operator()(const T*, const T* p) const {
+    return 0.005 * (p[0] - 1.0) * (p[0] - 1.0);
+  }
+};
+Problem DecayFit(int T) {
+  const double dt = 1.0 / T;
+  const auto dynamics = MakeDiscretizedDynamics(Decay{}, Integrator::kRK4, dt);
+  const auto cost = MakeIntegratedRunningCost(Decay{}, DistanceFromHalf{}, Integrator::kRK4, dt);
+  ProblemDefinition def;
+  def.name = "decay_fit";
+  for (int t = 0; t < T; ++t) def.stages.push_back({dynamics, cost});
+  def.terminal_cost = MakeAutoDiffTerminalCost(ThetaPrior{});
+  def.x0 = Vector::Constant(1, 1.0);
+  def.theta = Vector::Constant(1, 1.0);
+  def.control_bounds = Bounds::Box(Vector::Zero(1), Vector::Zero(1));
+  def.time_step = dt;
+  return Problem(std::move(def));
+}
+
+TEST(ConvergenceStudy, ASmoothParameterProblemConvergesAtTheIntegratorsOrder) {
+  for (const std::string solver : {"pddp", "ipopt"}) {
+    const ConvergenceStudy study = StudyConvergence(DecayFit, {}, solver, {4, 8, 16, 32}, {});
+    for (const ConvergenceRow& row : study.rows) EXPECT_EQ(row.status, SolveStatus::kConverged) << solver;
+    for (int k = 2; k < 4; ++k) EXPECT_NEAR(study.rows[k].observed_order, 4.0, 0.2) << solver << "\n" << study.Text();
+    // The finest grid's estimated error is its true one to 5 % (against 256 stages, 4096 times closer).
+    const double fine = RunSolver(solver, DecayFit(256), {}).cost;
+    const ConvergenceRow& finest = study.rows.back();
+    EXPECT_NEAR(std::abs(finest.cost - fine), finest.estimated_error, 0.05 * finest.estimated_error) << solver;
+    EXPECT_LT(std::abs(finest.extrapolated - fine), 0.05 * finest.estimated_error) << solver;
   }
 }
 

@@ -53,7 +53,7 @@ std::vector<ConvergenceRow> ConvergenceColumns(const std::vector<int>& horizons,
     row.horizon = horizons[k];
     row.cost = costs[k];
     row.difference = k > 0 ? costs[k] - costs[k - 1] : kNaN;
-    row.observed_order = row.extrapolated = kNaN;
+    row.observed_order = row.extrapolated = row.estimated_error = kNaN;
     row.reference_error = costs[k] - reference;  // NaN without a reference
     if (k < 2) continue;
     const double previous = rows[k - 1].difference, current = row.difference;
@@ -66,31 +66,35 @@ std::vector<ConvergenceRow> ConvergenceColumns(const std::vector<int>& horizons,
     } else {
       row.observed_order = std::log(previous / current) / std::log(ratio);
       const double growth = std::pow(ratio, row.observed_order);
-      if (growth > 1.0) row.extrapolated = row.cost + current / (growth - 1.0);
-      else row.note = "differences do not shrink";
+      if (growth > 1.0) {
+        row.estimated_error = std::abs(current / (growth - 1.0));
+        row.extrapolated = row.cost + current / (growth - 1.0);
+      } else {
+        row.note = "differences do not shrink";
+      }
     }
   }
   return rows;
 }
 
-ConvergenceStudy StudyConvergence(const std::string& task, const std::string& solver, const std::vector<int>& horizons,
-                                  const SolverSettings& settings, Integrator integrator) {
-  const tasks::TaskInfo& info = tasks::FindTask(task);
+ConvergenceStudy StudyConvergence(const std::function<Problem(int horizon)>& make, const tasks::TaskReference& reference,
+                                  const std::string& solver, const std::vector<int>& horizons,
+                                  const SolverSettings& settings) {
   ValidateSolverSettings(solver, settings);
   ConvergenceColumns(horizons, std::vector<double>(horizons.size(), 0.0));  // validates before solving
   ConvergenceStudy study;
-  study.task = task;
   study.solver = solver;
-  study.integrator = integrator;
-  study.reference = info.reference;
+  study.reference = reference;
   std::vector<double> costs;
   std::vector<SolveReport> reports;
   for (int horizon : horizons) {
-    std::fprintf(stderr, "convergence: %s with %s at T = %d\n", task.c_str(), solver.c_str(), horizon);
-    reports.push_back(RunSolver(solver, info.make({horizon, integrator}), settings));
+    const Problem problem = make(horizon);
+    if (study.task.empty()) study.task = problem.name();
+    std::fprintf(stderr, "converge: %s with %s at T = %d\n", study.task.c_str(), solver.c_str(), horizon);
+    reports.push_back(RunSolver(solver, problem, settings));
     costs.push_back(reports.back().cost);
   }
-  study.rows = ConvergenceColumns(horizons, costs, info.reference.cost);
+  study.rows = ConvergenceColumns(horizons, costs, reference.cost);
   for (size_t k = 0; k < reports.size(); ++k) {
     ConvergenceRow& row = study.rows[k];
     row.status = reports[k].status;
@@ -102,19 +106,30 @@ ConvergenceStudy StudyConvergence(const std::string& task, const std::string& so
   return study;
 }
 
+ConvergenceStudy StudyConvergence(const std::string& task, const std::string& solver, const std::vector<int>& horizons,
+                                  const SolverSettings& settings, Integrator integrator) {
+  const tasks::TaskInfo& info = tasks::FindTask(task);
+  ConvergenceStudy study = StudyConvergence([&](int T) { return info.make({T, integrator}); }, info.reference,
+                                            solver, horizons, settings);
+  study.task = task;
+  study.integrator = integrator;
+  return study;
+}
+
 std::string ConvergenceStudy::Text() const {
   std::string text = task + " with " + solver + " (" + IntegratorName(integrator) + ")";
   text += reference.known() ? ", reference " + Number(reference.cost) + " (" + reference.source + ")\n"
                             : ", no published reference\n";
   char line[512];
-  std::snprintf(line, sizeof line, "%8s  %-16s %6s  %-18s %-11s %-7s %-18s %-11s %s\n", "T", "status", "iter", "cost",
-                "difference", "order", "extrapolated", "ref. error", "note");
+  std::snprintf(line, sizeof line, "%8s  %-16s %6s  %-18s %-11s %-7s %-18s %-11s %-11s %s\n", "T", "status", "iter",
+                "cost", "difference", "order", "extrapolated", "est. error", "ref. error", "note");
   text += line;
   for (const ConvergenceRow& r : rows) {
-    std::snprintf(line, sizeof line, "%8d  %-16s %6d  %-18s %-11s %-7s %-18s %-11s %s\n", r.horizon,
+    std::snprintf(line, sizeof line, "%8d  %-16s %6d  %-18s %-11s %-7s %-18s %-11s %-11s %s\n", r.horizon,
                   SolveStatusName(r.status).c_str(), r.iterations, Number(r.cost, "%.12g").c_str(),
                   Number(r.difference, "%.3e").c_str(), Number(r.observed_order, "%.3f").c_str(),
-                  Number(r.extrapolated, "%.12g").c_str(), Number(r.reference_error, "%.3e").c_str(), r.note.c_str());
+                  Number(r.extrapolated, "%.12g").c_str(), Number(r.estimated_error, "%.3e").c_str(),
+                  Number(r.reference_error, "%.3e").c_str(), r.note.c_str());
     text += line;
   }
   return text;
@@ -122,13 +137,14 @@ std::string ConvergenceStudy::Text() const {
 
 std::string ConvergenceStudy::Csv() const {
   std::string csv =
-      "task,solver,integrator,horizon,status,iterations,cost,difference,observed_order,extrapolated,reference,"
-      "reference_error,note\n";
+      "task,solver,integrator,horizon,status,iterations,cost,difference,observed_order,extrapolated,"
+      "estimated_error,reference,reference_error,note\n";
   for (const ConvergenceRow& r : rows) {
     csv += task + "," + solver + "," + IntegratorName(integrator) + "," + std::to_string(r.horizon) + "," +
            SolveStatusName(r.status) + "," + std::to_string(r.iterations) + "," + Number(r.cost, "%.17g") + "," +
            Number(r.difference, "%.17g") + "," + Number(r.observed_order, "%.6g") + "," +
-           Number(r.extrapolated, "%.17g") + "," + Number(reference.cost, "%.17g") + "," +
+           Number(r.extrapolated, "%.17g") + "," + Number(r.estimated_error, "%.17g") + "," +
+           Number(reference.cost, "%.17g") + "," +
            Number(r.reference_error, "%.17g") + "," + CsvField(r.note) + "\n";
   }
   return csv;

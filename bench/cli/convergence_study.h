@@ -6,10 +6,12 @@
 // J_k ≈ J* + C h_k^p then successive differences d_k = J_k − J_{k−1} shrink by r^p:
 //   observed order   p_k = log(|d_{k−1}| / |d_k|) / log r               (from three grids)
 //   extrapolation    J*_k = J_k + d_k / (r^{p_k} − 1)                      (Richardson)
+//   estimated error  |J*_k − J_k| = |d_k / (r^{p_k} − 1)|                   (of J_k, by the same law)
 // The estimates are only meaningful in the asymptotic range: where two differences change sign
 // or one vanishes, the row says so and leaves p and J* undefined (NaN).
 #pragma once
 
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -28,6 +30,7 @@ struct ConvergenceRow {
   double difference = 0.0;      // d_k = J_k − J_{k−1} (NaN on the first grid)
   double observed_order = 0.0;  // p_k (NaN on the first two grids or outside the asymptotic range)
   double extrapolated = 0.0;    // J*_k (NaN where p_k is)
+  double estimated_error = 0.0;  // |J*_k − J_k|, the discretisation error of J_k (NaN where p_k is)
   double reference_error = 0.0;  // J_k − the task's reference (NaN if none)
   std::string note;             // why p_k is undefined, or a solve that did not converge
 };
@@ -52,5 +55,9 @@ struct ConvergenceStudy {
 // PlanError for bad horizons (as ConvergenceColumns) or std::invalid_argument for an unknown task.
 ConvergenceStudy StudyConvergence(const std::string& task, const std::string& solver, const std::vector<int>& horizons,
                                   const SolverSettings& settings, Integrator integrator);
+// The same for a problem family of one's own: make(T) builds it on T stages over a fixed span.
+ConvergenceStudy StudyConvergence(const std::function<Problem(int horizon)>& make, const tasks::TaskReference& reference,
+                                  const std::string& solver, const std::vector<int>& horizons,
+                                  const SolverSettings& settings);
 
 }  // namespace ocp::bench
