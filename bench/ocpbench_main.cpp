@@ -85,6 +85,11 @@ int Check(const std::string& name, const std::string& integrator) {
                         ocp::CheckConstraintDerivatives(p.terminal_constraint(), x, ocp::Vector(), theta, weights,
                                                         ocp::ParameterScaledSteps(p.nx(), theta)));
   }
+  if (const ocp::ConstraintModel* h = p.terminal_inequality()) {
+    const ocp::Vector weights = ocp::Vector::NullaryExpr(h->nc(), [&] { return unit(rng); });
+    checks.emplace_back("terminal inequality", ocp::CheckConstraintDerivatives(*h, x, ocp::Vector(), theta, weights,
+                                                                               ocp::ParameterScaledSteps(p.nx(), theta)));
+  }
   std::printf("%s (%s):\n", name.c_str(), integrator.c_str());
   bool ok = true;
   for (const auto& [model, result] : checks) {

@@ -107,6 +107,11 @@ Problem::Problem(ProblemDefinition definition) : def_(std::move(definition)) {
     CheckSize("terminal_constraint.nu", def_.terminal_constraint->nu(), 0, "0 (a terminal constraint takes no control)");
     CheckSize("terminal_constraint.np", def_.terminal_constraint->np(), np_, "np");
   }
+  if (def_.terminal_inequality) {
+    CheckSize("terminal_inequality.nx", def_.terminal_inequality->nx(), nx_, "nx");
+    CheckSize("terminal_inequality.nu", def_.terminal_inequality->nu(), 0, "0 (a terminal inequality takes no control)");
+    CheckSize("terminal_inequality.np", def_.terminal_inequality->np(), np_, "np");
+  }
 
   if (def_.initial_state) {
     CheckSize("initial_state.nx", def_.initial_state->nx(), nx_, "nx");
@@ -178,6 +183,7 @@ std::string Problem::ConstraintsBeyondBoxes() const {
   std::string kinds;
   auto add = [&](const char* kind) { kinds += (kinds.empty() ? "" : ", ") + std::string(kind); };
   if (has_terminal_constraint()) add("terminal equality constraints");
+  if (terminal_inequality()) add("terminal inequalities");
   if (state_bounds().IsBounded()) add("state bounds");
   if (total_path_constraints_ > 0) add("path inequalities");
   return kinds;

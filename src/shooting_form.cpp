@@ -93,6 +93,11 @@ double ShootingForm::InequalityViolation(const Matrix& X, const Matrix& U, const
       worst = std::max(worst, g.maxCoeff());
     }
   }
+  if (const ConstraintModel* h = problem_.terminal_inequality()) {
+    g.resize(h->nc());
+    h->Evaluate(X.col(problem_.horizon()), Vector(), theta, g);
+    worst = std::max(worst, g.maxCoeff());
+  }
   return worst;
 }
 

@@ -14,16 +14,18 @@ TranscriptionForm::TranscriptionForm(Problem problem)
       np_(problem_.np()),
       horizon_(problem_.horizon()),
       nc_(problem_.num_terminal_constraints()),
-      ng_(problem_.total_path_constraints()),
+      ng_(problem_.total_path_constraints() + problem_.num_terminal_inequalities()),
       n_(horizon_ * (nx_ + nu_) + nx_ + np_ + ng_),
       m_((horizon_ + 1) * nx_ + nc_ + ng_) {
   const int nz = nx_ + nu_ + np_;
-  path_start_.assign(horizon_ + 1, 0);
-  int widest = nc_;  // the most constraint rows one model evaluates
+  // Block t < T: stage t's path inequalities; block T: the terminal inequalities.
+  path_start_.assign(horizon_ + 2, 0);
+  int widest = std::max(nc_, problem_.num_terminal_inequalities());  // the most rows one model evaluates
   for (int t = 0; t < horizon_; ++t) {
     path_start_[t + 1] = path_start_[t] + problem_.num_path_constraints(t);
     widest = std::max(widest, problem_.num_path_constraints(t));
   }
+  path_start_[horizon_ + 1] = path_start_[horizon_] + problem_.num_terminal_inequalities();
   f_.resize(nx_);
   g_.resize(nz);
   lambda_.resize(nx_);
@@ -44,7 +46,8 @@ TranscriptionForm::TranscriptionForm(Problem problem)
 // row by row: -F_x on x_t, -F_u on u_t, 1 on x_{t+1,i}, -F_θ on θ.
 // Hessian lower triangle: per stage the (x_t, u_t) triangle, the terminal x_T triangle, then
 // θ rows against each stage's (x_t, u_t) and against x_T, then the θθ triangle once. Path rows
-// of stage t: ∂g_t/∂(x_t, u_t), ∂g_t/∂θ, -1 on the row's slack (slacks enter no Hessian entry).
+// of stage t: ∂g_t/∂(x_t, u_t), ∂g_t/∂θ, -1 on the row's slack (slacks enter no Hessian entry);
+// terminal inequality rows: ∂h/∂x_T, ∂h/∂θ, -1 on the slack (its Hessian joins the x_T triangle).
 void TranscriptionForm::BuildPatterns() {
   const int th = theta_offset(), nxu = nx_ + nu_;
   for (int i = 0; i < nx_; ++i) {
@@ -89,6 +92,15 @@ void TranscriptionForm::BuildPatterns() {
       jac_rows_.push_back(row);
       jac_cols_.push_back(slack_offset(t) + i);
     }
+  }
+  for (int i = 0; i < problem_.num_terminal_inequalities(); ++i) {
+    const int row = path_row_offset(horizon_) + i;
+    for (int j = 0; j < nx_ + np_; ++j) {
+      jac_rows_.push_back(row);
+      jac_cols_.push_back(j < nx_ ? state_offset(horizon_) + j : th + j - nx_);
+    }
+    jac_rows_.push_back(row);
+    jac_cols_.push_back(slack_offset(horizon_) + i);
   }
   auto add = [&](int r, int c) {
     hess_rows_.push_back(r);
@@ -136,6 +148,11 @@ Vector TranscriptionForm::Pack(const Matrix& X, const Matrix& U, const ConstVect
     auto g = constraint_value_.head(ng);
     problem_.path_constraint(t)->Evaluate(X.col(t), U.col(t), theta, g);
     z.segment(slack_offset(t), ng) = g.cwiseMin(0.0);
+  }
+  if (const ConstraintModel* h = problem_.terminal_inequality()) {
+    auto values = constraint_value_.head(h->nc());
+    h->Evaluate(X.col(horizon_), Vector(), theta, values);
+    z.segment(slack_offset(horizon_), h->nc()) = values.cwiseMin(0.0);
   }
   return z;
 }
@@ -210,6 +227,11 @@ void TranscriptionForm::Constraints(const double* z, double* c) const {
     problem_.path_constraint(t)->Evaluate(StateAt(z, t), ControlAt(z, t), theta, g);
     g -= Eigen::Map<const Vector>(z + slack_offset(t), ng);
   }
+  if (const ConstraintModel* h = problem_.terminal_inequality()) {
+    auto rows = con.segment(path_row_offset(horizon_), h->nc());
+    h->Evaluate(StateAt(z, horizon_), Vector(), theta, rows);
+    rows -= Eigen::Map<const Vector>(z + slack_offset(horizon_), h->nc());
+  }
 }
 
 void TranscriptionForm::JacobianValues(const double* z, double* values) const {
@@ -246,6 +268,16 @@ void TranscriptionForm::JacobianValues(const double* z, double* values) const {
     problem_.path_constraint(t)->Jacobian(StateAt(z, t), ControlAt(z, t), theta, g, jac);
     for (int i = 0; i < ng; ++i) {
       for (int j = 0; j < nxu + np_; ++j) values[k++] = jac(i, j);
+      values[k++] = -1.0;
+    }
+  }
+  if (const ConstraintModel* h = problem_.terminal_inequality()) {
+    const int nh = h->nc();
+    auto value = constraint_value_.head(nh);
+    auto jac = constraint_jacobian_.topLeftCorner(nh, nx_ + np_);
+    h->Jacobian(StateAt(z, horizon_), Vector(), theta, value, jac);
+    for (int i = 0; i < nh; ++i) {
+      for (int j = 0; j < nx_ + np_; ++j) values[k++] = jac(i, j);
       values[k++] = -1.0;
     }
   }
@@ -291,6 +323,12 @@ void TranscriptionForm::HessianValues(const double* z, double sigma, const doubl
     constraint_lambda_.head(nc_) = Eigen::Map<const Vector>(lambda + (horizon_ + 1) * nx_, nc_);
     problem_.terminal_constraint().WeightedHessian(StateAt(z, horizon_), Vector(), theta, constraint_lambda_.head(nc_),
                                                    H_terminal);
+    H_.topLeftCorner(nx_ + np_, nx_ + np_) += H_terminal;
+  }
+  if (const ConstraintModel* h = problem_.terminal_inequality()) {  // + Σ λ_h,i ∇²h_i over (x_T, θ)
+    const int nh = h->nc();
+    constraint_lambda_.head(nh) = Eigen::Map<const Vector>(lambda + path_row_offset(horizon_), nh);
+    h->WeightedHessian(StateAt(z, horizon_), Vector(), theta, constraint_lambda_.head(nh), H_terminal);
     H_.topLeftCorner(nx_ + np_, nx_ + np_) += H_terminal;
   }
   for (int a = 0; a < nx_; ++a)

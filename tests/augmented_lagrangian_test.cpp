@@ -171,12 +171,13 @@ TEST(AugmentedLagrangian, MixedPathConstraintWithParametersMatchesIpoptAndSqp) {
 // The wrapped costs at nonzero multipliers, a penalty, and points on both sides of the bounds.
 TEST(AugmentedLagrangian, AugmentedCostDerivativesMatchFiniteDifferences) {
   for (const Problem& p : {tasks::MakeSteering({10}), tasks::MakeBrysonDenham({10}), tasks::MakePathConstrainedLq({10}),
-                           fixtures::MixedConstraintProblem()}) {
+                           fixtures::MixedConstraintProblem(), fixtures::TerminalInequalityProblem(10)}) {
     auto multipliers = std::make_shared<al::MultiplierState>(al::MultiplierState::Zero(p, 30.0));
     multipliers->lambda.setLinSpaced(p.num_terminal_constraints(), -2.0, 3.0);
     multipliers->mu_upper.setConstant(0.7);
     multipliers->mu_lower.setConstant(0.2);
     multipliers->mu_path.setLinSpaced(p.total_path_constraints(), 0.0, 1.5);
+    multipliers->mu_terminal.setLinSpaced(p.num_terminal_inequalities(), 0.4, 0.9);
     const Problem inner = al::MakeAugmentedProblem(p, multipliers);
     Matrix X;
     Matrix U = Matrix::Constant(p.nu(), p.horizon(), 0.3);

@@ -91,6 +91,12 @@ TEST_P(TaskDerivatives, AgreeWithFiniteDifferences) {
       EXPECT_LT(c.first_order_error, 1e-6) << "terminal constraint: " << c.Summary();
       EXPECT_LT(c.second_order_error, 1e-4) << "terminal constraint: " << c.Summary();
     }
+    if (const ConstraintModel* h = problem.terminal_inequality()) {
+      const Vector weights = Vector::NullaryExpr(h->nc(), [&] { return unit(rng); });
+      const auto check = CheckConstraintDerivatives(*h, x, Vector(), theta, weights, StepsFor(problem, false));
+      EXPECT_LT(check.first_order_error, 1e-6) << "terminal inequality: " << check.Summary();
+      EXPECT_LT(check.second_order_error, 1e-4) << "terminal inequality: " << check.Summary();
+    }
   }
 }
 

@@ -43,7 +43,7 @@ void ExpectDerivativesMatchFiniteDifferences(const Problem& problem, double pert
     z.segment(form.control_offset(t), p.nu()) += perturbation * Vector::NullaryExpr(p.nu(), [&] { return unit(rng); });
   // Perturb states, controls and slacks off the rollout (not θ, whose scales differ).
   z.head(form.theta_offset()) += 0.1 * Vector::NullaryExpr(form.theta_offset(), [&] { return unit(rng); });
-  const int slacks = p.total_path_constraints();
+  const int slacks = p.total_path_constraints() + p.num_terminal_inequalities();
   z.tail(slacks) += 0.1 * Vector::NullaryExpr(slacks, [&] { return unit(rng); });
   const int n = form.num_variables(), m = form.num_constraints();
   const Vector lambda = Vector::NullaryExpr(m, [&] { return unit(rng); });
@@ -103,6 +103,26 @@ TEST_P(TranscriptionTasks, DerivativesMatchFiniteDifferences) {
     return;
   }
   FAIL() << "the initial guess does not roll out at T <= 100";
+}
+
+// Terminal inequalities h(x_T; θ), nonlinear in x_T and θ: rows and slacks after the path rows.
+TEST(TranscriptionForm, TerminalInequalityDerivativesMatchFiniteDifferences) {
+  const Problem p = fixtures::TerminalInequalityProblem(20);
+  ExpectDerivativesMatchFiniteDifferences(p, 0.2);
+  const TranscriptionForm form(p);
+  EXPECT_EQ(form.num_constraints(), 21 * 2 + 2);
+  EXPECT_EQ(form.num_variables(), 21 * 2 + 20 + 1 + 2);
+  EXPECT_EQ(form.path_row_offset(20), 21 * 2);
+  EXPECT_EQ(form.slack_offset(20), form.theta_offset() + 1);
+  // Pack puts s = min(h, 0): from rest x_T = 0 < θ² violates h1, h2 = −1 holds.
+  Vector z;
+  ASSERT_TRUE(form.InitialGuess(p.initial_controls(), p.nominal_theta(), z));
+  EXPECT_EQ(z[form.slack_offset(20)], 0.0);
+  EXPECT_EQ(z[form.slack_offset(20) + 1], -1.0);
+  Vector c(form.num_constraints());
+  form.Constraints(z.data(), c.data());
+  EXPECT_DOUBLE_EQ(c[form.path_row_offset(20)], 2.25);
+  EXPECT_EQ(c[form.path_row_offset(20) + 1], 0.0);
 }
 
 // θ inside a path inequality (no task has that yet).

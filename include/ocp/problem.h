@@ -59,6 +59,7 @@ struct ProblemDefinition {
   std::vector<Stage> stages;                          // the T stages; T ≥ 1
   std::shared_ptr<const CostModel> terminal_cost;     // Φ(x_T; θ), a CostModel with nu = 0
   std::shared_ptr<const ConstraintModel> terminal_constraint;  // optional c_T(x_T; θ) = 0, a model with nu = 0
+  std::shared_ptr<const ConstraintModel> terminal_inequality;  // optional h(x_T; θ) ≤ 0, a model with nu = 0
   Vector x0;                                          // fixed initial state (size nx) ...
   std::shared_ptr<const InitialStateModel> initial_state;  // ... or x_0(θ); then x0 may be empty
   Vector theta;                                       // nominal θ (size np): the guess when θ is optimised
@@ -101,13 +102,18 @@ class Problem {
   // Number of terminal constraints (0 if none).
   int num_terminal_constraints() const { return def_.terminal_constraint ? def_.terminal_constraint->nc() : 0; }
   const ConstraintModel& terminal_constraint() const { return *def_.terminal_constraint; }
+  // The terminal inequality h(x_T; θ) ≤ 0 (from MakeAutoDiffTerminalConstraint, like c_T), or
+  // nullptr; the transcription slacks it like a path inequality, the -al loop adds its PHR terms.
+  const ConstraintModel* terminal_inequality() const { return def_.terminal_inequality.get(); }
+  int num_terminal_inequalities() const { return def_.terminal_inequality ? def_.terminal_inequality->nc() : 0; }
   // The path inequality g_t ≤ 0 of stage t, or nullptr if the stage has none.
   const ConstraintModel* path_constraint(int t) const { return def_.stages[t].path_constraint.get(); }
   // Number of path inequalities of stage t (0 if none), and over all stages.
   int num_path_constraints(int t) const { return path_constraint(t) ? path_constraint(t)->nc() : 0; }
   int total_path_constraints() const { return total_path_constraints_; }
   // What the problem has beyond control and parameter bounds, in words ("terminal equality
-  // constraints", "state bounds", "path inequalities"; empty if nothing): the constraints that
+  // constraints", "terminal inequalities", "state bounds", "path inequalities"; empty if
+  // nothing): the constraints that
   // plain shooting solvers cannot take.
   std::string ConstraintsBeyondBoxes() const;
 

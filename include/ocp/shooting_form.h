@@ -28,7 +28,7 @@ class ShootingForm {
   double ProjectedGradientNorm(const Matrix& U, const ConstVectorRef& theta, const Matrix& grad_U,
                                const ConstVectorRef& grad_theta, bool include_theta) const;
   // Largest violation of the inequalities: control, state (x_1..x_T) and parameter bounds and
-  // the path inequalities max(0, g_t(x_t, u_t; θ)).
+  // the path and terminal inequalities max(0, g_t(x_t, u_t; θ)), max(0, h(x_T; θ)).
   double InequalityViolation(const Matrix& X, const Matrix& U, const ConstVectorRef& theta) const;
 
  private:

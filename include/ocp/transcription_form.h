@@ -6,8 +6,9 @@
 //   s.t. c_0 = x_0 - x_0(θ) = 0,  c_{t+1} = x_{t+1} - F_t(x_t, u_t; θ) = 0,
 //        c_T(x_T; θ) = 0 (if the problem has a terminal constraint),
 //        g_t(x_t, u_t; θ) - s_t = 0 with slacks s_t ≤ 0 (path inequalities, last rows),
+//        h(x_T; θ) - s_T = 0 with s_T ≤ 0 (terminal inequalities, the very last rows),
 //        z_lo ≤ z ≤ z_hi.
-// Path inequalities become equalities with bounded slacks, so that both NLP solvers see only
+// Inequalities become equalities with bounded slacks, so that both NLP solvers see only
 // equality rows and variable bounds (Ipopt slacks inequality rows the same way internally; the
 // SQP's interior-point QP takes the slack bounds like any other).
 //
@@ -35,9 +36,10 @@ class TranscriptionForm {
   int state_offset(int t) const { return t * (nx_ + nu_); }
   int control_offset(int t) const { return t * (nx_ + nu_) + nx_; }
   int theta_offset() const { return horizon_ * (nx_ + nu_) + nx_; }
-  // Slacks of stage t's path inequalities start at slack_offset(t) (the stages' in order after θ).
+  // Slacks of stage t's path inequalities start at slack_offset(t) (the stages' in order after θ);
+  // t = T: the terminal inequalities' slacks (the last ones).
   int slack_offset(int t) const { return theta_offset() + np_ + path_start_[t]; }
-  // First row of stage t's path inequalities.
+  // First row of stage t's path inequalities (t = T: of the terminal inequalities).
   int path_row_offset(int t) const { return (horizon_ + 1) * nx_ + nc_ + path_start_[t]; }
 
   // Bounds on z: x_0 free (the constraint fixes it), x_1..x_T state bounds, u_t, θ bounds, s ≤ 0.
@@ -64,7 +66,7 @@ class TranscriptionForm {
   const std::vector<int>& hessian_cols() const { return hess_cols_; }
   // Values of σ∇²f + Σ λ_i ∇²c_i at z in hessian pattern order.
   void HessianValues(const double* z, double sigma, const double* lambda, double* values) const;
-  // max |c_i(z)| over defects, terminal constraints and slacked path rows.
+  // max |c_i(z)| over defects, terminal constraints and slacked path and terminal inequality rows.
   double MaxDefect(const double* z) const;
 
  private:
@@ -75,7 +77,7 @@ class TranscriptionForm {
 
   Problem problem_;
   int nx_, nu_, np_, horizon_, nc_, ng_, n_, m_;
-  std::vector<int> path_start_;  // T + 1 entries: stage t's path rows are [path_start_[t], path_start_[t + 1])
+  std::vector<int> path_start_;  // T + 2 entries: block t's rows are [path_start_[t], path_start_[t + 1]) (t = T: h)
   std::vector<int> jac_rows_, jac_cols_, hess_rows_, hess_cols_;
   // Scratch (sized once).
   mutable Vector f_, g_, lambda_;

@@ -115,29 +115,40 @@ class AugmentedStageCost final : public CostModel {
   mutable Matrix jacobian_, path_hessian_;
 };
 
-// Φ plus λᵀc + ½ρ‖c‖² and the bound terms of x_T. Holds scratch for c and its derivatives, so
-// one instance serves one solver at a time (the inner problem is private to one Solve).
+// Φ plus λᵀc + ½ρ‖c‖², the bound terms of x_T and the PHR terms of h(x_T; θ) ≤ 0. Holds scratch
+// for c, h and their derivatives, so one instance serves one solver at a time (the inner problem
+// is private to one Solve).
 class AugmentedTerminalCost final : public CostModel {
  public:
   AugmentedTerminalCost(std::shared_ptr<const CostModel> base, std::shared_ptr<const ConstraintModel> constraint,
-                        Bounds bounds, std::shared_ptr<const MultiplierState> state, int horizon)
+                        std::shared_ptr<const ConstraintModel> inequality, Bounds bounds,
+                        std::shared_ptr<const MultiplierState> state, int horizon)
       : CostModel(base->nx(), 0, base->np()),
         base_(std::move(base)),
         constraint_(std::move(constraint)),
+        inequality_(std::move(inequality)),
         bounds_(std::move(bounds)),
         state_(std::move(state)),
         horizon_(horizon) {
-    const int nc = constraint_ ? constraint_->nc() : 0;
+    const int nc = constraint_ ? constraint_->nc() : 0, nh = inequality_ ? inequality_->nc() : 0;
     c_.resize(nc);
     weights_.resize(nc);
     jacobian_.resize(nc, nz());
     constraint_hessian_.resize(nz(), nz());
+    h_.resize(nh);
+    slopes_.resize(nh);
+    curvatures_.resize(nh);
+    h_jacobian_.resize(nh, nz());
   }
   double Evaluate(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p) const override {
     double value = base_->Evaluate(x, u, p) + AddStateBoundTerms(bounds_, *state_, horizon_, x, nullptr, nullptr);
     if (constraint_) {
       constraint_->Evaluate(x, u, p, c_);
       value += state_->lambda.dot(c_) + 0.5 * state_->rho * c_.squaredNorm();
+    }
+    if (inequality_) {
+      inequality_->Evaluate(x, u, p, h_);
+      value += InequalityTerms();
     }
     return value;
   }
@@ -150,6 +161,11 @@ class AugmentedTerminalCost final : public CostModel {
       weights_ = state_->lambda + state_->rho * c_;
       value += state_->lambda.dot(c_) + 0.5 * state_->rho * c_.squaredNorm();
       gradient.noalias() += jacobian_.transpose() * weights_;
+    }
+    if (inequality_) {
+      inequality_->Jacobian(x, u, p, h_, h_jacobian_);
+      value += InequalityTerms();
+      gradient.noalias() += h_jacobian_.transpose() * slopes_;
     }
     return value;
   }
@@ -166,18 +182,37 @@ class AugmentedTerminalCost final : public CostModel {
       constraint_->WeightedHessian(x, u, p, weights_, constraint_hessian_);
       hessian += constraint_hessian_;
     }
+    if (inequality_) {
+      inequality_->Jacobian(x, u, p, h_, h_jacobian_);
+      value += InequalityTerms();
+      gradient.noalias() += h_jacobian_.transpose() * slopes_;
+      hessian.noalias() += h_jacobian_.transpose() * curvatures_.asDiagonal() * h_jacobian_;
+      inequality_->WeightedHessian(x, u, p, slopes_, constraint_hessian_);
+      hessian += constraint_hessian_;
+    }
     return value;
   }
   DerivativeSource derivative_source() const override { return base_->derivative_source(); }
 
  private:
+  // Σ P(h_i) at the h_ just evaluated; fills slopes_ and curvatures_.
+  double InequalityTerms() const {
+    double value = 0.0;
+    for (int i = 0; i < h_.size(); ++i) {
+      const PhrTerm term = Phr(h_[i], state_->mu_terminal[i], state_->rho);
+      value += term.value;
+      slopes_[i] = term.slope;
+      curvatures_[i] = term.curvature;
+    }
+    return value;
+  }
   std::shared_ptr<const CostModel> base_;
-  std::shared_ptr<const ConstraintModel> constraint_;
+  std::shared_ptr<const ConstraintModel> constraint_, inequality_;
   Bounds bounds_;
   std::shared_ptr<const MultiplierState> state_;
   int horizon_;
-  mutable Vector c_, weights_;
-  mutable Matrix jacobian_, constraint_hessian_;
+  mutable Vector c_, weights_, h_, slopes_, curvatures_;
+  mutable Matrix jacobian_, constraint_hessian_, h_jacobian_;
 };
 
 }  // namespace
@@ -188,6 +223,7 @@ MultiplierState MultiplierState::Zero(const Problem& problem, double rho) {
   s.mu_lower = Matrix::Zero(problem.nx(), problem.horizon() + 1);
   s.mu_upper = Matrix::Zero(problem.nx(), problem.horizon() + 1);
   s.mu_path = Vector::Zero(problem.total_path_constraints());
+  s.mu_terminal = Vector::Zero(problem.num_terminal_inequalities());
   s.rho = rho;
   return s;
 }
@@ -209,6 +245,11 @@ Violations MeasureViolations(const Problem& p, const Matrix& X, const Matrix& U,
       path->Evaluate(X.col(t), U.col(t), theta, g);
       v.path = std::max(v.path, g.maxCoeff());
     }
+  }
+  if (const ConstraintModel* h = p.terminal_inequality()) {
+    g.resize(h->nc());
+    h->Evaluate(X.col(T), Vector(), theta, g);
+    v.path = std::max(v.path, g.maxCoeff());
   }
   return v;
 }
@@ -232,6 +273,11 @@ void UpdateMultipliers(const Problem& p, const Matrix& X, const Matrix& U, const
     auto mu = s.mu_path.segment(offset, path->nc());
     mu = (mu + s.rho * g).cwiseMax(0.0);
   }
+  if (const ConstraintModel* h = p.terminal_inequality()) {
+    g.resize(h->nc());
+    h->Evaluate(X.col(T), Vector(), theta, g);
+    s.mu_terminal = (s.mu_terminal + s.rho * g).cwiseMax(0.0);
+  }
 }
 
 Problem MakeAugmentedProblem(const Problem& problem, std::shared_ptr<const MultiplierState> multipliers) {
@@ -245,9 +291,10 @@ Problem MakeAugmentedProblem(const Problem& problem, std::shared_ptr<const Multi
                                                       multipliers, t);
     stage.path_constraint = nullptr;
   }
-  def.terminal_cost = std::make_shared<AugmentedTerminalCost>(def.terminal_cost, def.terminal_constraint,
-                                                              problem.state_bounds(), multipliers, T);
+  def.terminal_cost = std::make_shared<AugmentedTerminalCost>(
+      def.terminal_cost, def.terminal_constraint, def.terminal_inequality, problem.state_bounds(), multipliers, T);
   def.terminal_constraint = nullptr;
+  def.terminal_inequality = nullptr;
   def.state_bounds = Bounds{};
   return Problem(std::move(def));
 }

@@ -1,5 +1,6 @@
 // The augmented-Lagrangian inner problem of AugmentedLagrangianSolver: the original problem with
-// its terminal equality constraint, state bounds and path inequalities moved into the costs (see
+// its terminal equality constraint, terminal inequalities, state bounds and path inequalities
+// moved into the costs (see
 // augmented_lagrangian.h for the terms), and the outer loop's measurements and updates.
 // Separate so that tests can check its derivatives.
 #pragma once
@@ -20,6 +21,7 @@ struct MultiplierState {
   Vector lambda;              // terminal equalities, nc
   Matrix mu_lower, mu_upper;  // state bounds, nx × (T + 1), column t for x_t (column 0 unused)
   Vector mu_path;             // path inequalities of every stage in order, total_path_constraints()
+  Vector mu_terminal;         // terminal inequalities h(x_T; θ) ≤ 0, num_terminal_inequalities()
   double rho = 1.0;
 };
 
@@ -27,7 +29,7 @@ struct MultiplierState {
 struct Violations {
   double equality = 0.0;  // max |c_T|
   double bounds = 0.0;    // max violation of the state bounds on x_1..x_T
-  double path = 0.0;      // max(0, max g_t)
+  double path = 0.0;      // max(0, max g_t) and max(0, max h)
   double Largest() const { return std::max({equality, bounds, path}); }
 };
 // c (size nc) receives c_T(x_T; θ).
@@ -40,7 +42,7 @@ void UpdateMultipliers(const Problem& problem, const Matrix& X, const Matrix& U,
 
 // The inner problem: same dynamics, control and parameter bounds; costs wrapped to read the
 // shared multipliers (updated between solves, never during one); no terminal constraint, state
-// bounds or path inequalities. The wrapped costs hold scratch space: one solver at a time.
+// bounds, path or terminal inequalities. The wrapped costs hold scratch space: one solver at a time.
 Problem MakeAugmentedProblem(const Problem& problem, std::shared_ptr<const MultiplierState> multipliers);
 
 }  // namespace ocp::al

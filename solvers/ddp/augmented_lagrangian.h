@@ -1,10 +1,11 @@
 // Augmented-Lagrangian PDDP / DDP / iLQR for problems with a terminal equality constraint
-// c(x_T; θ) = 0, state bounds x_lo ≤ x_t ≤ x_hi (t = 1..T) and path inequalities
-// g_t(x_t, u_t; θ) ≤ 0, which the shooting solvers cannot take directly. Control and parameter
+// c(x_T; θ) = 0, terminal inequalities h(x_T; θ) ≤ 0, state bounds x_lo ≤ x_t ≤ x_hi
+// (t = 1..T) and path inequalities g_t(x_t, u_t; θ) ≤ 0, which the shooting solvers cannot take
+// directly. Control and parameter
 // bounds stay in the inner solver's box QPs.
 //
 // The inner problem adds to the cost, with multipliers λ (equalities), μ ≥ 0 (inequalities:
-// the path g_t and the bounds x − x_hi ≤ 0, x_lo − x ≤ 0) and one penalty ρ,
+// the path g_t, the terminal h and the bounds x − x_hi ≤ 0, x_lo − x ≤ 0) and one penalty ρ,
 //   λᵀc + ½ρ‖c‖²                                 on the terminal cost, and
 //   Σ (1/2ρ)(max(0, μ + ρg)² − μ²)               on the stage (x_t, u_t) and terminal (x_T) costs
 // (the Powell–Hestenes–Rockafellar form: C¹, piecewise C²), with exact second derivatives
