@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "ocp/autodiff.h"
-#include "problems/quadratic_costs.h"
+#include "ocp/free_final_time.h"
 
 namespace ocp::tasks {
 namespace {
@@ -19,16 +19,9 @@ struct FinalTimeWithTargetPenalty {
   }
 };
 
-struct FinalTime {
-  static constexpr int kNx = 3, kNp = 1;
-  template <class T>
-  T operator()(const T*, const T* p) const {
-    return p[0];
-  }
-};
 // x(t_f) = x_f.
 struct ReachesTheLine {
-  static constexpr int kNc = 1, kNx = 3, kNp = 1;
+  static constexpr int kNc = 1, kNx = 3, kNp = 0;
   double target_x;
   template <class T>
   void operator()(const T* x, const T*, T* c) const {
@@ -46,8 +39,9 @@ Problem MakeBrachistochroneConstrained(const TaskOptions& options) {
   ProblemDefinition def = MakeBrachistochrone(options).definition();
   const BrachistochroneConstants c;
   def.name = "brachistochrone_constrained";
-  def.terminal_cost = MakeAutoDiffTerminalCost(FinalTime{});
-  def.terminal_constraint = MakeAutoDiffTerminalConstraint(ReachesTheLine{c.target_x});
+  def.terminal_cost = MakeAutoDiffTerminalCost(FinalTimeCost<3, 1>{});
+  def.terminal_constraint =
+      MakeAutoDiffTerminalConstraint(TerminalConstraintOnPhysicalParameters<ReachesTheLine>{{c.target_x}});
   return Problem(std::move(def));
 }
 
@@ -57,9 +51,7 @@ Problem MakeBrachistochrone(const TaskOptions& options) {
 
   ProblemDefinition def;
   def.name = "brachistochrone";
-  def.stages = RepeatStage({MakeDiscretizedDynamics(BrachistochroneDynamics{}, options.integrator, grid.time_step),
-                            MakeAutoDiffStageCost(ZeroStageCost<3, 1, 1>{})},
-                           grid.horizon);
+  def.stages = FreeFinalTimeStages(BrachistochroneDynamics{}, options.integrator, grid.horizon);
   def.terminal_cost = MakeAutoDiffTerminalCost(FinalTimeWithTargetPenalty{c.target_x, c.penalty});
   def.x0 = Vector::Zero(3);
   def.theta = Vector::Constant(1, c.initial_final_time);

@@ -20,19 +20,19 @@
 
 namespace ocp::tasks {
 
+// In physical time; the task scales it by t_f (free_final_time.h).
 struct BrachistochroneDynamics {
-  static constexpr int kNx = 3, kNu = 1, kNp = 1;
+  static constexpr int kNx = 3, kNu = 1, kNp = 0;
   double gravity = 32.174;  // [ft/s²]
 
   template <class T>
-  void operator()(const T* x, const T* u, const T* p, T* xdot) const {
+  void operator()(const T* x, const T* u, const T*, T* xdot) const {
     using std::cos;
     using std::sin;
-    const T& final_time = p[0];
     const T s = sin(u[0]), c = cos(u[0]);
-    xdot[0] = final_time * x[2] * c;
-    xdot[1] = final_time * x[2] * s;
-    xdot[2] = final_time * gravity * s;
+    xdot[0] = x[2] * c;
+    xdot[1] = x[2] * s;
+    xdot[2] = gravity * s;
   }
 };
 

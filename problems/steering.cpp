@@ -3,34 +3,28 @@
 #include <cmath>
 
 #include "ocp/autodiff.h"
-#include "problems/quadratic_costs.h"
+#include "ocp/free_final_time.h"
 
 namespace ocp::tasks {
 namespace {
 
+// In physical time (free_final_time.h scales it by t_f).
 struct SteeringDynamics {
-  static constexpr int kNx = 4, kNu = 1, kNp = 1;
+  static constexpr int kNx = 4, kNu = 1, kNp = 0;
   double a;
   template <class T>
-  void operator()(const T* x, const T* u, const T* p, T* xdot) const {
+  void operator()(const T* x, const T* u, const T*, T* xdot) const {
     using std::cos;
     using std::sin;
-    xdot[0] = p[0] * x[2];
-    xdot[1] = p[0] * x[3];
-    xdot[2] = p[0] * (a * cos(u[0]));
-    xdot[3] = p[0] * (a * sin(u[0]));
-  }
-};
-struct FinalTime {
-  static constexpr int kNx = 4, kNp = 1;
-  template <class T>
-  T operator()(const T*, const T* p) const {
-    return p[0];
+    xdot[0] = x[2];
+    xdot[1] = x[3];
+    xdot[2] = a * cos(u[0]);
+    xdot[3] = a * sin(u[0]);
   }
 };
 // x2 = 5, x3 = 45, x4 = 0 at t_f.
 struct FinalConditions {
-  static constexpr int kNc = 3, kNx = 4, kNp = 1;
+  static constexpr int kNc = 3, kNx = 4, kNp = 0;
   template <class T>
   void operator()(const T* x, const T*, T* c) const {
     c[0] = x[1] - 5.0;
@@ -46,11 +40,10 @@ Problem MakeSteering(const TaskOptions& options) {
   const TimeGrid grid = ResolveTimeGrid(options, c.default_horizon, 1.0);
   ProblemDefinition def;
   def.name = "steering";
-  def.stages = RepeatStage({MakeDiscretizedDynamics(SteeringDynamics{c.acceleration}, options.integrator, grid.time_step),
-                            MakeAutoDiffStageCost(ZeroStageCost<4, 1, 1>{})},
-                           grid.horizon);
-  def.terminal_cost = MakeAutoDiffTerminalCost(FinalTime{});
-  def.terminal_constraint = MakeAutoDiffTerminalConstraint(FinalConditions{});
+  def.stages = FreeFinalTimeStages(SteeringDynamics{c.acceleration}, options.integrator, grid.horizon);
+  def.terminal_cost = MakeAutoDiffTerminalCost(FinalTimeCost<4, 1>{});
+  def.terminal_constraint =
+      MakeAutoDiffTerminalConstraint(TerminalConstraintOnPhysicalParameters<FinalConditions>{{}});
   def.x0 = Vector::Zero(4);
   def.theta = Vector::Constant(1, 1.0);
   def.theta_bounds = Bounds::Box(Vector::Constant(1, 0.05), Vector::Constant(1, 10.0));
