@@ -141,19 +141,31 @@ Problem::Problem(ProblemDefinition definition) : def_(std::move(definition)) {
   }
 
   NormalizeBounds("control_bounds", nu_, def_.control_bounds);
+  // The per-stage lists are expanded privately: the stored definition keeps what was given, so a
+  // copy of it with another box (or another horizon) means what it says.
   if (def_.stage_control_bounds.empty()) {
-    def_.stage_control_bounds.assign(horizon, def_.control_bounds);
+    control_bounds_.assign(horizon, def_.control_bounds);
   } else {
     CheckSize("stage_control_bounds", static_cast<Eigen::Index>(def_.stage_control_bounds.size()), horizon,
               "the horizon T");
     for (int t = 0; t < horizon; ++t) NormalizeBounds(Indexed("stage_control_bounds", t), nu_, def_.stage_control_bounds[t]);
+    control_bounds_ = def_.stage_control_bounds;
   }
   NormalizeBounds("state_bounds", nx_, def_.state_bounds);
+  if (def_.stage_state_bounds.empty()) {
+    state_bounds_.assign(horizon, def_.state_bounds);
+  } else {
+    CheckSize("stage_state_bounds", static_cast<Eigen::Index>(def_.stage_state_bounds.size()), horizon,
+              "the horizon T (entry t bounds x_{t+1})");
+    for (int t = 0; t < horizon; ++t) NormalizeBounds(Indexed("stage_state_bounds", t), nx_, def_.stage_state_bounds[t]);
+    state_bounds_ = def_.stage_state_bounds;
+  }
+  for (const Bounds& b : state_bounds_) has_state_bounds_ = has_state_bounds_ || b.IsBounded();
 
   if (def_.initial_controls.size() == 0) {
     def_.initial_controls = Matrix::Zero(nu_, horizon);
     for (int t = 0; t < horizon; ++t) {
-      const Bounds& b = def_.stage_control_bounds[t];
+      const Bounds& b = control_bounds_[t];
       def_.initial_controls.col(t) = def_.initial_controls.col(t).cwiseMax(b.lower).cwiseMin(b.upper);
     }
   } else {
@@ -184,7 +196,7 @@ std::string Problem::ConstraintsBeyondBoxes() const {
   auto add = [&](const char* kind) { kinds += (kinds.empty() ? "" : ", ") + std::string(kind); };
   if (has_terminal_constraint()) add("terminal equality constraints");
   if (terminal_inequality()) add("terminal inequalities");
-  if (state_bounds().IsBounded()) add("state bounds");
+  if (has_state_bounds_) add("state bounds");
   if (total_path_constraints_ > 0) add("path inequalities");
   return kinds;
 }

@@ -86,7 +86,7 @@ double ShootingForm::InequalityViolation(const Matrix& X, const Matrix& U, const
   Vector g;
   for (int t = 0; t < problem_.horizon(); ++t) {
     worst = std::max(worst, problem_.control_bounds(t).Violation(U.col(t)));
-    worst = std::max(worst, problem_.state_bounds().Violation(X.col(t + 1)));
+    worst = std::max(worst, problem_.state_bounds(t + 1).Violation(X.col(t + 1)));
     if (const ConstraintModel* path = problem_.path_constraint(t)) {
       g.resize(path->nc());
       path->Evaluate(X.col(t), U.col(t), theta, g);

@@ -126,8 +126,8 @@ void TranscriptionForm::VariableBounds(Vector& lower, Vector& upper) const {
   for (int t = 0; t < horizon_; ++t) {
     lower.segment(control_offset(t), nu_) = problem_.control_bounds(t).lower;
     upper.segment(control_offset(t), nu_) = problem_.control_bounds(t).upper;
-    lower.segment(state_offset(t + 1), nx_) = problem_.state_bounds().lower;
-    upper.segment(state_offset(t + 1), nx_) = problem_.state_bounds().upper;
+    lower.segment(state_offset(t + 1), nx_) = problem_.state_bounds(t + 1).lower;
+    upper.segment(state_offset(t + 1), nx_) = problem_.state_bounds(t + 1).upper;
   }
   lower.segment(theta_offset(), np_) = problem_.theta_bounds().lower;
   upper.segment(theta_offset(), np_) = problem_.theta_bounds().upper;

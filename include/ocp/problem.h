@@ -67,6 +67,7 @@ struct ProblemDefinition {
   Bounds control_bounds;                              // u bounds for every stage; empty = unbounded
   std::vector<Bounds> stage_control_bounds;           // optional per-stage override; empty or size T
   Bounds state_bounds;                                // bounds on x_1..x_T; empty = unbounded
+  std::vector<Bounds> stage_state_bounds;             // optional per-state override: empty or size T, entry t for x_{t+1}
   Matrix initial_controls;                            // nu × T initial guess; empty = zeros projected on the bounds
   // Optional nx × (T+1) state guess for the solvers whose states are variables (multiple
   // shooting, transcription); x_0 is replaced by the initial state. Empty = the rollout of
@@ -126,8 +127,11 @@ class Problem {
 
   const Vector& nominal_theta() const { return def_.theta; }
   const Bounds& theta_bounds() const { return def_.theta_bounds; }
-  const Bounds& control_bounds(int t) const { return def_.stage_control_bounds[t]; }
-  const Bounds& state_bounds() const { return def_.state_bounds; }
+  const Bounds& control_bounds(int t) const { return control_bounds_[t]; }
+  // Bounds on x_t, t = 1..T (x_0 is given: unbounded); stage_state_bounds or the one box.
+  const Bounds& state_bounds(int t) const { return state_bounds_[t - 1]; }
+  // True if some x_t (t = 1..T) has a finite bound.
+  bool has_state_bounds() const { return has_state_bounds_; }
   // The nu × T initial control guess.
   const Matrix& initial_controls() const { return def_.initial_controls; }
   // The nx × (T+1) state guess, or empty (see ProblemDefinition::initial_states).
@@ -142,6 +146,8 @@ class Problem {
  private:
   ProblemDefinition def_;
   int nx_ = 0, nu_ = 0, np_ = 0, total_path_constraints_ = 0;
+  bool has_state_bounds_ = false;
+  std::vector<Bounds> control_bounds_, state_bounds_;  // per stage (u_t) and per state (x_1..x_T)
 };
 
 }  // namespace ocp

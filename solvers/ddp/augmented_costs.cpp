@@ -239,7 +239,7 @@ Violations MeasureViolations(const Problem& p, const Matrix& X, const Matrix& U,
   }
   Vector g;
   for (int t = 0; t < T; ++t) {
-    v.bounds = std::max(v.bounds, p.state_bounds().Violation(X.col(t + 1)));
+    v.bounds = std::max(v.bounds, p.state_bounds(t + 1).Violation(X.col(t + 1)));
     if (const ConstraintModel* path = p.path_constraint(t)) {
       g.resize(path->nc());
       path->Evaluate(X.col(t), U.col(t), theta, g);
@@ -257,14 +257,15 @@ Violations MeasureViolations(const Problem& p, const Matrix& X, const Matrix& U,
 void UpdateMultipliers(const Problem& p, const Matrix& X, const Matrix& U, const ConstVectorRef& theta,
                        const Vector& terminal_values, MultiplierState& s) {
   const int T = p.horizon(), nx = p.nx();
-  const Bounds& b = p.state_bounds();
   Vector g;
   s.lambda += s.rho * terminal_values;
-  for (int t = 1; t <= T; ++t)
+  for (int t = 1; t <= T; ++t) {
+    const Bounds& b = p.state_bounds(t);
     for (int i = 0; i < nx; ++i) {
       if (std::isfinite(b.upper[i])) s.mu_upper(i, t) = std::max(0.0, s.mu_upper(i, t) + s.rho * (X(i, t) - b.upper[i]));
       if (std::isfinite(b.lower[i])) s.mu_lower(i, t) = std::max(0.0, s.mu_lower(i, t) + s.rho * (b.lower[i] - X(i, t)));
     }
+  }
   for (int t = 0, offset = 0; t < T; offset += p.num_path_constraints(t), ++t) {
     const ConstraintModel* path = p.path_constraint(t);
     if (!path) continue;
@@ -285,17 +286,18 @@ Problem MakeAugmentedProblem(const Problem& problem, std::shared_ptr<const Multi
   ProblemDefinition def = problem.definition();
   for (int t = 0, path_offset = 0; t < T; path_offset += problem.num_path_constraints(t), ++t) {
     // x_0 is given (or x_0(θ)); the bounds apply to x_1..x_T.
-    const Bounds bounds = t == 0 ? Bounds::Unbounded(problem.nx()) : problem.state_bounds();
+    const Bounds bounds = t == 0 ? Bounds::Unbounded(problem.nx()) : problem.state_bounds(t);
     Stage& stage = def.stages[t];
     stage.cost = std::make_shared<AugmentedStageCost>(stage.cost, bounds, stage.path_constraint, path_offset,
                                                       multipliers, t);
     stage.path_constraint = nullptr;
   }
   def.terminal_cost = std::make_shared<AugmentedTerminalCost>(
-      def.terminal_cost, def.terminal_constraint, def.terminal_inequality, problem.state_bounds(), multipliers, T);
+      def.terminal_cost, def.terminal_constraint, def.terminal_inequality, problem.state_bounds(T), multipliers, T);
   def.terminal_constraint = nullptr;
   def.terminal_inequality = nullptr;
   def.state_bounds = Bounds{};
+  def.stage_state_bounds.clear();
   return Problem(std::move(def));
 }
 
