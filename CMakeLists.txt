@@ -62,6 +62,7 @@ add_library(ocp
   src/shooting_form.cpp
   src/solve_report.cpp
   src/switching_time.cpp
+  src/time_grid.cpp
   src/transcription_form.cpp
 )
 add_library(ocpbench::ocp ALIAS ocp)

@@ -9,7 +9,7 @@ namespace ocp::tasks {
 
 Problem MakeAcrobot(const TaskOptions& options) {
   const AcrobotConstants c;
-  const TimeGrid grid = ResolveTimeGrid(options, c.default_horizon, c.final_time);
+  const TaskGrid grid = ResolveTimeGrid(options, c.default_horizon, c.final_time);
 
   DiagonalQuadraticStageCost<4, 1, 4> stage_cost;
   stage_cost.q = {1.0, 1.0, 0.1, 0.1};

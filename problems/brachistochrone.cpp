@@ -47,7 +47,7 @@ Problem MakeBrachistochroneConstrained(const TaskOptions& options) {
 
 Problem MakeBrachistochrone(const TaskOptions& options) {
   const BrachistochroneConstants c;
-  const TimeGrid grid = ResolveTimeGrid(options, c.default_horizon, 1.0);  // normalised time
+  const TaskGrid grid = ResolveTimeGrid(options, c.default_horizon, 1.0);  // normalised time
 
   ProblemDefinition def;
   def.name = "brachistochrone";

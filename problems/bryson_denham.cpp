@@ -42,7 +42,7 @@ struct FinalState {
 
 Problem MakeBrysonDenham(const TaskOptions& options) {
   const BrysonDenhamConstants c;
-  const TimeGrid grid = ResolveTimeGrid(options, c.default_horizon, 1.0);
+  const TaskGrid grid = ResolveTimeGrid(options, c.default_horizon, 1.0);
   ProblemDefinition def;
   def.name = "bryson_denham";
   def.stages = RepeatStage({MakeDiscretizedDynamics(DoubleIntegrator{}, options.integrator, grid.time_step),

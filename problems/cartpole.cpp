@@ -9,7 +9,7 @@ namespace ocp::tasks {
 
 Problem MakeCartpole(const TaskOptions& options) {
   const CartpoleConstants c;
-  const TimeGrid grid = ResolveTimeGrid(options, c.default_horizon, c.final_time);
+  const TaskGrid grid = ResolveTimeGrid(options, c.default_horizon, c.final_time);
 
   DiagonalQuadraticStageCost<4, 1, 3> stage_cost;
   stage_cost.q = {1.0, 1.0, 0.1, 0.1};

@@ -43,7 +43,7 @@ Problem MakeCartpoleEstimation(const Vector& theta_true, const Vector& theta_gue
 Problem MakeCartpoleEstimation(const TaskOptions& options) {
   const CartpoleEstimationConstants c;
   const CartpoleConstants cartpole;
-  const TimeGrid grid = ResolveTimeGrid(options, c.default_horizon, c.window);
+  const TaskGrid grid = ResolveTimeGrid(options, c.default_horizon, c.window);
   const Vector theta_true = (Vector(3) << cartpole.cart_mass, cartpole.pole_mass, cartpole.half_length).finished();
   return MakeCartpoleEstimation(theta_true, (Vector(3) << 1.3, 0.15, 0.4).finished(), grid.horizon, grid.time_step,
                                 options.integrator);

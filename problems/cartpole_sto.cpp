@@ -46,7 +46,7 @@ struct NearUpright {
 
 SwitchingTimeDefinition MakeCartpoleStoDefinition(const TaskOptions& options) {
   const CartpoleConstants c;
-  const TimeGrid grid = ResolveTimeGrid(options, 80, 1.0);
+  const TaskGrid grid = ResolveTimeGrid(options, 80, 1.0);
   const std::vector<int> n = SplitStages(grid.horizon, 2);
   SwitchingTimeDefinition d;
   d.name = "cartpole_sto";

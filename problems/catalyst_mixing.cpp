@@ -27,7 +27,7 @@ struct ProductYield {
 
 Problem MakeCatalystMixing(const TaskOptions& options) {
   const CatalystMixingConstants c;
-  const TimeGrid grid = ResolveTimeGrid(options, c.default_horizon, 1.0);
+  const TaskGrid grid = ResolveTimeGrid(options, c.default_horizon, 1.0);
   ProblemDefinition def;
   def.name = "catalyst_mixing";
   def.stages = RepeatStage({MakeDiscretizedDynamics(CatalystReactor{}, options.integrator, grid.time_step),

@@ -136,7 +136,7 @@ double LiftCruiseSinAngleOfAttack(const ConstVectorRef& x, double eps) {
 
 SwitchingTimeDefinition MakeLiftCruiseDefinition(const TaskOptions& options) {
   const LiftCruiseConstants c;
-  const TimeGrid grid = ResolveTimeGrid(options, c.default_horizon, 1.0);
+  const TaskGrid grid = ResolveTimeGrid(options, c.default_horizon, 1.0);
   const std::vector<int> n = SplitStages(grid.horizon, 3);
   const double h = c.cruise_altitude, V = c.cruise_speed, w = 100.0;
   SwitchingTimeDefinition d;
@@ -209,7 +209,7 @@ Vector LiftCruiseTrimmedCruiseState(const LiftCruiseConstants& c) {
 SwitchingTimeDefinition MakeLiftCruiseLandingDefinition(const TaskOptions& options) {
   const LiftCruiseConstants c;
   const LiftCruiseLandingConstants l;
-  const TimeGrid grid = ResolveTimeGrid(options, l.default_horizon, 1.0);
+  const TaskGrid grid = ResolveTimeGrid(options, l.default_horizon, 1.0);
   const std::vector<int> n = SplitStages(grid.horizon, 4);
   const double h = c.cruise_altitude, V = c.cruise_speed, w = 100.0;
   SwitchingTimeDefinition d;

@@ -7,7 +7,7 @@ namespace ocp::tasks {
 
 Problem MakeLqr(const TaskOptions& options) {
   const LqrConstants c;
-  const TimeGrid grid = ResolveTimeGrid(options, c.default_horizon, c.final_time);
+  const TaskGrid grid = ResolveTimeGrid(options, c.default_horizon, c.final_time);
 
   DiagonalQuadraticStageCost<4, 2, 1> stage_cost;
   stage_cost.q = {1.0, 1.0, 0.1, 0.1};

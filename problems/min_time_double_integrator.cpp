@@ -28,7 +28,7 @@ struct AtRestAtTheOrigin {
 
 Problem MakeMinTimeDoubleIntegrator(const TaskOptions& options) {
   const MinTimeDoubleIntegratorConstants c;
-  const TimeGrid grid = ResolveTimeGrid(options, c.default_horizon, 1.0);  // normalised time
+  const TaskGrid grid = ResolveTimeGrid(options, c.default_horizon, 1.0);  // normalised time
   ProblemDefinition def;
   def.name = "min_time_double_integrator";
   def.stages = FreeFinalTimeStages(DoubleIntegrator{}, options.integrator, grid.horizon);

@@ -1,7 +1,7 @@
 #include "problems/path_constrained_lq.h"
 
 #include "ocp/autodiff.h"
-#include "ocp/running_cost.h"
+#include "ocp/time_varying.h"
 #include "problems/quadratic_costs.h"
 
 namespace ocp::tasks {
@@ -24,13 +24,13 @@ struct Integrand {
     return x[0] * x[0] + x[1] * x[1] + control_weight * u[0] * u[0];
   }
 };
-// x2 − b(t) ≤ 0 with b(t) = curvature (t − 0.5)² − offset, t fixed per stage.
+// x2 − b(t) ≤ 0 with b(t) = curvature (t − 0.5)² − offset (time_varying.h imposes it at each t_k).
 struct BelowTheParabola {
   static constexpr int kNc = 1, kNx = 2, kNu = 1, kNp = 0;
-  double boundary;  // b(t_k)
+  double curvature, offset;
   template <class T>
-  void operator()(const T* x, const T*, const T*, T* g) const {
-    g[0] = x[1] - boundary;
+  void operator()(double t, const T* x, const T*, const T*, T* g) const {
+    g[0] = x[1] - (curvature * (t - 0.5) * (t - 0.5) - offset);
   }
 };
 
@@ -38,17 +38,12 @@ struct BelowTheParabola {
 
 Problem MakePathConstrainedLq(const TaskOptions& options) {
   const PathConstrainedLqConstants c;
-  const TimeGrid grid = ResolveTimeGrid(options, c.default_horizon, 1.0);
-  const auto dynamics = MakeDiscretizedDynamics(DampedIntegrator{}, options.integrator, grid.time_step);
-  const auto running_cost = MakeIntegratedRunningCost(DampedIntegrator{}, Integrand{c.control_weight},
-                                                      options.integrator, grid.time_step);
+  const TaskGrid grid = ResolveTimeGrid(options, c.default_horizon, 1.0);
   ProblemDefinition def;
   def.name = "path_constrained_lq";
-  for (int k = 0; k < grid.horizon; ++k) {
-    const double t = k * grid.time_step;
-    const double boundary = c.boundary_curvature * (t - 0.5) * (t - 0.5) - c.boundary_offset;
-    def.stages.push_back({dynamics, running_cost, MakeAutoDiffPathConstraint(BelowTheParabola{boundary})});
-  }
+  def.stages = StagesOnGrid(DampedIntegrator{}, Integrand{c.control_weight},
+                            BelowTheParabola{c.boundary_curvature, c.boundary_offset}, options.integrator,
+                            MakeTimeGrid(grid.horizon, 1.0));
   def.terminal_cost = MakeAutoDiffTerminalCost(ZeroTerminalCost<2, 0>{});
   def.x0 = (Vector(2) << 0.0, -1.0).finished();
   def.theta.resize(0);

@@ -7,7 +7,7 @@ namespace ocp::tasks {
 
 Problem MakeQuadrotor(const TaskOptions& options) {
   const QuadrotorConstants c;
-  const TimeGrid grid = ResolveTimeGrid(options, c.default_horizon, c.final_time);
+  const TaskGrid grid = ResolveTimeGrid(options, c.default_horizon, c.final_time);
   const double hover = c.mass * QuadrotorDynamics{}.gravity / 4.0;
   const std::array<double, 12> target = {1.0, 1.0, 1.0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
 

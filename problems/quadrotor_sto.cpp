@@ -65,7 +65,7 @@ struct ReachPoint {
 
 SwitchingTimeDefinition MakeQuadrotorStoDefinition(const TaskOptions& options) {
   const QuadrotorConstants c;
-  const TimeGrid grid = ResolveTimeGrid(options, 90, 1.0);
+  const TaskGrid grid = ResolveTimeGrid(options, 90, 1.0);
   const std::vector<int> n = SplitStages(grid.horizon, 3);
   SwitchingTimeDefinition d;
   d.name = "quadrotor_sto";

@@ -37,7 +37,7 @@ struct FinalConditions {
 
 Problem MakeSteering(const TaskOptions& options) {
   const SteeringConstants c;
-  const TimeGrid grid = ResolveTimeGrid(options, c.default_horizon, 1.0);
+  const TaskGrid grid = ResolveTimeGrid(options, c.default_horizon, 1.0);
   ProblemDefinition def;
   def.name = "steering";
   def.stages = FreeFinalTimeStages(SteeringDynamics{c.acceleration}, options.integrator, grid.horizon);

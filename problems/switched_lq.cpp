@@ -22,7 +22,7 @@ struct SwitchedLqTerminal {
 
 Problem MakeSwitchedLq(const TaskOptions& options) {
   const SwitchedLqConstants c;
-  const TimeGrid grid = ResolveTimeGrid(options, c.default_horizon, 1.0);
+  const TaskGrid grid = ResolveTimeGrid(options, c.default_horizon, 1.0);
   if (grid.horizon < 2) throw InvalidProblemError("horizon", "switched_lq needs at least one stage per mode");
   const int first_stages = grid.horizon / 2, second_stages = grid.horizon - first_stages;
   const SwitchedLqMode first_mode{0.6, 1.2, -0.8, 3.4, 1.0, 1.0, true};

@@ -46,7 +46,7 @@ std::vector<int> SplitStages(int horizon, int modes) {
 }
 
 SwitchingTimeDefinition MakeSwitchedLqStoDefinition(const TaskOptions& options) {
-  const TimeGrid grid = ResolveTimeGrid(options, 200, 1.0);
+  const TaskGrid grid = ResolveTimeGrid(options, 200, 1.0);
   const std::vector<int> n = SplitStages(grid.horizon, 2);
   SwitchingTimeDefinition d;
   d.name = "switched_lq_sto";

@@ -16,12 +16,13 @@ struct TaskOptions {
 
 // Horizon and step after applying options: the final time stays the task's, so a longer
 // horizon means a finer step (what a "scaling with T" sweep should vary).
-struct TimeGrid {
+// (A task's uniform grid; ocp::TimeGrid in time_grid.h is the general, non-uniform one.)
+struct TaskGrid {
   int horizon;       // T
   double time_step;  // Δt = final_time / T
 };
 // Throws InvalidProblemError("horizon", ...) for a negative horizon.
-TimeGrid ResolveTimeGrid(const TaskOptions& options, int default_horizon, double final_time);
+TaskGrid ResolveTimeGrid(const TaskOptions& options, int default_horizon, double final_time);
 
 // T copies of one stage (the same shared models): the common time-invariant case.
 std::vector<Stage> RepeatStage(const Stage& stage, int horizon);

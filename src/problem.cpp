@@ -189,6 +189,13 @@ Problem::Problem(ProblemDefinition definition) : def_(std::move(definition)) {
   if (!(std::isfinite(def_.time_step) && def_.time_step >= 0.0)) {
     throw InvalidProblemError("time_step", "must be finite and >= 0, got " + Str(def_.time_step));
   }
+  if (def_.times.size() > 0) {
+    CheckSize("times", def_.times.size(), horizon + 1, "T + 1 (t_0..t_T)");
+    for (int k = 0; k <= horizon; ++k) {
+      if (!std::isfinite(def_.times[k]) || (k > 0 && !(def_.times[k] > def_.times[k - 1])))
+        throw InvalidProblemError(Indexed("times", k), "must be finite and greater than the time before it");
+    }
+  }
 }
 
 std::string Problem::ConstraintsBeyondBoxes() const {

@@ -261,11 +261,11 @@ RunOutput RunPlan(const BenchmarkPlan& plan, const std::vector<Case>& cases, boo
       if (repeat == 0 && c.record_details && trajectories_file && report.states.cols() == problem.horizon() + 1) {
         for (int t = 0; t <= problem.horizon(); ++t)
           for (int i = 0; i < problem.nx(); ++i)
-            trajectories << prefix << "x," << t << "," << i << "," << Number(t * problem.time_step()) << ","
+            trajectories << prefix << "x," << t << "," << i << "," << Number(problem.time(t)) << ","
                          << Number(report.states(i, t)) << "\n";
         for (int t = 0; t < report.controls.cols(); ++t)
           for (int i = 0; i < problem.nu(); ++i)
-            trajectories << prefix << "u," << t << "," << i << "," << Number(t * problem.time_step()) << ","
+            trajectories << prefix << "u," << t << "," << i << "," << Number(problem.time(t)) << ","
                          << Number(report.controls(i, t)) << "\n";
       }
       if (!quiet) {

@@ -74,6 +74,7 @@ struct ProblemDefinition {
   // initial_controls (what single shooting always uses).
   Matrix initial_states;
   double time_step = 0.0;                             // seconds per stage, for plots and reports (0: not a timed task)
+  Vector times;                                       // optional t_0..t_T [s] of a non-uniform grid (time_grid.h), for plots and tables
   // Set by LeastSquaresForm::ShootingProblem: the estimation window this problem is the
   // shooting form of, so that least-squares solvers (Ceres) take the same task as the others.
   // Empty for every other problem.
@@ -94,6 +95,8 @@ class Problem {
   // Number of stages T (controls u_0..u_{T-1}, states x_0..x_T).
   int horizon() const { return static_cast<int>(def_.stages.size()); }
   double time_step() const { return def_.time_step; }
+  // The time of x_k (k = 0..T): `times` if given, else k · time_step.
+  double time(int k) const { return def_.times.size() > 0 ? def_.times[k] : k * def_.time_step; }
 
   const DynamicsModel& dynamics(int t) const { return *def_.stages[t].dynamics; }
   const CostModel& stage_cost(int t) const { return *def_.stages[t].cost; }
