@@ -199,6 +199,7 @@ def convergence(history, directory):
 
 def trajectories(rows, directory):
     by_task = collections.defaultdict(lambda: collections.defaultdict(lambda: collections.defaultdict(list)))
+    names = {}  # (task, kind, index) -> "name [unit]" (the problem's, or x[i] / u[i])
     first_T = {}
     for r in rows:
         T = int(r["horizon"])
@@ -206,6 +207,7 @@ def trajectories(rows, directory):
     for r in rows:
         if int(r["horizon"]) == first_T[r["task"]]:
             by_task[r["task"]][label(r)][(r["kind"], int(r["index"]))].append((float(r["time"]), float(r["value"])))
+            names[(r["task"], r["kind"], int(r["index"]))] = r.get("name") or f"{r['kind']}[{r['index']}]"
     for task, solvers in by_task.items():
         series = sorted({key for per in solvers.values() for key in per})
         cols = min(4, len(series))
@@ -217,12 +219,12 @@ def trajectories(rows, directory):
                 if key in per:
                     t, v = zip(*per[key])
                     ax.plot(t, v, label=solver, drawstyle="steps-post" if key[0] == "u" else "default")
-            ax.set_title(f"{key[0]}[{key[1]}]", fontsize=9)
+            ax.set_title(names[(task, key[0], key[1])], fontsize=9)
             ax.grid(True, alpha=0.3)
         for k in range(len(series), rows_n * cols):
             axes[k // cols][k % cols].axis("off")
         axes[0][0].legend(fontsize=6)
-        fig.suptitle(f"{task} (T={first_T[task]}): states x and controls u (time in the task's units)")
+        fig.suptitle(f"{task} (T={first_T[task]}): states and controls (time in the task's units)")
         save(fig, directory, f"trajectory_{task}.png")
 
 

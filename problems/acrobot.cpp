@@ -22,6 +22,9 @@ Problem MakeAcrobot(const TaskOptions& options) {
 
   ProblemDefinition def;
   def.name = "acrobot";
+  def.state_names = {"shoulder angle q1 [rad]", "elbow angle q2 [rad]", "shoulder rate [rad/s]", "elbow rate [rad/s]"};
+  def.control_names = {"elbow torque [N m]"};
+  def.parameter_names = {"m1 [kg]", "m2 [kg]", "l1 [m]", "l2 [m]"};
   def.stages = RepeatStage({MakeDiscretizedDynamics(AcrobotDynamics{}, options.integrator, grid.time_step),
                             MakeAutoDiffStageCost(stage_cost)},
                            grid.horizon);

@@ -51,6 +51,9 @@ Problem MakeBrachistochrone(const TaskOptions& options) {
 
   ProblemDefinition def;
   def.name = "brachistochrone";
+  def.state_names = {"x [ft]", "y (down) [ft]", "speed [ft/s]"};
+  def.control_names = {"path angle [rad]"};
+  def.parameter_names = {"final time [s]"};
   def.stages = FreeFinalTimeStages(BrachistochroneDynamics{}, options.integrator, grid.horizon);
   def.terminal_cost = MakeAutoDiffTerminalCost(FinalTimeWithTargetPenalty{c.target_x, c.penalty});
   def.x0 = Vector::Zero(3);

@@ -45,6 +45,8 @@ Problem MakeBrysonDenham(const TaskOptions& options) {
   const TaskGrid grid = ResolveTimeGrid(options, c.default_horizon, 1.0);
   ProblemDefinition def;
   def.name = "bryson_denham";
+  def.state_names = {"position [-]", "velocity [-]"};
+  def.control_names = {"acceleration [-]"};
   def.stages = RepeatStage({MakeDiscretizedDynamics(DoubleIntegrator{}, options.integrator, grid.time_step),
                             MakeAutoDiffStageCost(HalfEffort{grid.time_step})},
                            grid.horizon);

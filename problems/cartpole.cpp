@@ -20,6 +20,9 @@ Problem MakeCartpole(const TaskOptions& options) {
 
   ProblemDefinition def;
   def.name = "cartpole";
+  def.state_names = {"cart position [m]", "pole angle [rad]", "cart velocity [m/s]", "pole rate [rad/s]"};
+  def.control_names = {"cart force [N]"};
+  def.parameter_names = {"cart mass [kg]", "pole mass [kg]", "pole half-length [m]"};
   def.stages = RepeatStage({MakeDiscretizedDynamics(CartpoleDynamics{}, options.integrator, grid.time_step),
                             MakeAutoDiffStageCost(stage_cost)},
                            grid.horizon);

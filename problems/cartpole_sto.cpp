@@ -50,6 +50,8 @@ SwitchingTimeDefinition MakeCartpoleStoDefinition(const TaskOptions& options) {
   const std::vector<int> n = SplitStages(grid.horizon, 2);
   SwitchingTimeDefinition d;
   d.name = "cartpole_sto";
+  d.state_names = {"cart position [m]", "pole angle [rad]", "cart velocity [m/s]", "pole rate [rad/s]"};
+  d.control_names = {"cart force [N]"};
   d.modes.push_back(MakeMode<2>("swing-up", 0, n[0], NominalCartpole{}, SwingUpRunning{}, NearUpright{50.0, 5.0},
                                 options.integrator));
   d.modes.push_back(MakeMode<2>("balance", 1, n[1], NominalCartpole{}, BalanceRunning{}, NearUpright{100.0, 10.0},

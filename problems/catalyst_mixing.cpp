@@ -30,6 +30,8 @@ Problem MakeCatalystMixing(const TaskOptions& options) {
   const TaskGrid grid = ResolveTimeGrid(options, c.default_horizon, 1.0);
   ProblemDefinition def;
   def.name = "catalyst_mixing";
+  def.state_names = {"species A fraction [-]", "species B fraction [-]"};
+  def.control_names = {"share of catalyst 1 [-]"};
   def.stages = RepeatStage({MakeDiscretizedDynamics(CatalystReactor{}, options.integrator, grid.time_step),
                             MakeAutoDiffStageCost(ZeroStageCost<2, 1, 0>{})},
                            grid.horizon);

@@ -141,6 +141,8 @@ SwitchingTimeDefinition MakeLiftCruiseDefinition(const TaskOptions& options) {
   const double h = c.cruise_altitude, V = c.cruise_speed, w = 100.0;
   SwitchingTimeDefinition d;
   d.name = "lift_cruise";
+  d.state_names = {"x [m]", "altitude [m]", "v_x [m/s]", "v_z [m/s]", "pitch [rad]", "pitch rate [rad/s]"};
+  d.control_names = {"lift thrust [m g]", "pusher thrust [m g]", "pitch acceleration [rad/s^2]"};
   d.modes.push_back(MakeMode<3>("vertical take-off", 0, n[0], LiftCruiseDynamics{c}, FlightRunning{c, true, false, true},
                                 FlightEnd{h, 0.0, 5.0, w}, options.integrator, ControlBox(1.3, 0.0)));
   d.modes.push_back(MakeMode<3>("transition", 1, n[1], LiftCruiseDynamics{c}, FlightRunning{c, true, false, false},
@@ -214,6 +216,8 @@ SwitchingTimeDefinition MakeLiftCruiseLandingDefinition(const TaskOptions& optio
   const double h = c.cruise_altitude, V = c.cruise_speed, w = 100.0;
   SwitchingTimeDefinition d;
   d.name = "lift_cruise_landing";
+  d.state_names = {"x [m]", "altitude [m]", "v_x [m/s]", "v_z [m/s]", "pitch [rad]", "pitch rate [rad/s]"};
+  d.control_names = {"lift thrust [m g]", "pusher thrust [m g]", "pitch acceleration [rad/s^2]"};
   const AltitudeCorridor corridor{l.corridor_lowest, l.corridor_highest};
   d.modes.push_back(WithPathConstraint<4>(
       MakeMode<4>("cruise", 0, n[0], LiftCruiseDynamics{c}, FlightRunning{c, false, true, false},

@@ -18,6 +18,9 @@ Problem MakeLqr(const TaskOptions& options) {
 
   ProblemDefinition def;
   def.name = "lqr";
+  def.state_names = {"p_x [m]", "p_y [m]", "v_x [m/s]", "v_y [m/s]"};
+  def.control_names = {"f_x [N]", "f_y [N]"};
+  def.parameter_names = {"mass [kg]"};
   def.stages = RepeatStage({MakeAutoDiffDynamics(LqrDynamics{grid.time_step}), MakeAutoDiffStageCost(stage_cost)},
                            grid.horizon);
   def.terminal_cost = MakeAutoDiffTerminalCost(terminal_cost);

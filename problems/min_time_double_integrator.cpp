@@ -31,6 +31,9 @@ Problem MakeMinTimeDoubleIntegrator(const TaskOptions& options) {
   const TaskGrid grid = ResolveTimeGrid(options, c.default_horizon, 1.0);  // normalised time
   ProblemDefinition def;
   def.name = "min_time_double_integrator";
+  def.state_names = {"position [m]", "velocity [m/s]"};
+  def.control_names = {"acceleration [m/s^2]"};
+  def.parameter_names = {"final time [s]"};
   def.stages = FreeFinalTimeStages(DoubleIntegrator{}, options.integrator, grid.horizon);
   def.terminal_cost = MakeAutoDiffTerminalCost(FinalTimeCost<2, 1>{});
   def.terminal_constraint =

@@ -41,6 +41,8 @@ Problem MakePathConstrainedLq(const TaskOptions& options) {
   const TaskGrid grid = ResolveTimeGrid(options, c.default_horizon, 1.0);
   ProblemDefinition def;
   def.name = "path_constrained_lq";
+  def.state_names = {"x1 [-]", "x2 [-]"};
+  def.control_names = {"u [-]"};
   def.stages = StagesOnGrid(DampedIntegrator{}, Integrand{c.control_weight},
                             BelowTheParabola{c.boundary_curvature, c.boundary_offset}, options.integrator,
                             MakeTimeGrid(grid.horizon, 1.0));

@@ -22,6 +22,9 @@ Problem MakePendulum(const TaskOptions& options) {
 
   ProblemDefinition def;
   def.name = "pendulum";
+  def.state_names = {"angle [rad]", "rate [rad/s]"};
+  def.control_names = {"torque [N m]"};
+  def.parameter_names = {"mass [kg]", "length [m]", "damping [N m s/rad]"};
   def.stages = RepeatStage({MakeDiscretizedDynamics(PendulumDynamics{}, options.integrator, grid.time_step),
                             MakeAutoDiffStageCost(stage_cost)},
                            grid.horizon);

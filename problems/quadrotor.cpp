@@ -23,6 +23,9 @@ Problem MakeQuadrotor(const TaskOptions& options) {
 
   ProblemDefinition def;
   def.name = "quadrotor";
+  def.state_names = {"x [m]", "y [m]", "z [m]", "roll [rad]", "pitch [rad]", "yaw [rad]", "v_x [m/s]", "v_y [m/s]", "v_z [m/s]", "roll rate [rad/s]", "pitch rate [rad/s]", "yaw rate [rad/s]"};
+  def.control_names = {"thrust 1 [N]", "thrust 2 [N]", "thrust 3 [N]", "thrust 4 [N]"};
+  def.parameter_names = {"mass [kg]", "arm [m]", "Ixx [kg m^2]", "Iyy [kg m^2]", "Izz [kg m^2]"};
   def.stages = RepeatStage({MakeDiscretizedDynamics(QuadrotorDynamics{}, options.integrator, grid.time_step),
                             MakeAutoDiffStageCost(stage_cost)},
                            grid.horizon);

@@ -69,6 +69,8 @@ SwitchingTimeDefinition MakeQuadrotorStoDefinition(const TaskOptions& options) {
   const std::vector<int> n = SplitStages(grid.horizon, 3);
   SwitchingTimeDefinition d;
   d.name = "quadrotor_sto";
+  d.state_names = {"x [m]", "y [m]", "z [m]", "roll [rad]", "pitch [rad]", "yaw [rad]", "v_x [m/s]", "v_y [m/s]", "v_z [m/s]", "roll rate [rad/s]", "pitch rate [rad/s]", "yaw rate [rad/s]"};
+  d.control_names = {"thrust 1 [N]", "thrust 2 [N]", "thrust 3 [N]", "thrust 4 [N]"};
   d.modes.push_back(MakeMode<3>("take-off", 0, n[0], NominalQuadrotor{}, MoveRunning{},
                                 ReachPoint{{0.0, 0.0, 1.0}, 50.0, 5.0, 0.0}, options.integrator));
   d.modes.push_back(MakeMode<3>("transit", 1, n[1], NominalQuadrotor{}, MoveRunning{},

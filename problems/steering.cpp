@@ -40,6 +40,9 @@ Problem MakeSteering(const TaskOptions& options) {
   const TaskGrid grid = ResolveTimeGrid(options, c.default_horizon, 1.0);
   ProblemDefinition def;
   def.name = "steering";
+  def.state_names = {"x1 [-]", "x2 [-]", "x3 [-]", "x4 [-]"};
+  def.control_names = {"steering angle [rad]"};
+  def.parameter_names = {"final time [-]"};
   def.stages = FreeFinalTimeStages(SteeringDynamics{c.acceleration}, options.integrator, grid.horizon);
   def.terminal_cost = MakeAutoDiffTerminalCost(FinalTimeCost<4, 1>{});
   def.terminal_constraint =

@@ -36,6 +36,9 @@ Problem MakeSwitchedLq(const TaskOptions& options) {
 
   ProblemDefinition def;
   def.name = "switched_lq";
+  def.state_names = {"x1 [-]", "x2 [-]"};
+  def.control_names = {"u [-]"};
+  def.parameter_names = {"switch time t1 [-]"};
   for (int t = 0; t < grid.horizon; ++t) def.stages.push_back(t < first_stages ? Stage{mode1, cost1} : Stage{mode2, cost2});
   def.terminal_cost = MakeAutoDiffTerminalCost(SwitchedLqTerminal{});
   def.x0 = (Vector(2) << 0.0, 2.0).finished();

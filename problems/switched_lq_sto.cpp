@@ -50,6 +50,8 @@ SwitchingTimeDefinition MakeSwitchedLqStoDefinition(const TaskOptions& options) 
   const std::vector<int> n = SplitStages(grid.horizon, 2);
   SwitchingTimeDefinition d;
   d.name = "switched_lq_sto";
+  d.state_names = {"x1 [-]", "x2 [-]"};
+  d.control_names = {"u [-]"};
   d.modes.push_back(MakeMode<2>("mode 1", 0, n[0], LinearMode{0.6, 1.2, -0.8, 3.4, 1.0, 1.0}, TrackingEffort{},
                                 NoEndCost{}, options.integrator));
   d.modes.push_back(MakeMode<2>("mode 2", 1, n[1], LinearMode{4.0, 3.0, -1.0, 0.0, 2.0, -1.0}, TrackingEffort{},

@@ -189,6 +189,18 @@ Problem::Problem(ProblemDefinition definition) : def_(std::move(definition)) {
   if (!(std::isfinite(def_.time_step) && def_.time_step >= 0.0)) {
     throw InvalidProblemError("time_step", "must be finite and >= 0, got " + Str(def_.time_step));
   }
+  auto check_names = [&](const char* field, const std::vector<std::string>& names, int size, const char* what) {
+    if (names.empty()) return;
+    CheckSize(field, static_cast<Eigen::Index>(names.size()), size, what);
+    for (size_t i = 0; i < names.size(); ++i) {
+      if (names[i].empty() || names[i].find_first_of(",\n\"") != std::string::npos)
+        throw InvalidProblemError(Indexed(field, static_cast<int>(i)),
+                                  "must be non-empty, without commas, quotes or line breaks (it goes into CSV tables)");
+    }
+  };
+  check_names("state_names", def_.state_names, nx_, "nx");
+  check_names("control_names", def_.control_names, nu_, "nu");
+  check_names("parameter_names", def_.parameter_names, np_, "np");
   if (def_.times.size() > 0) {
     CheckSize("times", def_.times.size(), horizon + 1, "T + 1 (t_0..t_T)");
     for (int k = 0; k <= horizon; ++k) {
@@ -196,6 +208,16 @@ Problem::Problem(ProblemDefinition definition) : def_(std::move(definition)) {
         throw InvalidProblemError(Indexed("times", k), "must be finite and greater than the time before it");
     }
   }
+}
+
+std::string Problem::state_name(int i) const {
+  return def_.state_names.empty() ? "x[" + std::to_string(i) + "]" : def_.state_names[i];
+}
+std::string Problem::control_name(int i) const {
+  return def_.control_names.empty() ? "u[" + std::to_string(i) + "]" : def_.control_names[i];
+}
+std::string Problem::parameter_name(int i) const {
+  return def_.parameter_names.empty() ? "theta[" + std::to_string(i) + "]" : def_.parameter_names[i];
 }
 
 std::string Problem::ConstraintsBeyondBoxes() const {

@@ -201,6 +201,12 @@ Problem MakeSwitchingTimeProblem(const SwitchingTimeDefinition& d) {
   def.theta_bounds = Bounds::Box(lower, upper);
   def.initial_controls = d.initial_controls;
   def.time_step = 1.0 / d.modes[0].stages;  // normalised; physical times: StageTimes
+  def.state_names = d.state_names;
+  def.control_names = d.control_names;
+  if (d.physical_parameter_names.size() == static_cast<size_t>(P)) {
+    for (const Mode& m : d.modes) def.parameter_names.push_back("duration of " + m.name + " [s]");
+    for (const std::string& name : d.physical_parameter_names) def.parameter_names.push_back(name);
+  }
   return Problem(std::move(def));
 }
 

@@ -100,6 +100,7 @@ TEST(Pddp, WithoutParametersGivesTheSameIteratesAsDdp) {
                              MakeAutoDiffStageCost(stage)});
   def.terminal_cost = MakeAutoDiffTerminalCost(terminal);
   def.theta.resize(0);
+  def.parameter_names.clear();  // the cart-pole's three, for a problem with none
   def.theta_bounds = Bounds();
   const Problem without(def);
 

@@ -197,6 +197,36 @@ TEST(Problem, ParametricInitialStateAndItsDerivatives) {
   EXPECT_THROW(Problem{missing}, InvalidProblemError);
 }
 
+TEST(Problem, NamesAreOptionalCheckedAndDefaulted) {
+  const Problem cartpole = tasks::MakeCartpole();
+  EXPECT_EQ(cartpole.state_name(1), "pole angle [rad]");
+  EXPECT_EQ(cartpole.control_name(0), "cart force [N]");
+  EXPECT_EQ(cartpole.parameter_name(2), "pole half-length [m]");
+  ProblemDefinition def = cartpole.definition();
+  def.state_names.clear();
+  def.parameter_names.clear();
+  const Problem unnamed(def);
+  EXPECT_EQ(unnamed.state_name(3), "x[3]");
+  EXPECT_EQ(unnamed.parameter_name(0), "theta[0]");
+  def.state_names = {"a", "b"};  // nx = 4
+  try {
+    Problem bad(def);
+    FAIL() << "two names for four states accepted";
+  } catch (const InvalidProblemError& e) {
+    EXPECT_NE(std::string(e.what()).find("state_names"), std::string::npos) << e.what();
+  }
+  def.state_names = {"a", "b", "c", "speed, forward [m/s]"};  // would split a CSV row
+  try {
+    Problem bad(def);
+    FAIL() << "a name with a comma accepted";
+  } catch (const InvalidProblemError& e) {
+    EXPECT_NE(std::string(e.what()).find("state_names[3]"), std::string::npos) << e.what();
+  }
+  // Switching-time problems name their durations after the modes.
+  const Problem sto = tasks::FindTask("cartpole_sto").make({});
+  EXPECT_NE(sto.parameter_name(0).find("duration of"), std::string::npos) << sto.parameter_name(0);
+}
+
 TEST(TaskRegistry, BuildsEveryTaskAndRejectsUnknownNames) {
   ASSERT_GE(tasks::AllTasks().size(), 5u);
   for (const auto& task : tasks::AllTasks()) {

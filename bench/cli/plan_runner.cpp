@@ -188,7 +188,7 @@ RunOutput RunPlan(const BenchmarkPlan& plan, const std::vector<Case>& cases, boo
   }
   if (!plan.trajectories.empty()) {
     trajectories_file = std::make_unique<AtomicFile>(plan.trajectories);
-    trajectories_file->stream() << "task,horizon,integrator,solver,variant,kind,stage,index,time,value\n";
+    trajectories_file->stream() << "task,horizon,integrator,solver,variant,kind,stage,index,time,value,name\n";
   }
   std::ostream& history = history_file ? history_file->stream() : unused;
   std::ostream& trajectories = trajectories_file ? trajectories_file->stream() : unused;
@@ -262,11 +262,11 @@ RunOutput RunPlan(const BenchmarkPlan& plan, const std::vector<Case>& cases, boo
         for (int t = 0; t <= problem.horizon(); ++t)
           for (int i = 0; i < problem.nx(); ++i)
             trajectories << prefix << "x," << t << "," << i << "," << Number(problem.time(t)) << ","
-                         << Number(report.states(i, t)) << "\n";
+                         << Number(report.states(i, t)) << "," << problem.state_name(i) << "\n";
         for (int t = 0; t < report.controls.cols(); ++t)
           for (int i = 0; i < problem.nu(); ++i)
             trajectories << prefix << "u," << t << "," << i << "," << Number(problem.time(t)) << ","
-                         << Number(report.controls(i, t)) << "\n";
+                         << Number(report.controls(i, t)) << "," << problem.control_name(i) << "\n";
       }
       if (!quiet) {
         const double elapsed = SecondsSince(start);

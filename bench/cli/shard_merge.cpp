@@ -124,7 +124,7 @@ std::vector<ResultRow> MergeResultTables(const std::vector<std::string>& inputs,
 size_t MergeDetailTables(const std::vector<std::string>& inputs, const std::string& output) {
   static const std::vector<std::string> kHeaders = {
       "task,horizon,integrator,solver,variant,iteration,time_s,cost,infeasibility,stationarity,step,regularization",
-      "task,horizon,integrator,solver,variant,kind,stage,index,time,value"};
+      "task,horizon,integrator,solver,variant,kind,stage,index,time,value,name"};
   using CaseKey = std::tuple<std::string, int, std::string, std::string, std::string>;
   std::map<CaseKey, std::pair<std::string, std::string>> blocks;  // case → (its lines, its file)
   std::string header;

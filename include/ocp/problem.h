@@ -75,6 +75,9 @@ struct ProblemDefinition {
   Matrix initial_states;
   double time_step = 0.0;                             // seconds per stage, for plots and reports (0: not a timed task)
   Vector times;                                       // optional t_0..t_T [s] of a non-uniform grid (time_grid.h), for plots and tables
+  // Optional names with units, "name [unit]" (e.g. "pole angle [rad]"), for tables and plots:
+  // empty, or one per state / control / parameter.
+  std::vector<std::string> state_names, control_names, parameter_names;
   // Set by LeastSquaresForm::ShootingProblem: the estimation window this problem is the
   // shooting form of, so that least-squares solvers (Ceres) take the same task as the others.
   // Empty for every other problem.
@@ -95,6 +98,10 @@ class Problem {
   // Number of stages T (controls u_0..u_{T-1}, states x_0..x_T).
   int horizon() const { return static_cast<int>(def_.stages.size()); }
   double time_step() const { return def_.time_step; }
+  // "name [unit]" of state i, control i, parameter i, or "x[i]", "u[i]", "theta[i]" if unnamed.
+  std::string state_name(int i) const;
+  std::string control_name(int i) const;
+  std::string parameter_name(int i) const;
   // The time of x_k (k = 0..T): `times` if given, else k · time_step.
   double time(int k) const { return def_.times.size() > 0 ? def_.times[k] : k * def_.time_step; }
 
