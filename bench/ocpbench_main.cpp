@@ -37,6 +37,7 @@
 #include "cli/results_csv.h"
 #include "cli/shard_merge.h"
 #include "ocp/derivative_check.h"
+#include "problems/ant.h"
 #include "problems/registry.h"
 #include "solver_registry.h"
 
@@ -116,7 +117,8 @@ int Solve(const std::string& task, const std::string& solver, int horizon, const
     throw PlanError("--horizon: " + std::to_string(horizon) + " is not in [0, " + std::to_string(ocp::bench::kMaxHorizon) + "]");
   const ocp::SolverSettings settings = SettingsFor(solver, sets);  // checked before the task is built
   const ocp::Problem p = ocp::tasks::FindTask(task).make({horizon});
-  const ocp::SolveReport r = ocp::RunSolver(solver, p, settings);
+  ocp::SolveReport r = ocp::RunSolver(solver, p, settings);
+  if (const std::string warnings = ocp::tasks::TakeMujocoWarnings(); !warnings.empty()) r.reason += "; " + warnings;
   std::printf("%s T=%d: %s\n", task.c_str(), p.horizon(), full_report ? r.FullReport().c_str() : r.BriefReport().c_str());
   return r.usable() ? 0 : 1;
 }

@@ -22,6 +22,7 @@ namespace ocp::tasks {
 #ifndef OCP_HAVE_MUJOCO
 
 bool HaveMujoco() { return false; }
+std::string TakeMujocoWarnings() { return ""; }
 namespace {
 [[noreturn]] void NoMujoco() { throw std::runtime_error("this build has no MuJoCo (install libmujoco-dev and reconfigure)"); }
 }  // namespace
@@ -39,6 +40,20 @@ bool HaveMujoco() { return true; }
 
 namespace {
 
+// MuJoCo's warning handler is one global function pointer: warnings from every thread land here.
+std::mutex warning_mutex;
+int warning_count = 0;
+std::string last_warning;
+void CollectMujocoWarning(const char* message) {
+  const std::lock_guard<std::mutex> lock(warning_mutex);
+  ++warning_count;
+  last_warning = message;
+}
+void InstallWarningHandler() {
+  static std::once_flag once;
+  std::call_once(once, [] { mju_user_warning = CollectMujocoWarning; });
+}
+
 std::string ModelPath(const std::string& mjcf) {
   return mjcf.empty() ? std::string(OCPBENCH_DATA_DIR) + "/ant.xml" : mjcf;
 }
@@ -51,6 +66,7 @@ struct DataDeleter {
 };
 
 std::shared_ptr<const mjModel> LoadModel(const std::string& mjcf) {
+  InstallWarningHandler();
   char error[1000] = "";
   mjModel* m = mj_loadXML(ModelPath(mjcf).c_str(), nullptr, error, sizeof error);
   if (!m) throw std::runtime_error("MuJoCo cannot load '" + ModelPath(mjcf) + "': " + error);
@@ -196,6 +212,16 @@ std::shared_ptr<const CostModel> MakeAntStageCost(double dt, double goal_x, doub
 }
 std::shared_ptr<const CostModel> MakeAntTerminalCost(double goal_x) {
   return MakeAutoDiffTerminalCost(AntTerminal{goal_x});
+}
+
+std::string TakeMujocoWarnings() {
+  const std::lock_guard<std::mutex> lock(warning_mutex);
+  if (warning_count == 0) return "";
+  std::string text = "MuJoCo: " + std::to_string(warning_count) + (warning_count == 1 ? " warning: " : " warnings, the last: ") +
+                     last_warning;
+  warning_count = 0;
+  last_warning.clear();
+  return text;
 }
 
 Problem MakeAnt(const TaskOptions& options) {

@@ -40,6 +40,13 @@ struct AntConstants {
 // True if this build has MuJoCo (else the functions below throw std::runtime_error).
 bool HaveMujoco();
 
+// MuJoCo's warnings ("Nan, Inf or huge value in QACC ... The simulation is unstable") since the
+// last call, as one line ("MuJoCo: 3 warnings, the last: ..."), and forgets them; empty if there
+// were none or the build has no MuJoCo. Loading the ant installs a process-wide handler that
+// collects them, so MuJoCo writes no MUJOCO_LOG.TXT into the working directory; the CLI puts them
+// in the solve's reason and its progress line.
+std::string TakeMujocoWarnings();
+
 // The black-box step (Evaluate only) for `frame_skip` MuJoCo steps per stage; the MJCF path
 // defaults to the project's data/ant.xml.
 std::shared_ptr<const DynamicsModel> MakeAntStep(int frame_skip = 5, const std::string& mjcf = "");

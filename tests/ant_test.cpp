@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <string>
 
 #include "ceres/ceres_estimator.h"
 #include "ddp/pddp_solver.h"
@@ -51,6 +53,24 @@ TEST(Ant, FiniteDifferencesAgreeWithMujocosTransitionDerivatives) {
   Vector moving = standing;
   moving.segment(15, 3) << 0.2, -0.1, 0.0;
   CompareWithMujoco(moving, -u, 3.0, 1e-4);
+}
+
+// An unstable state (joint rates of 1e12 rad/s) makes MuJoCo warn: the warning is collected
+// for the CLI to report, and no MUJOCO_LOG.TXT appears in the working directory.
+TEST(Ant, SimulationWarningsAreCollectedNotLogged) {
+  SKIP_WITHOUT_MUJOCO();
+  const auto step = tasks::MakeAntStep(1);
+  tasks::TakeMujocoWarnings();  // forget earlier ones
+  std::filesystem::remove("MUJOCO_LOG.TXT");
+  Vector x = tasks::AntStandingState();
+  x.tail(8).setConstant(1e12);
+  Vector next(29);
+  step->Evaluate(x, Vector::Zero(8), Vector::Constant(1, 2.0), next);
+  const std::string warnings = tasks::TakeMujocoWarnings();
+  EXPECT_NE(warnings.find("MuJoCo: "), std::string::npos) << warnings;
+  EXPECT_NE(warnings.find("unstable"), std::string::npos) << warnings;
+  EXPECT_EQ(tasks::TakeMujocoWarnings(), "");  // taken once
+  EXPECT_FALSE(std::filesystem::exists("MUJOCO_LOG.TXT"));
 }
 
 TEST(Ant, ContactFreeStepIsSmooth) {

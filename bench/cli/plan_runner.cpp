@@ -15,6 +15,7 @@
 #include "atomic_file.h"
 #include "ocp/integrator.h"
 #include "ocp/timing.h"
+#include "problems/ant.h"
 #include "problems/registry.h"
 #include "solver_registry.h"
 
@@ -242,7 +243,13 @@ RunOutput RunPlan(const BenchmarkPlan& plan, const std::vector<Case>& cases, boo
     if (missing > 0 && plan.warmup) solve();
     for (int repeat = 0; repeat < plan.repeats && !stop.signal(); ++repeat, ++finished) {
       if (done.count(case_key(c.task, problem.horizon(), c.integrator, c.solver, c.variant, repeat))) continue;
+      tasks::TakeMujocoWarnings();  // not the warm-up's
       const SolveReport report = solve();
+      // A simulator that complained during the solve says so (the table has no reason column).
+      if (const std::string warnings = tasks::TakeMujocoWarnings(); !warnings.empty()) {
+        std::fprintf(stderr, "%s T=%d %s repeat %d: %s\n", c.task.c_str(), problem.horizon(), c.solver.c_str(),
+                     repeat + 1, warnings.c_str());
+      }
       context.repeat = repeat;
       output.rows.push_back(MakeResultRow(context, report));
       if (!report.usable()) ++output.unusable;
