@@ -15,6 +15,18 @@ PhrTerm Phr(double g, double mu, double rho) {
   return {(shifted * shifted - mu * mu) / (2.0 * rho), shifted, rho};
 }
 
+// Σ_i P(g_i) for inequalities g ≤ 0 with multipliers mu; fills each term's slope and curvature.
+double PhrTerms(const Vector& g, const ConstVectorRef& mu, double rho, Vector& slopes, Vector& curvatures) {
+  double value = 0.0;
+  for (int i = 0; i < g.size(); ++i) {
+    const PhrTerm term = Phr(g[i], mu[i], rho);
+    value += term.value;
+    slopes[i] = term.slope;
+    curvatures[i] = term.curvature;
+  }
+  return value;
+}
+
 // Adds the PHR terms of the bounds on x_t (the first nx entries of z) to the value and, if given,
 // the gradient and Hessian.
 double AddStateBoundTerms(const Bounds& bounds, const MultiplierState& s, int t, const ConstVectorRef& x,
@@ -96,14 +108,7 @@ class AugmentedStageCost final : public CostModel {
  private:
   // Σ P(g_i) at the g_ just evaluated; fills slopes_ and curvatures_.
   double PathTerms() const {
-    double value = 0.0;
-    for (int i = 0; i < g_.size(); ++i) {
-      const PhrTerm term = Phr(g_[i], state_->mu_path[path_offset_ + i], state_->rho);
-      value += term.value;
-      slopes_[i] = term.slope;
-      curvatures_[i] = term.curvature;
-    }
-    return value;
+    return PhrTerms(g_, state_->mu_path.segment(path_offset_, g_.size()), state_->rho, slopes_, curvatures_);
   }
   std::shared_ptr<const CostModel> base_;
   Bounds bounds_;
@@ -196,16 +201,7 @@ class AugmentedTerminalCost final : public CostModel {
 
  private:
   // Σ P(h_i) at the h_ just evaluated; fills slopes_ and curvatures_.
-  double InequalityTerms() const {
-    double value = 0.0;
-    for (int i = 0; i < h_.size(); ++i) {
-      const PhrTerm term = Phr(h_[i], state_->mu_terminal[i], state_->rho);
-      value += term.value;
-      slopes_[i] = term.slope;
-      curvatures_[i] = term.curvature;
-    }
-    return value;
-  }
+  double InequalityTerms() const { return PhrTerms(h_, state_->mu_terminal, state_->rho, slopes_, curvatures_); }
   std::shared_ptr<const CostModel> base_;
   std::shared_ptr<const ConstraintModel> constraint_, inequality_;
   Bounds bounds_;
