@@ -54,6 +54,7 @@ TEST(ConvergenceStudy, SaysWhereNoOrderCanBeEstimated) {
   EXPECT_NE(exact[3].note.find("no change"), std::string::npos);
   const auto growing = ConvergenceColumns(horizons, {1.0, 1.1, 1.3, 1.7});
   EXPECT_TRUE(std::isnan(growing[3].extrapolated));
+  EXPECT_TRUE(std::isnan(growing[3].observed_order));  // not a (negative) order
   EXPECT_NE(growing[3].note.find("do not shrink"), std::string::npos);
   const auto broken = ConvergenceColumns(horizons, {1.0, 1.1, NAN, 1.2});
   EXPECT_NE(broken[2].note.find("not finite"), std::string::npos);

@@ -64,9 +64,10 @@ std::vector<ConvergenceRow> ConvergenceColumns(const std::vector<int>& horizons,
     } else if ((current > 0.0) != (previous > 0.0)) {
       row.note = "differences change sign: not in the asymptotic range";
     } else {
-      row.observed_order = std::log(previous / current) / std::log(ratio);
-      const double growth = std::pow(ratio, row.observed_order);
-      if (growth > 1.0) {
+      const double order = std::log(previous / current) / std::log(ratio);
+      if (order > 0.0) {
+        const double growth = std::pow(ratio, order);
+        row.observed_order = order;
         row.estimated_error = std::abs(current / (growth - 1.0));
         row.extrapolated = row.cost + current / (growth - 1.0);
       } else {
