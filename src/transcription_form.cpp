@@ -26,6 +26,7 @@ TranscriptionForm::TranscriptionForm(Problem problem)
     widest = std::max(widest, problem_.num_path_constraints(t));
   }
   path_start_[horizon_ + 1] = path_start_[horizon_] + problem_.num_terminal_inequalities();
+  for (int t = 0; t < horizon_; ++t) gauss_newton_hessian_ = gauss_newton_hessian_ || !problem_.dynamics(t).HasSecondDerivatives();
   f_.resize(nx_);
   g_.resize(nz);
   lambda_.resize(nx_);
@@ -300,7 +301,11 @@ void TranscriptionForm::HessianValues(const double* z, double sigma, const doubl
     const auto x = StateAt(z, t);
     const auto u = ControlAt(z, t);
     lambda_ = -Eigen::Map<const Vector>(lambda + (t + 1) * nx_, nx_);
-    problem_.dynamics(t).WeightedHessian(x, u, theta, lambda_, H_);
+    if (problem_.dynamics(t).HasSecondDerivatives()) {
+      problem_.dynamics(t).WeightedHessian(x, u, theta, lambda_, H_);
+    } else {
+      H_.setZero();  // Gauss-Newton on this stage
+    }
     problem_.stage_cost(t).GradientAndHessian(x, u, theta, g_, H_cost_);
     H_ += sigma * H_cost_;
     if (const int ng = problem_.num_path_constraints(t); ng > 0) {

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "ddp/pddp_solver.h"
+#include "black_box_fixture.h"
 #include "estimation_fixtures.h"
 #include "ocp/autodiff.h"
 #include "problems/lqr.h"
@@ -56,6 +57,26 @@ TEST(Ipopt, SwingUpsAgreeWithDdpFromTheSameStart) {
     EXPECT_NEAR(ipopt.cost, ddp.cost, 1e-6 * ddp.cost) << task;
     EXPECT_LE(ipopt.max_bound_violation, 1e-8) << task;
     EXPECT_LT(ipopt.max_defect, 1e-7) << task;  // Ipopt stops once its scaled error is below tol
+  }
+}
+
+// A model with first derivatives only (a physics engine's): the Lagrangian Hessian leaves out its
+// defects' second-order terms (constrained Gauss-Newton), says so, and reaches the optimum of the
+// exact-Hessian solve — exactly on the LQR (linear dynamics), to the tolerance on a swing-up.
+TEST(Ipopt, FirstOrderOnlyModelGetsTheGaussNewtonHessian) {
+  for (const std::string task : {"lqr", "pendulum"}) {
+    const Problem exact = tasks::FindTask(task).make({});
+    const Problem black_box = testing_fixtures::WithFirstOrderOnlyDynamics(exact);
+    const SolveReport reference = IpoptSolver(exact, FixedTheta()).Solve();
+    const SolveReport r = IpoptSolver(black_box, FixedTheta()).Solve();
+    ASSERT_EQ(reference.status, SolveStatus::kConverged) << task << ": " << reference.reason;
+    ASSERT_EQ(r.status, SolveStatus::kConverged) << task << ": " << r.reason;
+    std::printf("%s: exact Hessian %.10f (%d it), Gauss-Newton %.10f (%d it)\n", task.c_str(), reference.cost,
+                reference.iterations, r.cost, r.iterations);
+    EXPECT_NEAR(r.cost, reference.cost, 1e-7 * reference.cost) << task;
+    EXPECT_LT(r.max_defect, 1e-7) << task;
+    EXPECT_NE(r.derivative_source.find("Gauss-Newton Hessian"), std::string::npos) << r.derivative_source;
+    EXPECT_EQ(reference.derivative_source.find("Gauss-Newton"), std::string::npos) << reference.derivative_source;
   }
 }
 

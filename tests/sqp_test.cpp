@@ -8,6 +8,7 @@
 
 #include "ddp/pddp_solver.h"
 #include "ipopt/ipopt_solver.h"
+#include "black_box_fixture.h"
 #include "estimation_fixtures.h"
 #include "ocp/autodiff.h"
 #include "problems/lqr.h"
@@ -62,6 +63,23 @@ TEST(Sqp, SwingUpsAgreeWithDdpAndIpoptFromTheSameStart) {
     EXPECT_NEAR(sqp.cost, ipopt.cost, 1e-6 * ipopt.cost) << task;
     EXPECT_LE(sqp.max_bound_violation, 0.0) << task;
     EXPECT_LT(sqp.max_defect, 1e-8) << task;
+  }
+}
+
+// A model with first derivatives only: the SQP's Hessian leaves out the defects' second-order
+// terms (constrained Gauss-Newton), says so, and reaches the exact-Hessian optimum.
+TEST(Sqp, FirstOrderOnlyModelGetsTheGaussNewtonHessian) {
+  for (const std::string task : {"lqr", "pendulum"}) {
+    const Problem exact = tasks::FindTask(task).make({});
+    const SolveReport reference = SqpSolver(exact, FixedTheta()).Solve();
+    const SolveReport r = SqpSolver(testing_fixtures::WithFirstOrderOnlyDynamics(exact), FixedTheta()).Solve();
+    ASSERT_EQ(reference.status, SolveStatus::kConverged) << task << ": " << reference.reason;
+    ASSERT_EQ(r.status, SolveStatus::kConverged) << task << ": " << r.reason;
+    std::printf("%s: exact Hessian %.10f (%d it), Gauss-Newton %.10f (%d it)\n", task.c_str(), reference.cost,
+                reference.iterations, r.cost, r.iterations);
+    EXPECT_NEAR(r.cost, reference.cost, 1e-7 * reference.cost) << task;
+    EXPECT_LT(r.max_defect, 1e-7) << task;
+    EXPECT_NE(r.derivative_source.find("Gauss-Newton Hessian"), std::string::npos) << r.derivative_source;
   }
 }
 

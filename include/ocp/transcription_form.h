@@ -64,13 +64,18 @@ class TranscriptionForm {
   // Pattern of the Lagrangian Hessian's lower triangle (row ≥ column).
   const std::vector<int>& hessian_rows() const { return hess_rows_; }
   const std::vector<int>& hessian_cols() const { return hess_cols_; }
-  // Values of σ∇²f + Σ λ_i ∇²c_i at z in hessian pattern order.
+  // Values of σ∇²f + Σ λ_i ∇²c_i at z in hessian pattern order. A stage whose dynamics have no
+  // second derivatives (a black-box model, HasSecondDerivatives() false) contributes no
+  // λ·∇²F term: the constrained Gauss-Newton Hessian on those stages.
   void HessianValues(const double* z, double sigma, const double* lambda, double* values) const;
+  // True if some stage's defect Hessian is left out (see HessianValues).
+  bool gauss_newton_hessian() const { return gauss_newton_hessian_; }
   // max |c_i(z)| over defects, terminal constraints and slacked path and terminal inequality rows.
   double MaxDefect(const double* z) const;
 
  private:
   void BuildPatterns();
+  bool gauss_newton_hessian_ = false;
   Eigen::Map<const Vector> StateAt(const double* z, int t) const { return {z + state_offset(t), nx_}; }
   Eigen::Map<const Vector> ControlAt(const double* z, int t) const { return {z + control_offset(t), nu_}; }
   Eigen::Map<const Vector> Theta(const double* z) const { return {z + theta_offset(), np_}; }

@@ -213,6 +213,8 @@ SolveReport IpoptSolver::SolveUnchecked(const Matrix& initial_controls, const Ve
   report.derivative_source = DerivativeSourceName(problem_.dynamics(0).derivative_source());
   if (!ValidateSolveInputs(options_, problem_, initial_controls, initial_theta, report)) return report;
   const TranscriptionForm form(problem_);
+  if (options_.exact_hessian && form.gauss_newton_hessian())
+    report.derivative_source += " (no second derivatives: Gauss-Newton Hessian)";
   Vector z0;
   if (!form.InitialGuess(initial_controls, initial_theta, initial_states, z0)) {
     report.status = initial_states.size() > 0 ? SolveStatus::kInvalidProblem : SolveStatus::kDiverged;

@@ -166,6 +166,7 @@ SolveReport SqpSolver::SolveUnchecked(const Matrix& initial_controls, const Vect
   report.derivative_source = DerivativeSourceName(problem_.dynamics(0).derivative_source());
   if (!ValidateSolveInputs(options_, problem_, initial_controls, initial_theta, report)) return report;
   const TranscriptionForm form(problem_);
+  if (form.gauss_newton_hessian()) report.derivative_source += " (no second derivatives: Gauss-Newton Hessian)";
   const int n = form.num_variables(), m = form.num_constraints();
   Vector z;
   if (!form.InitialGuess(initial_controls, initial_theta, initial_states, z)) {
