@@ -84,8 +84,9 @@ target_compile_definitions(ocp PUBLIC EIGEN_MAX_ALIGN_BYTES=16
 # ---- built-in tasks ----------------------------------------------------------------------------
 add_library(ocp_tasks
   problems/acrobot.cpp
-  problems/ant.cpp
   problems/alpha_pinene.cpp
+  problems/ant.cpp
+  problems/ant_tangent_step.cpp
   problems/brachistochrone.cpp
   problems/bryson_denham.cpp
   problems/cartpole.cpp
@@ -96,6 +97,7 @@ add_library(ocp_tasks
   problems/lift_cruise.cpp
   problems/lqr.cpp
   problems/min_time_double_integrator.cpp
+  problems/mujoco_runtime.cpp
   problems/path_constrained_lq.cpp
   problems/pendulum.cpp
   problems/quadrotor.cpp
@@ -167,7 +169,8 @@ include(CMakePackageConfigHelpers)
 install(TARGETS ocp ocp_tasks ocp_solvers ocp_mpc ocp_warnings EXPORT ocpbenchTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ocp DESTINATION include)
-install(DIRECTORY problems DESTINATION include/ocpbench FILES_MATCHING PATTERN "*.h")
+install(DIRECTORY problems DESTINATION include/ocpbench FILES_MATCHING PATTERN "*.h"
+        PATTERN "mujoco_runtime.h" EXCLUDE)  # internal to ocp_tasks (needs MuJoCo's headers)
 install(DIRECTORY solvers DESTINATION include/ocpbench FILES_MATCHING PATTERN "*.h")
 install(EXPORT ocpbenchTargets NAMESPACE ocpbench:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ocpbench)
 configure_package_config_file(cmake/ocpbenchConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/ocpbenchConfig.cmake

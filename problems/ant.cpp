@@ -2,19 +2,10 @@
 
 #include <stdexcept>
 
-#ifndef OCPBENCH_DATA_DIR
-#define OCPBENCH_DATA_DIR "data"
-#endif
-
 #ifdef OCP_HAVE_MUJOCO
-#include <mujoco/mujoco.h>
-
-#include <mutex>
-#include <unordered_map>
-
 #include "ocp/autodiff.h"
 #include "ocp/finite_difference.h"
-#include "problems/quadratic_costs.h"
+#include "problems/mujoco_runtime.h"
 #endif
 
 namespace ocp::tasks {
@@ -30,9 +21,15 @@ std::shared_ptr<const DynamicsModel> MakeAntStep(int, const std::string&) { NoMu
 std::shared_ptr<const DynamicsModel> MakeAntDynamics(int, const std::string&) { NoMujoco(); }
 Vector AntStandingState(const std::string&) { NoMujoco(); }
 void AntTransitionFD(const Vector&, const Vector&, double, double, Matrix&, Matrix&, const std::string&) { NoMujoco(); }
-std::shared_ptr<const CostModel> MakeAntStageCost(double, double, double) { NoMujoco(); }
-std::shared_ptr<const CostModel> MakeAntTerminalCost(double) { NoMujoco(); }
-Problem MakeAnt(const TaskOptions&) { NoMujoco(); }
+std::shared_ptr<const DynamicsModel> MakeAntTangentDynamics(const Vector&, const AntModelOptions&) { NoMujoco(); }
+Vector AntTangentState(const Vector&, const Vector&, const std::string&) { NoMujoco(); }
+Vector AntRawState(const Vector&, const Vector&, const std::string&) { NoMujoco(); }
+Eigen::Matrix3d InverseRightJacobianSO3(const Eigen::Vector3d&) { NoMujoco(); }
+std::shared_ptr<const CostModel> MakeAntStageCost(double, double, const Eigen::Vector3d&, double) { NoMujoco(); }
+std::shared_ptr<const CostModel> MakeAntTerminalCost(double, const Eigen::Vector3d&, double) { NoMujoco(); }
+AntTask MakeAntTask(const AntModelOptions&) { NoMujoco(); }
+AntModelOptions AntSmoothContacts() { NoMujoco(); }
+Problem MakeAnt(const TaskOptions&, const AntModelOptions&, const std::string&) { NoMujoco(); }
 
 #else
 
@@ -40,56 +37,30 @@ bool HaveMujoco() { return true; }
 
 namespace {
 
-// MuJoCo's warning handler is one global function pointer: warnings from every thread land here.
-std::mutex warning_mutex;
-int warning_count = 0;
-std::string last_warning;
-void CollectMujocoWarning(const char* message) {
-  const std::lock_guard<std::mutex> lock(warning_mutex);
-  ++warning_count;
-  last_warning = message;
-}
-void InstallWarningHandler() {
-  static std::once_flag once;
-  std::call_once(once, [] { mju_user_warning = CollectMujocoWarning; });
-}
-
-std::string ModelPath(const std::string& mjcf) {
-  return mjcf.empty() ? std::string(OCPBENCH_DATA_DIR) + "/ant.xml" : mjcf;
-}
-
-struct ModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-struct DataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
-
-std::shared_ptr<const mjModel> LoadModel(const std::string& mjcf) {
-  InstallWarningHandler();
-  char error[1000] = "";
-  mjModel* m = mj_loadXML(ModelPath(mjcf).c_str(), nullptr, error, sizeof error);
-  if (!m) throw std::runtime_error("MuJoCo cannot load '" + ModelPath(mjcf) + "': " + error);
-  return std::shared_ptr<const mjModel>(m, ModelDeleter{});
-}
-
-// One thread's copy of the model and its data.
-struct Workspace {
-  std::unique_ptr<mjModel, ModelDeleter> model;
-  std::unique_ptr<mjData, DataDeleter> data;
-  double mass = -1.0;  // the torso mass the copy currently has
-};
+using mujoco::DataDeleter;
+using mujoco::LoadModel;
+using mujoco::ModelDeleter;
+using mujoco::Workspace;
 
 class AntStep final : public DynamicsModel {
  public:
   AntStep(std::shared_ptr<const mjModel> model, int frame_skip)
-      : DynamicsModel(model->nq + model->nv, model->nu, 1), model_(std::move(model)), frame_skip_(frame_skip) {
+      : DynamicsModel(model->nq + model->nv, model->nu, 1),
+        model_(std::move(model)),
+        frame_skip_(frame_skip),
+        pool_([this] {
+          auto w = std::make_unique<Workspace>();
+          w->model.reset(mj_copyModel(nullptr, model_.get()));
+          w->data.reset(mj_makeData(w->model.get()));
+          return w;
+        }) {
     torso_ = mj_name2id(model_.get(), mjOBJ_BODY, "torso");
     if (torso_ < 0) throw std::runtime_error("ant model has no body 'torso'");
   }
   void Evaluate(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
                 VectorRef x_next) const override {
-    Workspace& w = Local();
+    const auto lease = pool_.Acquire();
+    Workspace& w = *lease;
     SetMass(w, p[0]);
     mjData* d = w.data.get();
     const int nq = model_->nq, nv = model_->nv;
@@ -112,48 +83,34 @@ class AntStep final : public DynamicsModel {
   DerivativeSource derivative_source() const override { return DerivativeSource::kFiniteDifference; }
 
   // θ = torso mass: the body's mass, and its inertia in proportion.
-  void SetMass(Workspace& w, double mass) const {
-    if (mass == w.mass) return;
-    if (!(mass > 0.0)) throw InvalidProblemError("theta[0]", "the torso mass must be > 0");
-    const double scale = mass / model_->body_mass[torso_];
-    w.model->body_mass[torso_] = mass;
-    for (int i = 0; i < 3; ++i) w.model->body_inertia[3 * torso_ + i] = scale * model_->body_inertia[3 * torso_ + i];
-    w.mass = mass;
-  }
-  Workspace& Local() const {
-    thread_local std::unordered_map<const AntStep*, Workspace> spaces;
-    Workspace& w = spaces[this];
-    if (!w.model) {
-      w.model.reset(mj_copyModel(nullptr, model_.get()));
-      w.data.reset(mj_makeData(w.model.get()));
-    }
-    return w;
-  }
+  void SetMass(Workspace& w, double mass) const { mujoco::SetBodyMass(*model_, torso_, mass, w); }
 
  private:
   std::shared_ptr<const mjModel> model_;
   int frame_skip_, torso_ = -1;
+  mutable mujoco::WorkspacePool<Workspace> pool_;
 };
 
-// ℓ and Φ of the task (see the header), over the 29 states.
+// ℓ and Φ of the task (see the header), over the 28 tangent states: the torso position is
+// p = p_ref + ξ[0:3], so the goal is written relative to p_ref (dx, dy) and z_0 = p_ref,z.
 struct AntRunning {
-  static constexpr int kNx = 29, kNu = 8, kNp = 1;
-  double dt, goal, z0;
+  static constexpr int kNx = 28, kNu = 8, kNp = 1;
+  double dt, dx, dy, wz;
   template <class T>
   T operator()(const T* x, const T* u, const T*) const {
-    T v = 100.0 * (x[0] - goal) * (x[0] - goal) + 100.0 * x[1] * x[1] + 10.0 * (x[2] - z0) * (x[2] - z0);
+    T v = 100.0 * (x[0] - dx) * (x[0] - dx) + 100.0 * (x[1] - dy) * (x[1] - dy) + wz * x[2] * x[2];
     for (int i = 0; i < 8; ++i) v += 0.1 * u[i] * u[i];
-    for (int i = 15; i < 29; ++i) v += 0.01 * x[i] * x[i];
+    for (int i = 14; i < 28; ++i) v += 0.01 * x[i] * x[i];
     return 0.5 * dt * v;
   }
 };
 struct AntTerminal {
-  static constexpr int kNx = 29, kNp = 1;
-  double goal;
+  static constexpr int kNx = 28, kNp = 1;
+  double dx, dy, wz;
   template <class T>
   T operator()(const T* x, const T*) const {
-    T v = 1000.0 * (x[0] - goal) * (x[0] - goal) + 1000.0 * x[1] * x[1];
-    for (int i = 15; i < 18; ++i) v += 10.0 * x[i] * x[i];
+    T v = 1000.0 * (x[0] - dx) * (x[0] - dx) + 1000.0 * (x[1] - dy) * (x[1] - dy) + wz * x[2] * x[2];
+    for (int i = 14; i < 17; ++i) v += 10.0 * x[i] * x[i];
     return 0.5 * v;
   }
 };
@@ -162,7 +119,7 @@ struct AntTerminal {
 
 std::shared_ptr<const DynamicsModel> MakeAntStep(int frame_skip, const std::string& mjcf) {
   if (frame_skip < 1) throw InvalidProblemError("frame_skip", "must be >= 1");
-  return std::make_shared<const AntStep>(LoadModel(mjcf), frame_skip);
+  return std::make_shared<const AntStep>(LoadModel(mujoco::ModelPath(mjcf, "ant.xml")), frame_skip);
 }
 
 std::shared_ptr<const DynamicsModel> MakeAntDynamics(int frame_skip, const std::string& mjcf) {
@@ -177,7 +134,7 @@ std::shared_ptr<const DynamicsModel> MakeAntDynamics(int frame_skip, const std::
 }
 
 Vector AntStandingState(const std::string& mjcf) {
-  const auto model = LoadModel(mjcf);
+  const auto model = LoadModel(mujoco::ModelPath(mjcf, "ant.xml"));
   std::unique_ptr<mjModel, ModelDeleter> m(mj_copyModel(nullptr, model.get()));
   std::unique_ptr<mjData, DataDeleter> d(mj_makeData(m.get()));
   for (int k = 0; k < 200; ++k) mj_step(m.get(), d.get());
@@ -189,7 +146,7 @@ Vector AntStandingState(const std::string& mjcf) {
 
 void AntTransitionFD(const Vector& x, const Vector& u, double mass, double eps, Matrix& A, Matrix& B,
                      const std::string& mjcf) {
-  const auto model = LoadModel(mjcf);
+  const auto model = LoadModel(mujoco::ModelPath(mjcf, "ant.xml"));
   std::unique_ptr<mjModel, ModelDeleter> m(mj_copyModel(nullptr, model.get()));
   const int torso = mj_name2id(m.get(), mjOBJ_BODY, "torso");
   const double scale = mass / m->body_mass[torso];
@@ -207,34 +164,47 @@ void AntTransitionFD(const Vector& x, const Vector& u, double mass, double eps, 
   B = b;
 }
 
-std::shared_ptr<const CostModel> MakeAntStageCost(double dt, double goal_x, double standing_height) {
-  return MakeAutoDiffStageCost(AntRunning{dt, goal_x, standing_height});
+std::shared_ptr<const CostModel> MakeAntStageCost(double dt, double goal_x, const Eigen::Vector3d& reference_position,
+                                                  double height_weight) {
+  return MakeAutoDiffStageCost(AntRunning{dt, goal_x - reference_position[0], -reference_position[1], height_weight});
 }
-std::shared_ptr<const CostModel> MakeAntTerminalCost(double goal_x) {
-  return MakeAutoDiffTerminalCost(AntTerminal{goal_x});
-}
-
-std::string TakeMujocoWarnings() {
-  const std::lock_guard<std::mutex> lock(warning_mutex);
-  if (warning_count == 0) return "";
-  std::string text = "MuJoCo: " + std::to_string(warning_count) + (warning_count == 1 ? " warning: " : " warnings, the last: ") +
-                     last_warning;
-  warning_count = 0;
-  last_warning.clear();
-  return text;
+std::shared_ptr<const CostModel> MakeAntTerminalCost(double goal_x, const Eigen::Vector3d& reference_position,
+                                                     double height_weight) {
+  return MakeAutoDiffTerminalCost(AntTerminal{goal_x - reference_position[0], -reference_position[1], height_weight});
 }
 
-Problem MakeAnt(const TaskOptions& options) {
+AntTask MakeAntTask(const AntModelOptions& options) {
+  const AntConstants c;
+  AntTask task;
+  const Vector standing = AntStandingState(options.mjcf);
+  task.q_ref = standing.head(c.nq);
+  task.x0 = Vector::Zero(c.nx);
+  task.x0.tail(c.nv) = standing.tail(c.nv);
+  task.dynamics = MakeAntTangentDynamics(task.q_ref, options);
+  return task;
+}
+
+AntModelOptions AntSmoothContacts() {
+  AntModelOptions o;
+  o.impedance_min = 0.01;
+  o.impedance_max = 0.95;
+  o.impedance_width = 0.02;
+  o.solver_tolerance = 1e-14;
+  return o;
+}
+
+Problem MakeAnt(const TaskOptions& options, const AntModelOptions& model, const std::string& name) {
   const AntConstants c;
   const int T = options.horizon == 0 ? c.default_horizon : options.horizon;
   if (T < 1) throw InvalidProblemError("horizon", "must be >= 0 (0: the task's default)");
-  const double dt = c.frame_skip * c.step;
-  const Vector x0 = AntStandingState();
+  const double dt = model.frame_skip * c.step;
+  const AntTask task = MakeAntTask(model);
+  const Eigen::Vector3d p_ref = task.q_ref.head<3>();
   ProblemDefinition def;
-  def.name = "ant";
-  def.stages = RepeatStage({MakeAntDynamics(c.frame_skip), MakeAntStageCost(dt, c.goal_x, x0[2])}, T);
-  def.terminal_cost = MakeAntTerminalCost(c.goal_x);
-  def.x0 = x0;
+  def.name = name;
+  def.stages = RepeatStage({task.dynamics, MakeAntStageCost(dt, c.goal_x, p_ref)}, T);
+  def.terminal_cost = MakeAntTerminalCost(c.goal_x, p_ref);
+  def.x0 = task.x0;
   def.theta = Vector::Constant(1, c.torso_mass);
   def.theta_bounds = Bounds::Box(Vector::Constant(1, 0.2), Vector::Constant(1, 20.0));
   def.control_bounds = Bounds::Box(Vector::Constant(c.nu, -1.0), Vector::Constant(c.nu, 1.0));

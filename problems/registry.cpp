@@ -73,8 +73,15 @@ const std::vector<TaskInfo>& AllTasks() {
        MakeSwitchedLqSto, {SwitchedLqConstants{}.reference_cost, "Xu & Antsaklis 2004, example 1 (5 digits)"}},
     };
     if (HaveMujoco())  // built with MuJoCo only (libmujoco-dev)
-      all.push_back({"ant", "MuJoCo quadruped to x = 0.5 m, black-box step with finite differences; theta = (torso mass)",
-                     MakeAnt});
+      all.push_back({"ant",
+                     "MuJoCo quadruped to x = 0.5 m; tangent-space state (nx = 28), MuJoCo's transition differences; "
+                     "theta = (torso mass)",
+                     [](const TaskOptions& o) { return MakeAnt(o); }});
+    if (HaveMujoco())
+      all.push_back({"ant_soft",
+                     "the ant with softened contacts and joint limits (continuous where they switch on), "
+                     "MuJoCo's solver to 1e-14",
+                     [](const TaskOptions& o) { return MakeAnt(o, AntSmoothContacts(), "ant_soft"); }});
     return all;
   }();
   return tasks;

@@ -1,10 +1,14 @@
-// The MuJoCo ant as a black-box model: its finite-difference derivatives against MuJoCo's own
-// mjd_transitionFD, smooth (contact-free) agreement of forward and central differences, a short
-// PDDP solve, and the torso mass recovered by an estimation window. Skipped, with the reason,
-// when the build has no MuJoCo.
+// The MuJoCo ant as a black-box model: the raw-coordinate step's finite differences against
+// MuJoCo's own mjd_transitionFD; the tangent-space chart (round trip, SO(3)'s inverse right
+// Jacobian) and the tangent model's Jacobian (MuJoCo's transition differences chained over a
+// stage) against differences of its step; a short PDDP solve; the torso mass recovered by an
+// estimation window and by the closed-loop MHE. Skipped, with the reason, when the build has no
+// MuJoCo.
 #include "problems/ant.h"
 
 #include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <filesystem>
@@ -91,6 +95,105 @@ TEST(Ant, ContactFreeStepIsSmooth) {
   CompareWithMujoco(air, u, 2.0, 1e-6);
 }
 
+// The tangent-space chart: raw → tangent → raw is the identity (the quaternion up to sign), and
+// ξ = 0 is q_ref.
+TEST(AntTangent, ChartRoundTrip) {
+  SKIP_WITHOUT_MUJOCO();
+  const Vector standing = tasks::AntStandingState();
+  const Vector q_ref = standing.head(15);
+  Vector raw = standing;
+  Eigen::Quaterniond turn(Eigen::AngleAxisd(0.7, Eigen::Vector3d(0.3, -0.5, 0.8).normalized()));
+  Eigen::Quaterniond q(raw[3], raw[4], raw[5], raw[6]);
+  q = q * turn;
+  raw.segment(3, 4) << q.w(), q.x(), q.y(), q.z();
+  raw.segment(0, 3) += Eigen::Vector3d(0.4, -0.2, 0.1);
+  raw.segment(7, 8) += Vector::LinSpaced(8, -0.3, 0.3);
+  raw.tail(14) = Vector::LinSpaced(14, -1.0, 1.0);
+  const Vector x = tasks::AntTangentState(raw, q_ref);
+  ASSERT_EQ(x.size(), 28);
+  EXPECT_NEAR(x.segment(3, 3).norm(), 0.7, 1e-12);  // the rotation vector of `turn`
+  EXPECT_LT((x.segment(0, 3) - Eigen::Vector3d(0.4, -0.2, 0.1)).norm(), 1e-12);
+  const Vector back = tasks::AntRawState(x, q_ref);
+  EXPECT_LT((back - raw).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT(tasks::AntTangentState(standing, q_ref).head(14).norm(), 1e-14);
+  EXPECT_THROW(tasks::AntTangentState(x, q_ref), InvalidProblemError);  // 28 entries is not raw
+}
+
+// log(exp(φ) exp(δ)) = φ + J_r(φ)⁻¹ δ + O(δ²), measured through the chart with Eigen's
+// quaternions (an independent route), at small and large angles.
+TEST(AntTangent, InverseRightJacobianMatchesTheChart) {
+  SKIP_WITHOUT_MUJOCO();
+  const Vector q_ref = tasks::AntStandingState().head(15);
+  for (const double angle : {1e-6, 0.009, 0.011, 0.3, 2.5}) {
+    const Eigen::Vector3d phi = angle * Eigen::Vector3d(0.6, 0.0, -0.8);
+    Vector x = Vector::Zero(28);
+    x.segment(3, 3) = phi;
+    const Vector raw = tasks::AntRawState(x, q_ref);
+    const Eigen::Quaterniond q(raw[3], raw[4], raw[5], raw[6]);
+    Eigen::Matrix3d numeric;
+    const double h = 1e-6;
+    for (int j = 0; j < 3; ++j) {
+      Vector plus = raw, minus = raw;
+      const Eigen::Quaterniond qp = q * Eigen::Quaterniond(Eigen::AngleAxisd(h, Eigen::Vector3d::Unit(j)));
+      const Eigen::Quaterniond qm = q * Eigen::Quaterniond(Eigen::AngleAxisd(-h, Eigen::Vector3d::Unit(j)));
+      plus.segment(3, 4) << qp.w(), qp.x(), qp.y(), qp.z();
+      minus.segment(3, 4) << qm.w(), qm.x(), qm.y(), qm.z();
+      numeric.col(j) = (tasks::AntTangentState(plus, q_ref) - tasks::AntTangentState(minus, q_ref)).segment(3, 3) / (2 * h);
+    }
+    EXPECT_LT((tasks::InverseRightJacobianSO3(phi) - numeric).cwiseAbs().maxCoeff(), 1e-7) << "angle " << angle;
+  }
+}
+
+// The tangent model's Jacobian (MuJoCo's per-step transition differences chained over the stage
+// and mapped to the chart) against the project's central differences of the same tangent step,
+// with the torso turned so that the chart map matters: in the air (smooth) and on the ground.
+TEST(AntTangent, JacobianAgreesWithDifferencesOfTheStep) {
+  SKIP_WITHOUT_MUJOCO();
+  const tasks::AntTask task = tasks::MakeAntTask();
+  FiniteDifferenceOptions fd;
+  fd.scheme = FiniteDifferenceOptions::Scheme::kCentral;
+  fd.relative_step = 1e-6;
+  fd.second_order = false;
+  const FiniteDifferenceDynamics differences(task.dynamics, fd);
+  const Vector u = Vector::LinSpaced(8, -0.6, 0.6), theta = Vector::Constant(1, 2.5);
+  struct Case {
+    const char* name;
+    double height;  // ξ_z
+    double tolerance;
+  };
+  for (const Case& c : {Case{"in the air", 1.5, 1e-6}, Case{"on the ground", 0.0, 1e-4}}) {
+    Vector x = task.x0;
+    x[2] = c.height;
+    x.segment(3, 3) << 0.05, -0.1, 0.3;  // turned 0.33 rad
+    x.segment(14, 3) << 0.2, -0.1, 0.0;
+    Vector next(28), next_fd(28), next_eval(28);
+    Matrix J(28, 37), J_fd(28, 37);
+    task.dynamics->Jacobian(x, u, theta, next, J);
+    differences.Jacobian(x, u, theta, next_fd, J_fd);
+    task.dynamics->Evaluate(x, u, theta, next_eval);
+    EXPECT_LT((next - next_eval).cwiseAbs().maxCoeff(), 1e-14) << c.name;
+    EXPECT_LT(RelativeError(J, J_fd), c.tolerance) << c.name;
+    EXPECT_GT(J.block(14, 28, 14, 8).cwiseAbs().maxCoeff(), 1e-3) << c.name;  // the controls act
+    Matrix Jw(28, 36);
+    task.dynamics->JacobianWrtStateControl(x, u, theta, next, Jw);
+    EXPECT_EQ(Jw, J.leftCols(36)) << c.name;
+  }
+}
+
+TEST(AntTangent, BadOptionsAreNamed) {
+  SKIP_WITHOUT_MUJOCO();
+  const Vector q_ref = tasks::AntStandingState().head(15);
+  tasks::AntModelOptions o;
+  o.contact_timeconst = -1.0;
+  try {
+    tasks::MakeAntTangentDynamics(q_ref, o);
+    ADD_FAILURE() << "a negative contact time constant was accepted";
+  } catch (const InvalidProblemError& e) {
+    EXPECT_NE(std::string(e.what()).find("contact_timeconst"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(tasks::MakeAntTangentDynamics(q_ref.head(7)), InvalidProblemError);
+}
+
 TEST(Ant, ShortPddpSolveReducesTheCostWithAFiniteRollout) {
   SKIP_WITHOUT_MUJOCO();
   const Problem p = tasks::MakeAnt({10});
@@ -105,7 +208,7 @@ TEST(Ant, ShortPddpSolveReducesTheCostWithAFiniteRollout) {
   EXPECT_EQ(r.derivative_source, "finite-difference");
 }
 
-// Contact-free (released 2 m above the ground, 8 stages = 0.4 s of flight): the torso mass sets
+// Contact-free (released 1.5 m above its standing height, 8 stages = 0.4 s of flight): the torso mass sets
 // how the legs' torques move the body. On the ground this single-shooting estimator stalls
 // (measured: 2.65 kg from 2.0 towards 3.0): its sensitivities chain finite differences across
 // contact events through the whole window. The full-state MHE below, whose residuals span one
@@ -113,24 +216,25 @@ TEST(Ant, ShortPddpSolveReducesTheCostWithAFiniteRollout) {
 TEST(Ant, EstimationWindowRecoversAChangedTorsoMass) {
   SKIP_WITHOUT_MUJOCO();
   const double true_mass = 3.0;  // a 1 kg payload the model does not know about
-  const auto f = tasks::MakeAntDynamics();
+  const tasks::AntTask task = tasks::MakeAntTask();
+  const auto f = task.dynamics;
   const int H = 8;
   EstimationWindow w;
   w.name = "ant_mass";
   w.dynamics.assign(H, f);
   w.controls.resize(8, H);
-  Matrix X(29, H + 1);
-  X.col(0) = tasks::AntStandingState();
-  X(2, 0) = 2.0;  // in the air
+  Matrix X(28, H + 1);
+  X.col(0) = task.x0;
+  X(2, 0) = 1.5;  // in the air
   for (int t = 0; t < H; ++t) {
     for (int i = 0; i < 8; ++i) w.controls(i, t) = 0.8 * std::sin(0.7 * t + i);
     f->Evaluate(X.col(t), w.controls.col(t), Vector::Constant(1, true_mass), X.col(t + 1));
   }
   w.measurements = X;
-  w.measurement_weight = Vector::Constant(29, 10.0);
-  w.process_weight = Vector::Constant(29, 1e3);
+  w.measurement_weight = Vector::Constant(28, 10.0);
+  w.process_weight = Vector::Constant(28, 1e3);
   w.arrival_state = X.col(0);
-  w.arrival_weight = Vector::Constant(29, 1e3);
+  w.arrival_weight = Vector::Constant(28, 1e3);
   w.theta_prior = Vector::Constant(1, 2.0);
   w.theta_prior_weight = Vector::Zero(1);
   w.theta_bounds = Bounds::Box(Vector::Constant(1, 0.5), Vector::Constant(1, 20.0));
@@ -145,8 +249,8 @@ TEST(Ant, EstimationWindowRecoversAChangedTorsoMass) {
 }
 
 // Closed loop on the ground (ant_scenario.h, 8 steps): the two-stage controller's Ceres MHE, with
-// Ceres' numeric differences of the MuJoCo step, finds the 5 kg torso (to 1 %) from the believed
-// 2 kg once its window has 4 steps; the walk goes on with finite states.
+// the model's Jacobians, finds the 5 kg torso (to 1 %) from the believed 2 kg once its window has
+// 4 steps, every window a true stop; the walk goes on with finite states.
 TEST(Ant, ClosedLoopMheFindsThePayloadOnTheGround) {
   SKIP_WITHOUT_MUJOCO();
   AntScenarioOptions o;
@@ -154,9 +258,12 @@ TEST(Ant, ClosedLoopMheFindsThePayloadOnTheGround) {
   const ClosedLoopResult r = RunClosedLoop(MakeAntAdaptiveScenario(o), AdaptiveController::kTwoStage);
   std::printf("ant closed loop: mass estimate %.6f kg after %d steps, %d estimator failures\n",
               r.trace.back().theta_estimate[0], o.steps, r.estimator_failures);
-  EXPECT_LT(r.final_theta_error, 1e-2);  // measured: 7e-4 after 8 steps, 1e-14 after 40
+  EXPECT_LT(r.final_theta_error, 1e-2);  // measured: 5.000000 kg after 8 steps
   EXPECT_EQ(r.estimator_failures, 0);
-  for (const ClosedLoopStep& step : r.trace) EXPECT_TRUE(step.x.allFinite()) << "step " << step.step;
+  for (const ClosedLoopStep& step : r.trace) {
+    EXPECT_TRUE(step.x.allFinite()) << "step " << step.step;
+    EXPECT_EQ(step.status.find("estimator"), std::string::npos) << "step " << step.step << ": " << step.status;
+  }
 }
 
 }  // namespace

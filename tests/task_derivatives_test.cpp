@@ -25,8 +25,8 @@ FiniteDifferenceOptions StepsFor(const Problem& p, bool with_controls) {
 std::vector<TaskCase> AllCases() {
   std::vector<TaskCase> cases;
   for (const auto& task : tasks::AllTasks()) {
-    // Black-box tasks (the ant) have finite-difference derivatives already (the ant's are compared
-    // with MuJoCo's own in ant_test): checking them against finite differences says nothing.
+    // Black-box tasks (the ant) have finite-difference derivatives already (ant_test compares the
+    // ant's, MuJoCo's transition differences, with the project's differences of its step).
     if (task.make({}).dynamics(0).derivative_source() == DerivativeSource::kFiniteDifference) continue;
     for (Integrator i : {Integrator::kExplicitEuler, Integrator::kRK4}) cases.push_back({task.name, i});
   }

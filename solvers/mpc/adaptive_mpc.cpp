@@ -285,7 +285,7 @@ ClosedLoopResult RunClosedLoop(const AdaptiveMpcScenario& s, AdaptiveController 
         status += arrival.Update(k, h, data_only, mhe.states, theta_hat);
       } else {
         ++result.estimator_failures;
-        status = "estimator " + SolveStatusName(mhe.status) + "; ";
+        status = "estimator " + SolveStatusName(mhe.status) + " (" + mhe.reason + "); ";
       }
       estimation_s = SecondsSince(estimation_start);
     }
