@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "microbenchmark.h"
+#include "problems/ant.h"
 #include "problems/registry.h"
 
 using ocp::bench::MicrosecondsPerCall;
@@ -61,11 +62,18 @@ int main(int argc, char** argv) {
       Use(hessian.data());
     })
                                           : -1.0;
-    const double hess_tape = MicrosecondsPerCall([&] { F.WeightedHessian(x, u, theta, lambda, hessian); Use(hessian.data()); });
-    const double hess_tape_w = MicrosecondsPerCall([&] {
+    // A model without second derivatives (the ant: MuJoCo's first derivatives only) gets -1.
+    const bool second = F.HasSecondDerivatives();
+    const double hess_tape = second ? MicrosecondsPerCall([&] {
+      F.WeightedHessian(x, u, theta, lambda, hessian);
+      Use(hessian.data());
+    })
+                                    : -1.0;
+    const double hess_tape_w = second ? MicrosecondsPerCall([&] {
       F.WeightedHessianWrtStateControl(x, u, theta, lambda, hessian_w);
       Use(hessian_w.data());
-    });
+    })
+                                      : -1.0;
     const bool cost_reference = l.GradientAndHessianReference(x, u, theta, gradient, hessian);
     const double cost_jet = cost_reference ? MicrosecondsPerCall([&] {
       l.GradientAndHessianReference(x, u, theta, gradient, hessian);
@@ -76,8 +84,31 @@ int main(int argc, char** argv) {
     char row[512];
     std::snprintf(row, sizeof row, "%s,%d,%d,%d,%s,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%.3g,%.3g\n",
                   task.name.c_str(), nx, nu, np, ocp::DerivativeSourceName(F.derivative_source()).c_str(), value, jac,
-                  jac_w, hess_jet, hess_tape, hess_tape_w, cost_jet, cost_tape, hess_tape / jac,
+                  jac_w, hess_jet, hess_tape, hess_tape_w, cost_jet, cost_tape, second ? hess_tape / jac : -1.0,
                   has_reference ? hess_jet / hess_tape : -1.0);
+    out << row;
+  }
+  if (ocp::tasks::HaveMujoco()) {
+    // The ant's step before the tangent space: 29 raw coordinates (with the quaternion), the
+    // project's central differences of the whole stage — beside the task's row above, at the
+    // same physical state (the task's x_0 + 0.1 in tangent coordinates) and guess.
+    const auto F = ocp::tasks::MakeAntDynamics();
+    const ocp::Problem ant = ocp::tasks::MakeAnt();
+    const ocp::tasks::AntTask task = ocp::tasks::MakeAntTask();
+    const ocp::Vector x = ocp::tasks::AntRawState(task.x0.array() + 0.1, task.q_ref);
+    const ocp::Vector u = ant.initial_controls().col(0), theta = ant.nominal_theta();
+    ocp::Vector next(F->nx());
+    ocp::Matrix jacobian(F->nx(), F->nz()), jacobian_w(F->nx(), F->nx() + F->nu());
+    std::cerr << "derivatives: ant_raw_coordinates\n";
+    const double value = MicrosecondsPerCall([&] { F->Evaluate(x, u, theta, next); Use(next.data()); });
+    const double jac = MicrosecondsPerCall([&] { F->Jacobian(x, u, theta, next, jacobian); Use(jacobian.data()); });
+    const double jac_w = MicrosecondsPerCall([&] {
+      F->JacobianWrtStateControl(x, u, theta, next, jacobian_w);
+      Use(jacobian_w.data());
+    });
+    char row[512];
+    std::snprintf(row, sizeof row, "ant_raw_coordinates,%d,%d,%d,finite-difference,%.4g,%.4g,%.4g,-1,-1,-1,-1,-1,-1,-1\n",
+                  F->nx(), F->nu(), F->np(), value, jac, jac_w);
     out << row;
   }
   out.close();

@@ -1,7 +1,8 @@
-# The MuJoCo ant (black-box step, finite-difference Jacobians): the shooting solvers (Gauss-Newton,
-# the model has no second derivatives) and Ipopt with a limited-memory quasi-Newton Hessian, as
-# the issue asks, reported as they end. One timed run each: a run takes tens of seconds.
-# bash scripts/run.sh runs it when the build has MuJoCo.
+# The MuJoCo ant (tangent-space state, MuJoCo's transition differences, no second derivatives):
+# the shooting solvers run Gauss-Newton, Ipopt and the SQP a constrained Gauss-Newton Hessian
+# (transcription_form.h), 200 iterations at most; ant_soft is the same task with softened
+# contacts and joint limits (problems/ant.h: AntSmoothContacts). One timed run each: a run takes
+# seconds to a minute. bash scripts/run.sh runs it when the build has MuJoCo.
 name: ant
 repeats: 1
 warmup: false
@@ -9,9 +10,12 @@ output: results/ant.csv
 history: results/ant_history.csv
 runs:
   - task: ant
-    solvers: [ddp, pddp, ipopt]
-    set: [ipopt.exact_hessian=false, ipopt.max_iterations=100]
-  # Finite-difference Jacobians through MuJoCo are where derivative threads pay (PddpOptions::threads).
+    solvers: [ddp, ilqr, pddp, ipopt, sqp]
+    set: [ipopt.max_iterations=200, sqp.max_iterations=200]
+  # MuJoCo's differences are where derivative threads pay (PddpOptions::threads).
   - task: ant
     solvers: [ddp]
     set: [ddp.threads=2]
+  - task: ant_soft
+    solvers: [ddp, ipopt]
+    set: [ipopt.max_iterations=200]
