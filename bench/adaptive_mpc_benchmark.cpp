@@ -4,7 +4,9 @@
 // is built in, on the ant with an unknown payload (ant_scenario.h). Variants: the scenario's
 // planner budget (variant "full", up to its max_iterations per step) and, except on the ant, the
 // real-time budgets of 1 and 3 DDP/PDDP iterations per step (variant "iterations=k": warm-started
-// from the shifted previous plan and θ̂, the rest carried to the next step). Written as
+// from the shifted previous plan and θ̂, the rest carried to the next step); on the ant (whose
+// own budget is 3 iterations on 2 threads) the budget it had before, "iterations=10;threads=1".
+// Written as
 //   <dir>/adaptive_mpc.csv        run, controller, variant, success, closed-loop cost, final and
 //                                 worst (second half) relative θ error, solve time per step
 //                                 (median, 95th percentile, max) [ms], its estimation part
@@ -56,16 +58,24 @@ int main(int argc, char** argv) {
   };
   for (const Run& run : runs) {
     if (run.name.rfind(only, 0) != 0) continue;
-    std::vector<int> budgets = {0};  // 0: the scenario's own planner budget
-    if (run.name.rfind("ant", 0) != 0) budgets.insert(budgets.end(), {1, 3});
-    for (const int budget : budgets) {
+    // 0: the scenario's own planner budget. The ant: also the budget it had before the tangent
+    // model (10 iterations per step on one thread), for the ratio of step times in one run.
+    struct Budget {
+      int iterations, threads;
+    };
+    std::vector<Budget> budgets = {{0, 0}};
+    if (run.name.rfind("ant", 0) != 0) budgets.insert(budgets.end(), {{1, 0}, {3, 0}});
+    else budgets.push_back({10, 1});
+    for (const Budget& budget : budgets) {
       ocp::AdaptiveMpcScenario scenario = run.scenario;
-      if (budget > 0) scenario.planner.max_iterations = budget;
-      const std::string variant = budget > 0 ? "iterations=" + std::to_string(budget) : "full";
+      if (budget.iterations > 0) scenario.planner.max_iterations = budget.iterations;
+      if (budget.threads > 0) scenario.planner.threads = budget.threads;
+      std::string variant = budget.iterations > 0 ? "iterations=" + std::to_string(budget.iterations) : "full";
+      if (budget.threads > 0) variant += ";threads=" + std::to_string(budget.threads);
       for (auto controller : {ocp::AdaptiveController::kFixedWrong, ocp::AdaptiveController::kTwoStage,
                               ocp::AdaptiveController::kJoint, ocp::AdaptiveController::kOracle}) {
-        if (budget > 0 && (controller == ocp::AdaptiveController::kFixedWrong ||
-                           controller == ocp::AdaptiveController::kOracle))
+        if (budget.iterations > 0 && budget.threads == 0 &&
+            (controller == ocp::AdaptiveController::kFixedWrong || controller == ocp::AdaptiveController::kOracle))
           continue;  // the real-time budgets are for the adaptive controllers
         const ocp::ClosedLoopResult r = ocp::RunClosedLoop(scenario, controller);
         std::printf("%-22s %-16s %-13s success %d  cost %9.3f  theta error final %.3g, 2nd half %.3g  solve ms "
@@ -77,7 +87,7 @@ int main(int argc, char** argv) {
               << r.final_theta_error << "," << r.theta_error_second_half << "," << r.solve_ms_median << ","
               << r.solve_ms_p95 << "," << r.solve_ms_max << "," << r.estimation_ms_median << ","
               << (r.solve_ms_p95 > 0.0 ? 1e3 / r.solve_ms_p95 : 0.0) << "," << r.estimator_failures << "\n";
-        if (budget > 0) continue;
+        if (budget.iterations > 0) continue;
         for (const auto& s : r.trace) {
           trace << run.name << "," << r.controller << "," << s.step << "," << s.time << "," << join(s.x) << ","
                 << join(s.u) << "," << join(s.theta_estimate) << "," << s.solve_ms << "," << s.estimation_ms << ","
