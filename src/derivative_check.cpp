@@ -17,6 +17,10 @@ double ScaledError(const Matrix& a, const Matrix& b, Eigen::Index* row, Eigen::I
   return (a - b).cwiseAbs().maxCoeff(row, col) / scale;
 }
 
+// A dynamics model may have first derivatives only (a physics engine's); constraints have both.
+bool HasSecondOrder(const DynamicsModel& model) { return model.HasSecondDerivatives(); }
+bool HasSecondOrder(const ConstraintModel&) { return true; }
+
 template <class T>
 std::shared_ptr<const T> NonOwning(const T& model) {
   return std::shared_ptr<const T>(&model, [](const T*) {});
@@ -36,8 +40,12 @@ std::string DerivativeCheckResult::Summary() const {
   ScaledError(model_first, reference_first, &r1, &c1);
   ScaledError(model_second, reference_second, &r2, &c2);
   std::ostringstream os;
-  os << "first-order error " << first_order_error << " (worst at " << r1 << "," << c1 << "), second-order error "
-     << second_order_error << " (worst at " << r2 << "," << c2 << ")";
+  os << "first-order error " << first_order_error << " (worst at " << r1 << "," << c1 << "), ";
+  if (second_order_checked) {
+    os << "second-order error " << second_order_error << " (worst at " << r2 << "," << c2 << ")";
+  } else {
+    os << "no second derivatives (the model has first derivatives only)";
+  }
   return os.str();
 }
 
@@ -56,10 +64,13 @@ DerivativeCheckResult CheckVectorFunction(const Model& model, const Model& refer
   r.reference_first.resize(n_out, nz);
   model.Jacobian(x, u, p, f, r.model_first);
   reference.Jacobian(x, u, p, f, r.reference_first);
-  r.model_second.resize(nz, nz);
-  r.reference_second.resize(nz, nz);
-  model.WeightedHessian(x, u, p, lambda, r.model_second);
-  reference.WeightedHessian(x, u, p, lambda, r.reference_second);
+  r.second_order_checked = HasSecondOrder(model);
+  if (r.second_order_checked) {
+    r.model_second.resize(nz, nz);
+    r.reference_second.resize(nz, nz);
+    model.WeightedHessian(x, u, p, lambda, r.model_second);
+    reference.WeightedHessian(x, u, p, lambda, r.reference_second);
+  }
   Eigen::Index i, j;
   r.first_order_error = ScaledError(r.model_first, r.reference_first, &i, &j);
   r.second_order_error = ScaledError(r.model_second, r.reference_second, &i, &j);

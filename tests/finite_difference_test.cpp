@@ -7,6 +7,7 @@
 #include <cmath>
 #include <memory>
 
+#include "black_box_fixture.h"
 #include "ocp/derivative_check.h"
 
 namespace ocp {
@@ -118,6 +119,20 @@ TEST_F(FiniteDifferenceTest, CheckerFlagsAWrongDerivative) {
   EXPECT_GT(r.first_order_error, 5e-4);
   EXPECT_LT(r.second_order_error, 1e-6);
   EXPECT_NE(r.Summary().find("worst at 1,0"), std::string::npos) << r.Summary();
+}
+
+// A model with first derivatives only (a physics engine's): its Jacobian is checked, its missing
+// second derivatives are said to be missing, not asked for (its WeightedHessian throws).
+TEST(DerivativeCheck, FirstOrderOnlyModelChecksItsJacobian) {
+  const Vector x = Vector::Constant(2, 0.3), u = Vector::Constant(1, -0.2), p = Vector::Constant(1, 1.5);
+  const testing_fixtures::FirstOrderOnly model(
+      std::make_shared<const FiniteDifferenceDynamics>(std::make_shared<const BlackBox>()));
+  DerivativeCheckResult r;
+  ASSERT_NO_THROW(r = CheckDynamicsDerivatives(model, x, u, p, Vector::Ones(2)));
+  EXPECT_FALSE(r.second_order_checked);
+  EXPECT_LT(r.first_order_error, 1e-8);
+  EXPECT_EQ(r.model_second.size(), 0);
+  EXPECT_NE(r.Summary().find("no second derivatives"), std::string::npos) << r.Summary();
 }
 
 TEST(FiniteDifferenceModels, RejectNullModels) {

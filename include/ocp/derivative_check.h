@@ -18,6 +18,9 @@ namespace ocp {
 struct DerivativeCheckResult {
   double first_order_error = 0.0;   // Jacobian of F or c, or gradient of ℓ
   double second_order_error = 0.0;  // λ-weighted Hessian of F or c, or Hessian of ℓ
+  // False for a dynamics model without second derivatives (HasSecondDerivatives() false): only
+  // its Jacobian is compared, and the second-order matrices are empty.
+  bool second_order_checked = true;
   Matrix model_first, reference_first;    // the two first-order derivatives compared
   Matrix model_second, reference_second;  // the two second-order derivatives compared
   // One line: both errors and the (row, column) of the worst entries.
