@@ -13,6 +13,6 @@ if [ "${OCP_SANITIZE:-0}" = "1" ]; then
   export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
   # The longest closed-loop / multi-solver runs (minutes under the sanitizers) repeat code
   # paths the other tests cover; they run in the Release suite.
-  exclude=(-E "SwitchingTime.PddpAndIpoptAgreeOnEveryStoTask|AdaptiveMpc.WrongModelFailsJointPddpAndOracleSucceed|Ant.ClosedLoopMheFindsThePayloadOnTheGround")
+  exclude=(-E "SwitchingTime.PddpAndIpoptAgreeOnEveryStoTask|AdaptiveMpc.WrongModelFailsJointPddpAndOracleSucceed")
 fi
 ctest --test-dir "$dir" -j "$(nproc)" --output-on-failure --timeout 900 "${exclude[@]}"
