@@ -64,20 +64,8 @@ TEST(Ipopt, SwingUpsAgreeWithDdpFromTheSameStart) {
 // defects' second-order terms (constrained Gauss-Newton), says so, and reaches the optimum of the
 // exact-Hessian solve — exactly on the LQR (linear dynamics), to the tolerance on a swing-up.
 TEST(Ipopt, FirstOrderOnlyModelGetsTheGaussNewtonHessian) {
-  for (const std::string task : {"lqr", "pendulum"}) {
-    const Problem exact = tasks::FindTask(task).make({});
-    const Problem black_box = testing_fixtures::WithFirstOrderOnlyDynamics(exact);
-    const SolveReport reference = IpoptSolver(exact, FixedTheta()).Solve();
-    const SolveReport r = IpoptSolver(black_box, FixedTheta()).Solve();
-    ASSERT_EQ(reference.status, SolveStatus::kConverged) << task << ": " << reference.reason;
-    ASSERT_EQ(r.status, SolveStatus::kConverged) << task << ": " << r.reason;
-    std::printf("%s: exact Hessian %.10f (%d it), Gauss-Newton %.10f (%d it)\n", task.c_str(), reference.cost,
-                reference.iterations, r.cost, r.iterations);
-    EXPECT_NEAR(r.cost, reference.cost, 1e-7 * reference.cost) << task;
-    EXPECT_LT(r.max_defect, 1e-7) << task;
-    EXPECT_NE(r.derivative_source.find("Gauss-Newton Hessian"), std::string::npos) << r.derivative_source;
-    EXPECT_EQ(reference.derivative_source.find("Gauss-Newton"), std::string::npos) << reference.derivative_source;
-  }
+  testing_fixtures::ExpectGaussNewtonHessianReachesTheExactOptimum(
+      [](const Problem& p) { return IpoptSolver(p, FixedTheta()).Solve(); });
 }
 
 TEST(Ipopt, RecoversPendulumParametersFromNoiselessStates) {

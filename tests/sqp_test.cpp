@@ -69,18 +69,8 @@ TEST(Sqp, SwingUpsAgreeWithDdpAndIpoptFromTheSameStart) {
 // A model with first derivatives only: the SQP's Hessian leaves out the defects' second-order
 // terms (constrained Gauss-Newton), says so, and reaches the exact-Hessian optimum.
 TEST(Sqp, FirstOrderOnlyModelGetsTheGaussNewtonHessian) {
-  for (const std::string task : {"lqr", "pendulum"}) {
-    const Problem exact = tasks::FindTask(task).make({});
-    const SolveReport reference = SqpSolver(exact, FixedTheta()).Solve();
-    const SolveReport r = SqpSolver(testing_fixtures::WithFirstOrderOnlyDynamics(exact), FixedTheta()).Solve();
-    ASSERT_EQ(reference.status, SolveStatus::kConverged) << task << ": " << reference.reason;
-    ASSERT_EQ(r.status, SolveStatus::kConverged) << task << ": " << r.reason;
-    std::printf("%s: exact Hessian %.10f (%d it), Gauss-Newton %.10f (%d it)\n", task.c_str(), reference.cost,
-                reference.iterations, r.cost, r.iterations);
-    EXPECT_NEAR(r.cost, reference.cost, 1e-7 * reference.cost) << task;
-    EXPECT_LT(r.max_defect, 1e-7) << task;
-    EXPECT_NE(r.derivative_source.find("Gauss-Newton Hessian"), std::string::npos) << r.derivative_source;
-  }
+  testing_fixtures::ExpectGaussNewtonHessianReachesTheExactOptimum(
+      [](const Problem& p) { return SqpSolver(p, FixedTheta()).Solve(); });
 }
 
 TEST(Sqp, RecoversPendulumParametersFromNoiselessStates) {
