@@ -15,8 +15,10 @@
 //   one stage = 5 MuJoCo steps of 0.01 s (Δt = 0.05 s).
 // Derivatives of a stage: MuJoCo's per-step tangent derivatives chained over its 5 steps and
 // mapped to the chart (the rotation blocks by SO(3)'s inverse right Jacobian); the θ column by a
-// central difference of the stage. Thread safety: each thread evaluates on its own copy of
-// mjModel and its own mjData, so the DDP family's derivative threads split the stages.
+// central difference of the stage. MuJoCo's ctrlrange clamp is off inside the step: the solvers
+// hold |u| ≤ 1 as bounds, and a clamp would make the u-derivative one-sided at the bound.
+// Thread safety: each call leases a private copy of mjModel and mjData from the model's pool, so
+// the DDP family's derivative threads split the stages.
 // Task (chosen): from standing still (the XML pose settled for 2 s), move the torso to x = 0.5 m
 // in T = 30 stages (1.5 s): with p the torso position,
 // ℓ = ½Δt[100 (p_x − 0.5)² + 100 p_y² + 10 (p_z − z_0)² + 0.1 ‖u‖² + 0.01 ‖qvel‖²],
