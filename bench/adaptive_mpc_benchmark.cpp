@@ -5,12 +5,15 @@
 // planner budget (variant "full", up to its max_iterations per step) and, except on the ant, the
 // real-time budgets of 1 and 3 DDP/PDDP iterations per step (variant "iterations=k": warm-started
 // from the shifted previous plan and θ̂, the rest carried to the next step); on the ant (whose
-// own budget is 3 iterations on 2 threads) the budget it had before, "iterations=10;threads=1".
+// own budget is 3 iterations on 2 threads) the budget it had before, "iterations=10;threads=1";
+// and "full;mhe=cold": the two-stage controller with its MHE windows started cold.
 // Written as
 //   <dir>/adaptive_mpc.csv        run, controller, variant, success, closed-loop cost, final and
 //                                 worst (second half) relative θ error, solve time per step
 //                                 (median, 95th percentile, max) [ms], its estimation part
-//                                 (median), the control rate 1 / p95 [Hz], estimator failures
+//                                 (median), the control rate 1 / p95 [Hz], estimator failures,
+//                                 the estimation part's p95 [ms] and the median Ceres iterations
+//                                 per MHE window (two-stage controller)
 //   <dir>/adaptive_mpc_trace.csv  run, controller, step, time, x, u, theta (space-separated
 //                                 vectors), solve_ms, estimation_ms, status (variant "full" only)
 // Plots: bench/plot_adaptive.py. Usage: adaptive_mpc_benchmark [dir, default results] [run name
@@ -34,7 +37,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   table << "run,controller,variant,success,cost,final_theta_error,theta_error_second_half,solve_ms_median,"
-           "solve_ms_p95,solve_ms_max,estimation_ms_median,control_rate_hz,estimator_failures\n";
+           "solve_ms_p95,solve_ms_max,estimation_ms_median,control_rate_hz,estimator_failures,estimation_ms_p95,"
+           "estimator_iterations_median\n";
   trace << "run,controller,step,time,x,u,theta,solve_ms,estimation_ms,status\n";
   struct Run {
     std::string name;
@@ -60,23 +64,31 @@ int main(int argc, char** argv) {
     if (run.name.rfind(only, 0) != 0) continue;
     // 0: the scenario's own planner budget. The ant: also the budget it had before the tangent
     // model (10 iterations per step on one thread), for the ratio of step times in one run.
+    // cold_mhe: the two-stage controller once more with every MHE window started from its
+    // measurements instead of the previous window's solution (the warm start's effect).
     struct Budget {
       int iterations, threads;
+      bool cold_mhe;
     };
-    std::vector<Budget> budgets = {{0, 0}};
-    if (run.name.rfind("ant", 0) != 0) budgets.insert(budgets.end(), {{1, 0}, {3, 0}});
-    else budgets.push_back({10, 1});
+    std::vector<Budget> budgets = {{0, 0, false}, {0, 0, true}};
+    if (run.name.rfind("ant", 0) != 0) budgets.insert(budgets.end(), {{1, 0, false}, {3, 0, false}});
+    else budgets.push_back({10, 1, false});
     for (const Budget& budget : budgets) {
       ocp::AdaptiveMpcScenario scenario = run.scenario;
       if (budget.iterations > 0) scenario.planner.max_iterations = budget.iterations;
       if (budget.threads > 0) scenario.planner.threads = budget.threads;
       std::string variant = budget.iterations > 0 ? "iterations=" + std::to_string(budget.iterations) : "full";
       if (budget.threads > 0) variant += ";threads=" + std::to_string(budget.threads);
+      if (budget.cold_mhe) {
+        scenario.warm_start_estimator = false;
+        variant += ";mhe=cold";
+      }
       for (auto controller : {ocp::AdaptiveController::kFixedWrong, ocp::AdaptiveController::kTwoStage,
                               ocp::AdaptiveController::kJoint, ocp::AdaptiveController::kOracle}) {
         if (budget.iterations > 0 && budget.threads == 0 &&
             (controller == ocp::AdaptiveController::kFixedWrong || controller == ocp::AdaptiveController::kOracle))
           continue;  // the real-time budgets are for the adaptive controllers
+        if (budget.cold_mhe && controller != ocp::AdaptiveController::kTwoStage) continue;
         const ocp::ClosedLoopResult r = ocp::RunClosedLoop(scenario, controller);
         std::printf("%-22s %-16s %-13s success %d  cost %9.3f  theta error final %.3g, 2nd half %.3g  solve ms "
                     "median %.2f p95 %.2f max %.1f\n",
@@ -86,8 +98,9 @@ int main(int argc, char** argv) {
         table << run.name << "," << r.controller << "," << variant << "," << r.success << "," << r.cost << ","
               << r.final_theta_error << "," << r.theta_error_second_half << "," << r.solve_ms_median << ","
               << r.solve_ms_p95 << "," << r.solve_ms_max << "," << r.estimation_ms_median << ","
-              << (r.solve_ms_p95 > 0.0 ? 1e3 / r.solve_ms_p95 : 0.0) << "," << r.estimator_failures << "\n";
-        if (budget.iterations > 0) continue;
+              << (r.solve_ms_p95 > 0.0 ? 1e3 / r.solve_ms_p95 : 0.0) << "," << r.estimator_failures << ","
+              << r.estimation_ms_p95 << "," << r.estimator_iterations_median << "\n";
+        if (budget.iterations > 0 || budget.cold_mhe) continue;
         for (const auto& s : r.trace) {
           trace << run.name << "," << r.controller << "," << s.step << "," << s.time << "," << join(s.x) << ","
                 << join(s.u) << "," << join(s.theta_estimate) << "," << s.solve_ms << "," << s.estimation_ms << ","

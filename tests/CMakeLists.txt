@@ -34,7 +34,9 @@ ocp_test(nlopt_test)
 ocp_test(switching_time_test)
 ocp_test(least_squares_test)
 ocp_test(estimation_tasks_test)
+target_compile_definitions(estimation_tasks_test PRIVATE OCPBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 ocp_test(adaptive_mpc_test ocp_mpc)
+ocp_test(moving_horizon_estimator_test ocp_mpc)
 ocp_test(ant_test ocp_mpc)
 
 # An outside CMake project that finds the installed package and defines its own task.

@@ -1,12 +1,11 @@
 #include "adaptive_mpc.h"
 
-#include <Eigen/Eigenvalues>
-
 #include <algorithm>
 #include <cmath>
 #include <random>
 
-#include "ceres/ceres_estimator.h"
+#include "mpc/moving_horizon_estimator.h"
+#include "mpc/theta_arrival.h"
 #include "ocp/least_squares_form.h"
 #include "ocp/timing.h"
 
@@ -101,60 +100,6 @@ class AugmentedCost final : public CostModel {
   Matrix pi_;  // Π (empty: no θ prior)
 };
 
-// The positive semidefinite part of a symmetric matrix (round-off can leave an information
-// difference slightly indefinite), and a root R with RᵀR = that matrix.
-Matrix PositivePart(const Matrix& symmetric) {
-  const Eigen::SelfAdjointEigenSolver<Matrix> eigen(0.5 * (symmetric + symmetric.transpose()));
-  return eigen.eigenvectors() * eigen.eigenvalues().cwiseMax(0.0).asDiagonal() * eigen.eigenvectors().transpose();
-}
-Matrix SymmetricRoot(const Matrix& information) {
-  if (information.size() == 0 || information.isZero(0.0)) return Matrix();
-  const Eigen::SelfAdjointEigenSolver<Matrix> eigen(0.5 * (information + information.transpose()));
-  return eigen.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal() * eigen.eigenvectors().transpose();
-}
-
-// θ's arrival cost: the information of the data that has left the estimation window (see
-// AdaptiveMpcScenario::carry_theta_information), shared by both estimators.
-class ThetaArrival {
- public:
-  ThetaArrival(const AdaptiveMpcScenario& s, int np) : s_(s), information_(Matrix::Zero(np, np)) {}
-  const Matrix& information() const { return information_; }
-  // After step k's fit of a window of h stages: data_window holds its data and models with no
-  // prior and no arrival cost, (states, theta) the fit. Returns an empty string, or why the
-  // information was left as it was (e.g. a model Jacobian that is not finite there).
-  std::string Update(int k, int h, const EstimationWindow& data_window, const Matrix& states, const Vector& theta) {
-    if (!s_.carry_theta_information || h != s_.estimation_window) return "";  // a full window: its first stage leaves
-    try {
-      Accumulate(k, h, data_window, states, theta);
-    } catch (const InvalidProblemError& e) {
-      return std::string("arrival cost kept (") + e.what() + "); ";
-    }
-    return "";
-  }
-
- private:
-  void Accumulate(int k, int h, const EstimationWindow& data_window, const Matrix& states, const Vector& theta) {
-    const LeastSquaresForm form(data_window);
-    // A fit far worse than the windows before says θ changed: the old information goes, and
-    // windows holding data from both sides of the change add none until they have passed it.
-    const double fit = form.Objective(states, theta);
-    if (typical_fit_ >= 0.0 && fit > s_.change_detection_ratio * typical_fit_ + 1e-9) {
-      information_.setZero();
-      resumes_ = k + h;
-      typical_fit_ = -1.0;
-    }
-    typical_fit_ = typical_fit_ < 0.0 || k < resumes_ ? fit : 0.9 * typical_fit_ + 0.1 * fit;
-    if (k < resumes_) return;
-    const Matrix window = form.ThetaInformation(states, theta);
-    information_ = s_.theta_forgetting * (information_ + PositivePart(window) / h);
-  }
-
-  const AdaptiveMpcScenario& s_;
-  Matrix information_;       // Π
-  double typical_fit_ = -1;  // running mean of the windows' data cost (−1: none yet)
-  int resumes_ = 0;          // after a detected change, the first step whose window has passed it
-};
-
 // The q-quantile (nearest rank) of v; 0 for an empty v.
 double Quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
@@ -216,7 +161,28 @@ ClosedLoopResult RunClosedLoop(const AdaptiveMpcScenario& s, AdaptiveController 
   Vector estimated_window_start = s.x0;
   bool have_window_start = false;  // the joint estimator's last estimate of its window's first state
   Vector previous_start = s.x0;    // where the last plan started (for predicting a lost measurement)
-  ThetaArrival arrival(s, np);
+  ThetaArrivalOptions arrival_options;
+  arrival_options.carry = s.carry_theta_information;
+  arrival_options.forgetting = s.theta_forgetting;
+  arrival_options.change_detection_ratio = s.change_detection_ratio;
+  ThetaArrival arrival(arrival_options, np, s.estimation_window);  // the joint PDDP's
+  std::unique_ptr<MovingHorizonEstimator> mhe;                     // the two-stage controller's
+  if (controller == AdaptiveController::kTwoStage) {
+    MovingHorizonEstimatorOptions o;
+    o.window = s.estimation_window;
+    o.min_window = std::min(s.min_window, s.estimation_window);
+    o.measurement_weight = s.measurement_weight;
+    o.process_weight = s.process_weight;
+    o.state_arrival_weight = s.state_arrival_weight;
+    o.theta_prior_weight = s.theta_prior_weight;
+    o.theta_bounds = s.theta_bounds;
+    o.theta_arrival = arrival_options;
+    o.warm_start = s.warm_start_estimator;
+    o.name = s.name + "_mhe";
+    o.solver = s.estimator;
+    mhe = std::make_unique<MovingHorizonEstimator>(s.model, theta_hat, Y.col(0), o);
+  }
+  std::vector<double> mhe_iterations;
 
   auto planning_problem = [&](const Vector& x_start) {
     ProblemDefinition def;
@@ -251,43 +217,17 @@ ClosedLoopResult RunClosedLoop(const AdaptiveMpcScenario& s, AdaptiveController 
     }
     if (estimate && controller == AdaptiveController::kTwoStage) {
       const auto estimation_start = Clock::now();
-      EstimationWindow w;
-      w.name = s.name + "_mhe";
-      w.dynamics.assign(h, s.model);
-      w.controls = U_applied.middleCols(k - h, h);
-      w.measurements = Y.middleCols(k - h, h + 1);
-      w.measured.assign(h + 1, true);
-      Matrix start_states = w.measurements;
-      for (int j = 0; j <= h; ++j) {
-        if (w.measurements.col(j).allFinite()) continue;
-        w.measured[j] = false;  // lost: left out (its column is ignored)
-        w.measurements.col(j).setZero();
-        start_states.col(j) = j > 0 ? Vector(start_states.col(j - 1)) : x_start;
-      }
-      w.measurement_weight = s.measurement_weight;
-      w.process_weight = s.process_weight;
-      w.arrival_state = start_states.col(0);
-      w.arrival_weight = Vector::Zero(nx);
-      w.theta_prior = theta_hat;
-      w.theta_prior_weight = s.theta_prior_weight;
-      w.theta_prior_root = SymmetricRoot(arrival.information());
-      w.theta_bounds = s.theta_bounds;
-      w.theta_guess = theta_hat;
-      w.x0_guess = start_states.col(0);
-      const LeastSquaresForm form(w);
-      const SolveReport mhe = CeresEstimator(form, s.estimator).Solve(start_states, theta_hat);
-      if (mhe.usable() && mhe.theta.allFinite()) {
-        theta_hat = mhe.theta.head(np);
-        x_start = mhe.states.col(h);
-        EstimationWindow data_only = w;
-        data_only.theta_prior_weight.setZero();
-        data_only.theta_prior_root.resize(0, 0);
-        status += arrival.Update(k, h, data_only, mhe.states, theta_hat);
+      const MheWindowReport& window = mhe->Estimate();
+      if (window.status == SolveStatus::kConverged || window.status == SolveStatus::kMaxIterations) {
+        theta_hat = mhe->theta();
+        x_start = mhe->state();
+        if (!window.arrival_note.empty()) status += window.arrival_note + "; ";
       } else {
         ++result.estimator_failures;
-        status = "estimator " + SolveStatusName(mhe.status) + " (" + mhe.reason + "); ";
+        status = "estimator " + SolveStatusName(window.status) + " (" + window.reason + "); ";
       }
       estimation_s = SecondsSince(estimation_start);
+      mhe_iterations.push_back(window.iterations);
     }
     if (estimate && controller == AdaptiveController::kJoint) {
       // Window stages (controls fixed by equal bounds, measurement residuals), then the plan.
@@ -401,6 +341,7 @@ ClosedLoopResult RunClosedLoop(const AdaptiveMpcScenario& s, AdaptiveController 
     Y.col(k + 1) = X.col(k + 1) + noise(s.measurement_noise);
     if (std::find(s.measurement_dropouts.begin(), s.measurement_dropouts.end(), k + 1) != s.measurement_dropouts.end())
       Y.col(k + 1).setConstant(NAN);
+    if (mhe) mhe->Push(u, Y.col(k + 1));
     result.cost += s.stage_cost->Evaluate(X.col(k), u, theta_plant);
     result.trace.push_back({k, k * s.time_step, X.col(k), Y.col(k), u, theta_hat, ms, 1e3 * estimation_s, status});
   }
@@ -423,6 +364,8 @@ ClosedLoopResult RunClosedLoop(const AdaptiveMpcScenario& s, AdaptiveController 
   result.solve_ms_p95 = Quantile(solve_ms, 0.95);
   result.solve_ms_max = Quantile(solve_ms, 1.0);
   result.estimation_ms_median = Quantile(estimation_ms, 0.5);
+  result.estimation_ms_p95 = Quantile(estimation_ms, 0.95);
+  result.estimator_iterations_median = Quantile(mhe_iterations, 0.5);
   return result;
 }
 

@@ -5,9 +5,10 @@
 // and driven by one of four controllers that re-plan at every step over N stages, apply the
 // first control, shift and warm-start:
 //   kFixedWrong  DDP-MPC on the controller's initial (wrong) θ, never updated;
-//   kTwoStage    Ceres moving-horizon estimation of (θ, x) over the last H steps (full-state
-//                least squares with process noise, an arrival cost carrying θ's information
-//                from the data that left the window), then DDP-MPC on the estimate from x̂_k;
+//   kTwoStage    Ceres moving-horizon estimation of (θ, x) over the last H steps
+//                (MovingHorizonEstimator: full-state least squares with process noise, warm-
+//                started from the previous window, an arrival cost carrying θ's information from
+//                the data that left the window), then DDP-MPC on the estimate from x̂_k;
 //   kJoint       one PDDP problem per step: H estimation stages (past controls fixed by equal
 //                bounds, measurement residuals ½‖W_y (y − x)‖² as their cost) followed by the N
 //                planning stages, parameters θ' = (θ, x_{k−H}) — estimation and planning in one
@@ -67,6 +68,10 @@ struct AdaptiveMpcScenario {
   Vector theta_after;
   PddpOptions planner;         // per-step DDP (θ fixed) and joint PDDP options (iteration budget)
   CeresEstimatorOptions estimator;  // the two-stage MHE's Ceres options (e.g. numeric-diff Jacobians)
+  // The two-stage MHE (mpc/moving_horizon_estimator.h): W_0 of its arrival cost on the window's
+  // first state (empty: none) and whether each window starts from the previous one's solution.
+  Vector state_arrival_weight;
+  bool warm_start_estimator = true;
   std::function<bool(const Matrix& states)> success;  // on the executed states x_0..x_steps
 };
 
@@ -92,7 +97,8 @@ struct ClosedLoopResult {
   // holds only data after it).
   double theta_error_second_half = 0.0;
   double solve_ms_median = 0.0, solve_ms_p95 = 0.0, solve_ms_max = 0.0;  // per step, nearest-rank quantiles
-  double estimation_ms_median = 0.0;
+  double estimation_ms_median = 0.0, estimation_ms_p95 = 0.0;
+  double estimator_iterations_median = 0.0;  // Ceres iterations per MHE window (two-stage; else 0)
   int estimator_failures = 0;   // steps that kept the previous estimate
   std::vector<ClosedLoopStep> trace;
 };
