@@ -223,6 +223,14 @@ void ValidateEstimationWindow(const EstimationWindow& w) {
   Require(w.theta_guess.size() == np && w.theta_guess.allFinite(), "theta_guess", "size np, finite");
   Require(w.x0_guess.size() == 0 || (w.x0_guess.size() == nx && w.x0_guess.allFinite()), "x0_guess",
           "empty or size nx, finite");
+  std::vector<bool> known(nx, false);
+  for (int i : w.known_initial_states) {
+    Require(i >= 0 && i < nx, "known_initial_states", "index " + std::to_string(i) + " outside [0, nx)");
+    Require(!known[i], "known_initial_states", "index " + std::to_string(i) + " given twice");
+    known[i] = true;
+  }
+  Require(w.known_initial_states.empty() || w.x0_guess.size() == nx, "x0_guess",
+          "must hold the known components' values when known_initial_states is given");
   // Both sides empty (unbounded) or a box as the Problem's bounds are checked: one side alone,
   // NaN, lower > upper or a side no value satisfies is named here (it crashed the Ceres clamp).
   if (w.theta_bounds.lower.size() != 0 || w.theta_bounds.upper.size() != 0) ValidateBounds("theta_bounds", np, w.theta_bounds);
@@ -246,6 +254,12 @@ Matrix LeastSquaresForm::Rollout(const ConstVectorRef& x0, const ConstVectorRef&
 }
 
 Matrix LeastSquaresForm::StartStates() const {
+  Matrix X = MeasuredStartStates();
+  for (int i : window_.known_initial_states) X(i, 0) = window_.x0_guess[i];
+  return X;
+}
+
+Matrix LeastSquaresForm::MeasuredStartStates() const {
   const EstimationWindow& w = window_;
   Matrix X = Rollout(w.x0_guess.size() ? w.x0_guess : w.arrival_state, w.theta_guess);
   if (!w.start_from_measurements) return X;
@@ -312,10 +326,21 @@ Matrix LeastSquaresForm::ThetaInformation(const Matrix& X, const ConstVectorRef&
       B.rightCols(q) = -F.rightCols(q);
       B = w.process_weight.asDiagonal() * B;
       BtB.noalias() = B.transpose() * B;
+      if (t == 0)  // known components of x_0 are not unknowns: their rows and columns go
+        for (int i : w.known_initial_states) {
+          BtB.row(i).setZero();
+          BtB.col(i).setZero();
+        }
       S += BtB.topLeftCorner(n, n);
       g += BtB.topRightCorner(n, q);
       information += BtB.bottomRightCorner(q, q);
     }
+    if (t == 0)
+      for (int i : w.known_initial_states) {
+        S.row(i).setZero();
+        S.col(i).setZero();
+        g.row(i).setZero();
+      }
     // S is positive semidefinite; a direction the data do not see (no measurement, no arrival
     // cost, a singular F_x) carries no information about θ either: a pseudo-inverse.
     const Eigen::SelfAdjointEigenSolver<Matrix> eigen(S);
@@ -359,6 +384,7 @@ Problem LeastSquaresForm::ShootingProblem() const {
     lower.head(np_) = w.theta_bounds.lower;
     upper.head(np_) = w.theta_bounds.upper;
   }
+  for (int i : w.known_initial_states) lower[np_ + i] = upper[np_ + i] = w.x0_guess[i];
   def.theta_bounds = Bounds::Box(lower, upper);
   // w_t = x̃_{t+1} − F_t(x̃_t; θ guess): the rollout of (θ guess, x̃_0, w) is the start x̃ (zero
   // when x̃ is the plain rollout); states-as-variables solvers take x̃ itself.

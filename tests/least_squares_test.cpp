@@ -16,6 +16,7 @@
 #include "ocp/autodiff.h"
 #include "problems/alpha_pinene.h"
 #include "problems/pendulum.h"
+#include "sqp/sqp_solver.h"
 
 namespace ocp {
 namespace {
@@ -359,6 +360,57 @@ TEST(LeastSquares, ARootPriorWithDiagonalRootIsTheDiagonalPrior) {
   EXPECT_NEAR(LeastSquaresForm(root).Objective(cd.states, cd.theta.head(3)), cd.cost, 1e-10 * cd.cost);
 }
 
+// A window whose x_0 is partly known (the angle, set by the experiment): every form holds that
+// component at its value and they reach the same estimate, which differs from the one with x_0
+// wholly unknown. θ's information then is that of a window whose arrival cost pins the known
+// component (a weight of 1e6: the limit, to its precision).
+TEST(LeastSquares, KnownInitialStatesAreHeldByEveryForm) {
+  EstimationWindow w = PendulumWindow(0.01, 7);
+  const SolveReport free = CeresEstimator(LeastSquaresForm(w)).Solve();
+  w.x0_guess = (Vector(2) << 0.4, -0.1).finished();  // the angle known; the rate a guess
+  w.known_initial_states = {0};
+  const LeastSquaresForm form(w);
+  EXPECT_EQ(form.StartStates()(0, 0), 0.4);
+  w.start_from_measurements = true;
+  EXPECT_EQ(LeastSquaresForm(w).StartStates()(0, 0), 0.4);
+  w.start_from_measurements = false;
+  CeresEstimatorOptions shooting_options;
+  shooting_options.formulation = CeresEstimatorOptions::Formulation::kSingleShooting;
+  PddpOptions po;
+  po.gradient_tolerance = 1e-12;
+  IpoptOptions io;
+  io.tolerance = 1e-12;
+  SqpOptions so;
+  so.tolerance = 1e-10;
+  const Problem shooting = form.ShootingProblem();
+  const SolveReport ceres = CeresEstimator(form).Solve(), ceres_shooting = CeresEstimator(form, shooting_options).Solve(),
+                    pddp = PddpSolver(shooting, po).Solve(), ipopt = IpoptSolver(shooting, io).Solve(),
+                    sqp = SqpSolver(shooting, so).Solve();
+  ASSERT_EQ(free.status, SolveStatus::kConverged) << free.reason;
+  for (const SolveReport* r : {&ceres, &pddp, &ipopt, &sqp}) {
+    ASSERT_EQ(r->status, SolveStatus::kConverged) << r->solver << ": " << r->reason;
+    EXPECT_EQ(r->theta[3], 0.4) << r->solver;  // θ' = (m, l, b, x_0)
+    EXPECT_NEAR(r->cost, ceres.cost, 1e-8 * ceres.cost) << r->solver;
+    for (int i = 0; i < 5; ++i)
+      EXPECT_NEAR(r->theta[i], ceres.theta[i], 1e-5 * std::max(1e-2, std::abs(ceres.theta[i]))) << r->solver << " " << i;
+  }
+  // Single shooting is the exact-model limit of the same window: the same x_0 rule, another cost.
+  ASSERT_EQ(ceres_shooting.status, SolveStatus::kConverged) << ceres_shooting.reason;
+  EXPECT_EQ(ceres_shooting.theta[3], 0.4);
+  EXPECT_NE(free.theta[3], 0.4);  // the free estimate of the angle fits the noise...
+  EXPECT_GT(ceres.cost, free.cost);  // ...which holding it at the truth costs
+  EstimationWindow pinned = w;
+  pinned.known_initial_states.clear();
+  pinned.arrival_state = w.x0_guess;
+  pinned.arrival_weight << 1e6, 0.0;
+  const Vector theta = ceres.theta.head(3);
+  const Matrix known = LeastSquaresForm(w).ThetaInformation(ceres.states, theta);
+  const Matrix limit = LeastSquaresForm(pinned).ThetaInformation(ceres.states, theta);
+  EXPECT_LT((known - limit).norm(), 1e-5 * limit.norm());
+  const Matrix unknown_x0 = LeastSquaresForm(PendulumWindow(0.01, 7)).ThetaInformation(ceres.states, theta);
+  EXPECT_GT((known - unknown_x0).norm(), 1e-3 * known.norm());  // knowing x_0 adds information
+}
+
 TEST(LeastSquares, BadWindowsNameTheField) {
   auto field_of = [](const EstimationWindow& w) {
     try {
@@ -383,6 +435,14 @@ TEST(LeastSquares, BadWindowsNameTheField) {
   w = PendulumWindow(0.0, 1);
   w.process_weight.setZero();
   EXPECT_EQ(field_of(w), "process_weight");
+  w = PendulumWindow(0.0, 1);
+  w.known_initial_states = {2};
+  EXPECT_EQ(field_of(w), "known_initial_states");
+  w.known_initial_states = {1, 1};
+  EXPECT_EQ(field_of(w), "known_initial_states");
+  w.known_initial_states = {1};
+  w.x0_guess = Vector();
+  EXPECT_EQ(field_of(w), "x0_guess");
   // θ bounds are checked as the Problem's: one side alone (the Ceres clamp read the empty side
   // and crashed), lower > upper, NaN, a side no value satisfies.
   const int np = static_cast<int>(w.theta_guess.size());

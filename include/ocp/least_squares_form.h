@@ -45,6 +45,10 @@ struct EstimationWindow {
   Bounds theta_bounds;             // on θ (empty: unbounded)
   Vector theta_guess;              // starting θ, size np
   Vector x0_guess;                 // starting x_0, size nx (empty: x̄_0)
+  // Components of x_0 that are known rather than estimated (e.g. a position set by the
+  // experiment), held at x0_guess's values (which must be given then) by every form: Ceres
+  // keeps them constant, the shooting form bounds θ' there to lower = upper. Indices, each once.
+  std::vector<int> known_initial_states;
   double time_step = 0.0;          // seconds per stage, for plots and reports (0: untimed)
   // Where every solver starts (LeastSquaresForm::StartStates): false, the rollout of the x_0
   // guess under θ guess with w = 0; true, the measurements — the measured components at the
@@ -95,6 +99,7 @@ class LeastSquaresForm {
   Vector InitialStateOf(const ConstVectorRef& theta_prime) const { return theta_prime.tail(nx_); }
 
  private:
+  Matrix MeasuredStartStates() const;  // StartStates before the known components of x_0 are set
   EstimationWindow window_;
   int nx_ = 0, nu_ = 0, np_ = 0;
   std::vector<int> selection_;

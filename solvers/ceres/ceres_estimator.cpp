@@ -237,11 +237,18 @@ double MaxGradientCosine(ceres::Problem& problem) {
   double worst = 0.0;
   int j = 0;
   for (double* block : options.parameter_blocks) {
-    const int size = problem.ParameterBlockSize(block);
+    // A block with a manifold (x_0 with known components) has its tangent size of entries here,
+    // and no bounds.
+    const int size = problem.ParameterBlockTangentSize(block);
+    const bool bounded = size == problem.ParameterBlockSize(block);
     for (int i = 0; i < size; ++i, ++j) {
       const double g = gradient[j];
       if (!std::isfinite(g) || !std::isfinite(column_norm2[j])) return std::numeric_limits<double>::quiet_NaN();
-      if (g == 0.0 || column_norm2[j] == 0.0) continue;
+      if (g == 0.0 || column_norm2[j] == 0.0 || problem.IsParameterBlockConstant(block)) continue;
+      if (!bounded) {
+        worst = std::max(worst, std::abs(g) / (std::sqrt(column_norm2[j]) * r_norm));
+        continue;
+      }
       // Descent moves along -g: held by a lower bound when g > 0, by an upper one when g < 0.
       if (g > 0.0 && block[i] <= problem.GetParameterLowerBound(block, i)) continue;
       if (g < 0.0 && block[i] >= problem.GetParameterUpperBound(block, i)) continue;
@@ -350,6 +357,15 @@ SolveReport CeresEstimator::SolveUnchecked(const Matrix& states, const Vector& t
       }
   }
   AddWindowResiduals(form_, options_, shooting, X, theta, problem);
+  // Known components of x_0 are held at their values (StartStates has set them; a warm start
+  // given here may not have).
+  if (!w.known_initial_states.empty()) {
+    for (int i : w.known_initial_states) X(i, 0) = w.x0_guess[i];
+    if (static_cast<int>(w.known_initial_states.size()) == nx)
+      problem.SetParameterBlockConstant(X.col(0).data());
+    else
+      problem.SetManifold(X.col(0).data(), new ceres::SubsetManifold(nx, w.known_initial_states));
+  }
 
   ceres::Solver::Options o;
   std::string upper = options_.linear_solver;
