@@ -26,3 +26,6 @@ target_link_libraries(sto_report PRIVATE ocp_tasks ocp_solvers ocp_warnings)
 
 add_executable(adaptive_mpc_benchmark adaptive_mpc_benchmark.cpp)
 target_link_libraries(adaptive_mpc_benchmark PRIVATE ocp_mpc ocp_warnings)
+
+add_executable(closed_loop_data closed_loop_data.cpp)
+target_link_libraries(closed_loop_data PRIVATE ocp_mpc ocp_warnings)

@@ -20,6 +20,8 @@ from collections import defaultdict
 DATA_THETA = {
     "pendulum_window": [1.0, 1.0, 0.1],
     "cartpole_window": [1.0, 0.1, 0.5],
+    "quadrotor_window": [0.6, 0.225, 5.5e-3, 5.2e-3, 9.5e-3],
+    "cartpole_mpc_window": [1.0, 0.4, 0.8],  # the closed loop's plant
     "alpha_pinene": [5.92585, 2.96340, 2.04728, 27.4468, 3.99795],
 }
 

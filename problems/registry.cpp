@@ -38,6 +38,12 @@ const std::vector<TaskInfo>& AllTasks() {
        MakePendulumWindowTask},
       {"cartpole_window", "MHE window: cart-pole theta = (m_c, m_p, l) and x_0 from noisy states (sigma 0.01), H stages of 0.02 s",
        MakeCartpoleWindowTask},
+      {"quadrotor_window", "MHE window: quadrotor theta = (m, l, Ixx, Iyy, Izz) and x_0 from noisy states (sigma 0.01) under "
+       "known thrusts, H stages of 0.02 s; a prior on the arm length",
+       MakeQuadrotorWindowTask},
+      {"cartpole_mpc_window", "MHE window cut from a closed-loop adaptive-MPC run (data/cartpole_closed_loop.csv): cart-pole "
+       "theta and x_0 from the last H steps of noisy measurements and applied controls",
+       MakeCartpoleClosedLoopWindowTask},
       {"alpha_pinene", "COPS alpha-pinene kinetics fit (Box et al. 1973 data): 5 rate constants; published SSQ 19.872",
        MakeAlphaPineneTask,
        {AlphaPineneConstants{}.published_sum_of_squares / 2.0, "COPS 3.0: sum of squares 19.872, the cost is half of it"}},

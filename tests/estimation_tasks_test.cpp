@@ -6,7 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <random>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "problems/estimation_windows.h"
 #include "problems/registry.h"
@@ -19,11 +23,14 @@ struct Case {
   const char* name;
   EstimationWindow (*make)(const tasks::EstimationWindowOptions&);
   Vector theta_true;
+  double theta_scale;  // θ's smallest scale: tolerances are relative to max(scale, |θ_i|)
 };
 
 std::vector<Case> Windows() {
-  return {{"pendulum_window", tasks::MakePendulumWindow, (Vector(3) << 1.0, 1.0, 0.1).finished()},
-          {"cartpole_window", tasks::MakeCartpoleWindow, (Vector(3) << 1.0, 0.1, 0.5).finished()}};
+  return {{"pendulum_window", tasks::MakePendulumWindow, (Vector(3) << 1.0, 1.0, 0.1).finished(), 1.0},
+          {"cartpole_window", tasks::MakeCartpoleWindow, (Vector(3) << 1.0, 0.1, 0.5).finished(), 1.0},
+          {"quadrotor_window", tasks::MakeQuadrotorWindow,
+           (Vector(5) << 0.6, 0.225, 5.5e-3, 5.2e-3, 9.5e-3).finished(), 5e-3}};
 }
 
 const char* kFullStateSolvers[] = {"pddp", "pddp-gn", "ipopt", "sqp", "ceres"};
@@ -39,11 +46,13 @@ TEST(EstimationTasks, ExactDataGiveTheDatasThetaInEverySolver) {
       const SolveReport r = RunSolver(solver, problem, {});
       ASSERT_EQ(r.status, SolveStatus::kConverged) << c.name << " " << solver << ": " << r.reason;
       EXPECT_LT(r.cost, 1e-12) << c.name << " " << solver;
-      for (int i = 0; i < 3; ++i) EXPECT_NEAR(r.theta(i), c.theta_true(i), 1e-6) << c.name << " " << solver << " theta " << i;
+      for (int i = 0; i < c.theta_true.size(); ++i)
+        EXPECT_NEAR(r.theta(i), c.theta_true(i), 1e-6 * std::max(c.theta_scale, c.theta_true(i))) << c.name << " " << solver << " theta " << i;
     }
     const SolveReport shooting = RunSolver("ceres-single-shooting", problem, {});
     ASSERT_EQ(shooting.status, SolveStatus::kConverged) << c.name << ": " << shooting.reason;
-    for (int i = 0; i < 3; ++i) EXPECT_NEAR(shooting.theta(i), c.theta_true(i), 1e-6) << c.name << " theta " << i;
+    for (int i = 0; i < c.theta_true.size(); ++i)
+      EXPECT_NEAR(shooting.theta(i), c.theta_true(i), 1e-6 * std::max(c.theta_scale, c.theta_true(i))) << c.name << " theta " << i;
   }
 }
 
@@ -56,11 +65,66 @@ TEST(EstimationTasks, NoisyWindowsGiveOneEstimateAcrossSolvers) {
       const SolveReport r = RunSolver(solver, problem, {});
       ASSERT_EQ(r.status, SolveStatus::kConverged) << c.name << " " << solver << ": " << r.reason;
       EXPECT_NEAR(r.cost, reference.cost, 1e-8 * reference.cost) << c.name << " " << solver;
-      for (int i = 0; i < 3; ++i) EXPECT_NEAR(r.theta(i), reference.theta(i), 1e-5) << c.name << " " << solver << " theta " << i;
+      for (int i = 0; i < c.theta_true.size(); ++i)
+        EXPECT_NEAR(r.theta(i), reference.theta(i), 1e-5 * std::max(c.theta_scale, std::abs(reference.theta(i))))
+            << c.name << " " << solver << " theta " << i;
       // Noise of σ = 0.01 leaves the estimate within a few per cent of the data's θ.
-      for (int i = 0; i < 3; ++i) EXPECT_NEAR(r.theta(i), c.theta_true(i), 0.05 * c.theta_true(i) + 0.02) << c.name;
+      for (int i = 0; i < c.theta_true.size(); ++i)
+        EXPECT_NEAR(r.theta(i), c.theta_true(i), 0.05 * c.theta_true(i) + 0.02 * c.theta_scale) << c.name << " theta " << i;
     }
   }
+}
+
+// The closed-loop window: its data are the scenario's plant run (x_{k+1} = F(x_k, u_k; θ_plant)
+// exactly, y − x of σ ≈ 0.01) and the window is the file's last H steps; the full-state solvers
+// agree on it at H = 20 (a balanced pole: the prior carries θ) and at H = 200 (the swing-up in
+// view: θ within 10 % of the plant's).
+TEST(EstimationTasks, ClosedLoopWindowIsTheRunsDataAndSolversAgreeOnIt) {
+  std::ifstream in(std::string(OCPBENCH_SOURCE_DIR) + "/data/cartpole_closed_loop.csv");
+  ASSERT_TRUE(in);
+  std::vector<std::vector<double>> rows;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#' || line[0] == 's') continue;
+    std::vector<double> row;
+    std::stringstream fields(line);
+    for (std::string f; std::getline(fields, f, ',');) row.push_back(f.empty() ? NAN : std::stod(f));
+    rows.push_back(row);
+  }
+  ASSERT_EQ(rows.size(), 221u);
+  const EstimationWindow w = tasks::MakeCartpoleClosedLoopWindow(20);
+  const Vector theta_plant = (Vector(3) << 1.0, 0.4, 0.8).finished();
+  double noise2 = 0.0;
+  Vector next(4);
+  for (size_t k = 0; k < rows.size(); ++k) {
+    const Eigen::Map<const Vector> y(&rows[k][2], 4), x(&rows[k][6], 4);
+    noise2 += (y - x).squaredNorm();
+    if (k + 1 == rows.size()) break;
+    w.dynamics[0]->Evaluate(x, Vector::Constant(1, rows[k][1]), theta_plant, next);
+    EXPECT_LT((next - Eigen::Map<const Vector>(&rows[k + 1][6], 4)).lpNorm<Eigen::Infinity>(), 1e-12) << "step " << k;
+  }
+  const double sigma = std::sqrt(noise2 / (4.0 * rows.size()));
+  EXPECT_GT(sigma, 0.009);
+  EXPECT_LT(sigma, 0.011);
+  for (int j = 0; j <= 20; ++j)
+    EXPECT_EQ(w.measurements(1, j), rows[200 + j][3]) << j;
+  EXPECT_EQ(w.controls(0, 19), rows[219][1]);
+  for (int H : {20, 200}) {
+    const Problem problem = tasks::FindTask("cartpole_mpc_window").make({H});
+    const SolveReport reference = RunSolver("ceres", problem, {});
+    ASSERT_EQ(reference.status, SolveStatus::kConverged) << H << ": " << reference.reason;
+    for (const char* solver : kFullStateSolvers) {
+      const SolveReport r = RunSolver(solver, problem, {});
+      ASSERT_EQ(r.status, SolveStatus::kConverged) << H << " " << solver << ": " << r.reason;
+      EXPECT_NEAR(r.cost, reference.cost, 1e-8 * reference.cost) << H << " " << solver;
+      for (int i = 0; i < 3; ++i)
+        EXPECT_NEAR(r.theta(i), reference.theta(i), 1e-5 * std::max(1.0, std::abs(reference.theta(i))))
+            << H << " " << solver << " theta " << i;
+    }
+    if (H == 200) {
+      for (int i = 0; i < 3; ++i) EXPECT_NEAR(reference.theta(i), theta_plant(i), 0.1 * theta_plant(i)) << i;
+    }
+  }
+  EXPECT_THROW(tasks::MakeCartpoleClosedLoopWindow(221), InvalidProblemError);
 }
 
 // The COPS α-pinene fit as a CLI task: every solver that converges reaches the reference sum of
