@@ -129,10 +129,11 @@ TEST(EstimationTasks, ClosedLoopWindowIsTheRunsDataAndSolversAgreeOnIt) {
 
 // The COPS α-pinene fit as a CLI task: every solver that converges reaches the reference sum of
 // squares 19.87216693 (published 19.872). The SQP gets there by Ipopt's acceptable-level rule:
-// round-off holds its dual infeasibility at 4.5e-8 (gradients of order 1e6), above 1e-8.
+// round-off holds its dual infeasibility at 4.5e-8 (gradients of order 1e6), above 1e-8; Ipopt
+// stops there on a tiny search direction, at a point within acceptable_tol.
 TEST(EstimationTasks, AlphaPineneReachesTheReferenceFitInEverySolver) {
   const Problem problem = tasks::FindTask("alpha_pinene").make({});
-  for (const char* solver : {"pddp", "pddp-gn", "sqp", "ceres", "ceres-single-shooting"}) {
+  for (const char* solver : {"pddp", "pddp-gn", "ipopt", "sqp", "ceres", "ceres-single-shooting"}) {
     const SolveReport r = RunSolver(solver, problem, {});
     ASSERT_EQ(r.status, SolveStatus::kConverged) << solver << ": " << r.reason;
     EXPECT_NEAR(2.0 * r.cost, 19.87216693, 2e-5) << solver;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iterator>
 #include <limits>
 
@@ -118,12 +119,15 @@ class TranscriptionTnlp final : public Ipopt::TNLP {
     if (cq != nullptr) {
       dual_infeasibility_ = cq->unscaled_curr_dual_infeasibility(Ipopt::NORM_MAX);
       constraint_violation_ = cq->unscaled_curr_nlp_constraint_violation(Ipopt::NORM_MAX);
+      nlp_error_ = cq->curr_nlp_error();
     }
   }
 
   const Vector& solution() const { return solution_; }
   double objective() const { return objective_; }
   double dual_infeasibility() const { return dual_infeasibility_; }
+  double constraint_violation() const { return constraint_violation_; }
+  double nlp_error() const { return nlp_error_; }  // scaled: what "tol" is compared with
   double eval_seconds() const { return eval_seconds_; }
 
  private:
@@ -134,6 +138,7 @@ class TranscriptionTnlp final : public Ipopt::TNLP {
   double objective_ = std::numeric_limits<double>::quiet_NaN();
   double dual_infeasibility_ = std::numeric_limits<double>::quiet_NaN();
   double constraint_violation_ = std::numeric_limits<double>::quiet_NaN();
+  double nlp_error_ = std::numeric_limits<double>::quiet_NaN();
   double eval_seconds_ = 0.0;
 };
 
@@ -261,6 +266,20 @@ SolveReport IpoptSolver::SolveUnchecked(const Matrix& initial_controls, const Ve
   Ipopt::SmartPtr<TranscriptionTnlp> nlp = new TranscriptionTnlp(form, z0, !options_.optimize_parameters, report, start);
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
   report.status = MapStatus(status, &report.reason);
+  // Ipopt stops on a tiny step where round-off holds the KKT error above tol (measured on
+  // alpha_pinene: scaled error 4.5e-8 with gradients of order 1e6). A point that meets
+  // acceptable_tol and the strict constraint tolerance is what Ipopt would call acceptable had it
+  // stayed there for acceptable_iter iterations: converged, saying so; any other is not.
+  if (status == Ipopt::Search_Direction_Becomes_Too_Small && nlp->nlp_error() <= options_.acceptable_tolerance &&
+      nlp->constraint_violation() <= options_.constraint_tolerance) {
+    char words[200];
+    std::snprintf(words, sizeof words,
+                  "Ipopt: search direction too small at an acceptable point (scaled KKT error %.2g <= "
+                  "acceptable_tol, constraint violation %.2g)",
+                  nlp->nlp_error(), nlp->constraint_violation());
+    report.status = SolveStatus::kConverged;
+    report.reason = words;
+  }
   report.timing.total_s = SecondsSince(start);
   report.timing.derivatives_s = nlp->eval_seconds();
   report.timing.backward_s = report.timing.total_s - report.timing.derivatives_s;  // KKT factorisation and the rest

@@ -13,7 +13,10 @@ namespace ocp {
 
 struct IpoptOptions {
   double tolerance = 1e-8;              // Ipopt "tol": scaled NLP error at convergence
-  double acceptable_tolerance = 1e-6;   // "acceptable_tol": reported as converged (acceptable) if stuck there
+  // "acceptable_tol": reported as converged (acceptable) if stuck there — Ipopt's acceptable
+  // level, and also a stop on a tiny search direction at a point this close (with the
+  // constraints within constraint_tolerance), which Ipopt itself calls a failure.
+  double acceptable_tolerance = 1e-6;
   double constraint_tolerance = 1e-8;   // "constr_viol_tol": absolute max defect at convergence
   int max_iterations = 3000;            // "max_iter"
   int print_level = 0;                  // "print_level": 0 silent ... 12 everything
