@@ -12,8 +12,9 @@
 //                                 worst (second half) relative θ error, solve time per step
 //                                 (median, 95th percentile, max) [ms], its estimation part
 //                                 (median), the control rate 1 / p95 [Hz], estimator failures,
-//                                 the estimation part's p95 [ms] and the median Ceres iterations
-//                                 per MHE window (two-stage controller)
+//                                 the estimation part's p95 [ms], the median Ceres iterations
+//                                 per MHE window (two-stage controller), the planning part
+//                                 (median of the step time less its estimation part) [ms]
 //   <dir>/adaptive_mpc_trace.csv  run, controller, step, time, x, u, theta (space-separated
 //                                 vectors), solve_ms, estimation_ms, status (variant "full" only)
 // Plots: bench/plot_adaptive.py. Usage: adaptive_mpc_benchmark [dir, default results] [run name
@@ -38,7 +39,7 @@ int main(int argc, char** argv) {
   }
   table << "run,controller,variant,success,cost,final_theta_error,theta_error_second_half,solve_ms_median,"
            "solve_ms_p95,solve_ms_max,estimation_ms_median,control_rate_hz,estimator_failures,estimation_ms_p95,"
-           "estimator_iterations_median\n";
+           "estimator_iterations_median,planning_ms_median\n";
   trace << "run,controller,step,time,x,u,theta,solve_ms,estimation_ms,status\n";
   struct Run {
     std::string name;
@@ -99,7 +100,7 @@ int main(int argc, char** argv) {
               << r.final_theta_error << "," << r.theta_error_second_half << "," << r.solve_ms_median << ","
               << r.solve_ms_p95 << "," << r.solve_ms_max << "," << r.estimation_ms_median << ","
               << (r.solve_ms_p95 > 0.0 ? 1e3 / r.solve_ms_p95 : 0.0) << "," << r.estimator_failures << ","
-              << r.estimation_ms_p95 << "," << r.estimator_iterations_median << "\n";
+              << r.estimation_ms_p95 << "," << r.estimator_iterations_median << "," << r.planning_ms_median << "\n";
         if (budget.iterations > 0 || budget.cold_mhe) continue;
         for (const auto& s : r.trace) {
           trace << run.name << "," << r.controller << "," << s.step << "," << s.time << "," << join(s.x) << ","

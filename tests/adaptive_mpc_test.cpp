@@ -77,6 +77,8 @@ TEST(AdaptiveMpc, ArrivalInformationHoldsTheEstimateWhenThePoleIsBalanced) {
     EXPECT_LE(r.solve_ms_median, r.solve_ms_p95) << r.controller;
     EXPECT_LE(r.solve_ms_p95, r.solve_ms_max) << r.controller;
     EXPECT_GT(r.estimation_ms_median, 0.0) << r.controller;
+    EXPECT_GT(r.planning_ms_median, 0.0) << r.controller;
+    EXPECT_EQ(r.estimator_iterations_median > 0.0, controller == AdaptiveController::kTwoStage) << r.controller;
     s.carry_theta_information = false;
     const ClosedLoopResult without = RunClosedLoop(s, controller);
     EXPECT_GT(WorstThetaError(s, without, s.steps / 2), 0.5) << r.controller << ": the case this test is about";

@@ -365,6 +365,9 @@ ClosedLoopResult RunClosedLoop(const AdaptiveMpcScenario& s, AdaptiveController 
   result.solve_ms_max = Quantile(solve_ms, 1.0);
   result.estimation_ms_median = Quantile(estimation_ms, 0.5);
   result.estimation_ms_p95 = Quantile(estimation_ms, 0.95);
+  std::vector<double> planning_ms(solve_ms.size());
+  for (size_t i = 0; i < solve_ms.size(); ++i) planning_ms[i] = solve_ms[i] - estimation_ms[i];
+  result.planning_ms_median = Quantile(planning_ms, 0.5);
   result.estimator_iterations_median = Quantile(mhe_iterations, 0.5);
   return result;
 }

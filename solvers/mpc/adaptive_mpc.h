@@ -98,6 +98,7 @@ struct ClosedLoopResult {
   double theta_error_second_half = 0.0;
   double solve_ms_median = 0.0, solve_ms_p95 = 0.0, solve_ms_max = 0.0;  // per step, nearest-rank quantiles
   double estimation_ms_median = 0.0, estimation_ms_p95 = 0.0;
+  double planning_ms_median = 0.0;  // per step, the rest: planning (solve_ms − estimation_ms)
   double estimator_iterations_median = 0.0;  // Ceres iterations per MHE window (two-stage; else 0)
   int estimator_failures = 0;   // steps that kept the previous estimate
   std::vector<ClosedLoopStep> trace;
