@@ -93,6 +93,7 @@ add_library(ocp_tasks
   problems/cartpole_estimation.cpp
   problems/cartpole_sto.cpp
   problems/catalyst_mixing.cpp
+  problems/data_file.cpp
   problems/estimation_windows.cpp
   problems/lift_cruise.cpp
   problems/lqr.cpp
@@ -171,7 +172,8 @@ install(TARGETS ocp ocp_tasks ocp_solvers ocp_mpc ocp_warnings EXPORT ocpbenchTa
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ocp DESTINATION include)
 install(DIRECTORY problems DESTINATION include/ocpbench FILES_MATCHING PATTERN "*.h"
-        PATTERN "mujoco_runtime.h" EXCLUDE)  # internal to ocp_tasks (needs MuJoCo's headers)
+        PATTERN "mujoco_runtime.h" EXCLUDE  # internal to ocp_tasks (needs MuJoCo's headers)
+        PATTERN "data_file.h" EXCLUDE)      # internal to ocp_tasks
 install(DIRECTORY solvers DESTINATION include/ocpbench FILES_MATCHING PATTERN "*.h")
 install(EXPORT ocpbenchTargets NAMESPACE ocpbench:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ocpbench)
 configure_package_config_file(cmake/ocpbenchConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/ocpbenchConfig.cmake

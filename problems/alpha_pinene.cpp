@@ -2,11 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "ocp/autodiff.h"
+#include "problems/data_file.h"
 
 #ifndef OCPBENCH_DATA_DIR
 #define OCPBENCH_DATA_DIR "data"
@@ -33,25 +32,12 @@ struct PineneKinetics {
 
 EstimationWindow MakeAlphaPineneWindow(const std::string& csv_path, int stages, Integrator integrator) {
   const std::string path = csv_path.empty() ? std::string(OCPBENCH_DATA_DIR) + "/alpha_pinene.csv" : csv_path;
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read the alpha-pinene data '" + path + "'");
   std::vector<double> times;
   std::vector<Vector> samples;
-  std::string line;
-  int number = 0;
-  bool header = false;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.empty() || line[0] == '#') continue;
-    if (!header) {
-      header = true;  // time,y1..y5
-      continue;
-    }
-    std::stringstream fields(line);
-    std::string field;
+  for (const DataRow& row : ReadDataRows(path, "alpha-pinene data")) {  // time,y1..y5
+    if (row.fields.size() != 6) throw std::runtime_error(path + ":" + std::to_string(row.line) + ": expected 6 fields");
     std::vector<double> values;
-    while (std::getline(fields, field, ',')) values.push_back(std::stod(field));
-    if (values.size() != 6) throw std::runtime_error(path + ":" + std::to_string(number) + ": expected 6 fields");
+    for (const std::string& field : row.fields) values.push_back(std::stod(field));
     times.push_back(values[0]);
     samples.push_back(Eigen::Map<const Vector>(values.data() + 1, 5));
   }

@@ -1,16 +1,15 @@
 #include "problems/estimation_windows.h"
 
 #include <cmath>
-#include <fstream>
 #include <functional>
 #include <random>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "ocp/autodiff.h"
 #include "problems/alpha_pinene.h"
+#include "problems/data_file.h"
 #include "problems/cartpole.h"
 #include "problems/pendulum.h"
 #include "problems/quadrotor.h"
@@ -141,29 +140,16 @@ EstimationWindow MakeQuadrotorWindow(const EstimationWindowOptions& options) {
 EstimationWindow MakeCartpoleClosedLoopWindow(int horizon, Integrator integrator, const std::string& csv_path) {
   const std::string path =
       csv_path.empty() ? std::string(OCPBENCH_DATA_DIR) + "/cartpole_closed_loop.csv" : csv_path;
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read the closed-loop data '" + path + "'");
   std::vector<double> u;
   std::vector<Vector> y;
-  std::string line;
-  int number = 0;
-  bool header = true;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.empty() || line[0] == '#') continue;
-    if (header) {  // the column names
-      header = false;
-      continue;
-    }
-    std::vector<std::string> fields;
-    std::stringstream row(line);
-    for (std::string field; std::getline(row, field, ',');) fields.push_back(field);
-    if (fields.size() != 10) throw std::runtime_error(path + ":" + std::to_string(number) + ": expected 10 fields");
-    if (std::stoi(fields[0]) != static_cast<int>(y.size()))
-      throw std::runtime_error(path + ":" + std::to_string(number) + ": steps must count up from 0");
-    if (!fields[1].empty()) u.push_back(std::stod(fields[1]));
+  for (const DataRow& row : ReadDataRows(path, "closed-loop data")) {  // step,u,y0..y3,x0..x3
+    const std::string where = path + ":" + std::to_string(row.line);
+    if (row.fields.size() != 10) throw std::runtime_error(where + ": expected 10 fields");
+    if (std::stoi(row.fields[0]) != static_cast<int>(y.size()))
+      throw std::runtime_error(where + ": steps must count up from 0");
+    if (!row.fields[1].empty()) u.push_back(std::stod(row.fields[1]));
     Vector yk(4);
-    for (int i = 0; i < 4; ++i) yk[i] = std::stod(fields[2 + i]);
+    for (int i = 0; i < 4; ++i) yk[i] = std::stod(row.fields[2 + i]);
     y.push_back(yk);
   }
   const int steps = static_cast<int>(u.size());
@@ -198,26 +184,18 @@ EstimationWindow MakeCartpoleClosedLoopWindow(int horizon, Integrator integrator
   return w;
 }
 
-Problem MakePendulumWindowTask(const TaskOptions& options) {
+namespace {
+Problem WindowTask(EstimationWindow (*make)(const EstimationWindowOptions&), const TaskOptions& options) {
   EstimationWindowOptions o;
   o.horizon = options.horizon;
   o.integrator = options.integrator;
-  return LeastSquaresForm(MakePendulumWindow(o)).ShootingProblem();
+  return LeastSquaresForm(make(o)).ShootingProblem();
 }
+}  // namespace
 
-Problem MakeCartpoleWindowTask(const TaskOptions& options) {
-  EstimationWindowOptions o;
-  o.horizon = options.horizon;
-  o.integrator = options.integrator;
-  return LeastSquaresForm(MakeCartpoleWindow(o)).ShootingProblem();
-}
-
-Problem MakeQuadrotorWindowTask(const TaskOptions& options) {
-  EstimationWindowOptions o;
-  o.horizon = options.horizon;
-  o.integrator = options.integrator;
-  return LeastSquaresForm(MakeQuadrotorWindow(o)).ShootingProblem();
-}
+Problem MakePendulumWindowTask(const TaskOptions& options) { return WindowTask(MakePendulumWindow, options); }
+Problem MakeCartpoleWindowTask(const TaskOptions& options) { return WindowTask(MakeCartpoleWindow, options); }
+Problem MakeQuadrotorWindowTask(const TaskOptions& options) { return WindowTask(MakeQuadrotorWindow, options); }
 
 Problem MakeCartpoleClosedLoopWindowTask(const TaskOptions& options) {
   return LeastSquaresForm(MakeCartpoleClosedLoopWindow(options.horizon, options.integrator)).ShootingProblem();
