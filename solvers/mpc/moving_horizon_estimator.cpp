@@ -66,7 +66,7 @@ void MovingHorizonEstimator::Push(const Vector& u, const Vector& y) {
   }
 }
 
-EstimationWindow MovingHorizonEstimator::MakeWindow(int h, Matrix* start) const {
+EstimationWindow MovingHorizonEstimator::MakeWindow(int h, Matrix* start, bool* warm_started) const {
   const int first = step_ - h;
   EstimationWindow w;
   w.name = options_.name;
@@ -81,7 +81,9 @@ EstimationWindow MovingHorizonEstimator::MakeWindow(int h, Matrix* start) const 
     }
   // The warm start: the previous solution from this window's first step on, then the model.
   const int offset = first - previous_first_;
-  const bool warm = options_.warm_start && previous_first_ >= 0 && offset >= 0 && offset < previous_states_.cols();
+  const bool overlaps = previous_first_ >= 0 && offset >= 0 && offset < previous_states_.cols();
+  const bool warm = options_.warm_start && overlaps;
+  *warm_started = warm;
   Matrix& X = *start;
   X.resize(nx_, h + 1);
   int filled = 0;
@@ -105,8 +107,7 @@ EstimationWindow MovingHorizonEstimator::MakeWindow(int h, Matrix* start) const 
     }
   }
   // x̄: only once stages have left (a growing window still holds all the data of the one before).
-  const bool have_arrival = options_.state_arrival_weight.size() && previous_first_ >= 0 && offset >= 1 &&
-                            offset < previous_states_.cols();
+  const bool have_arrival = options_.state_arrival_weight.size() && overlaps && offset >= 1;
   w.arrival_state = have_arrival ? Vector(previous_states_.col(offset)) : Vector(X.col(0));
   w.arrival_weight = have_arrival ? options_.state_arrival_weight : Vector(Vector::Zero(nx_));
   w.measurement_weight = options_.measurement_weight;
@@ -132,9 +133,7 @@ const MheWindowReport& MovingHorizonEstimator::Estimate() {
   }
   report.horizon = h;
   Matrix start;
-  EstimationWindow w = MakeWindow(h, &start);
-  report.warm_started = options_.warm_start && previous_first_ >= 0 && step_ - h - previous_first_ >= 0 &&
-                        step_ - h - previous_first_ < previous_states_.cols();
+  EstimationWindow w = MakeWindow(h, &start, &report.warm_started);
   const auto solve_start = Clock::now();
   const SolveReport fit = CeresEstimator(LeastSquaresForm(w), options_.solver).Solve(start, theta_);
   report.solve_ms = 1e3 * SecondsSince(solve_start);

@@ -35,6 +35,10 @@ struct MovingHorizonEstimatorOptions {
   Vector process_weight;           // W_w, size nx
   // W_0, size nx, on the window's first state against the previous window's estimate of it;
   // empty: no arrival cost on the state (the window's first measurement alone anchors it).
+  // Measured on the closed-loop cart-pole scenarios (every state measured): W_0 = W_y changed
+  // little under noise (θ within 3.3 % instead of 3.4 %) and slowed the recovery from a payload
+  // drop (28 % error over the second half instead of 0.03 %: the estimate made under the old θ
+  // holds the state), so the scenarios leave it empty.
   Vector state_arrival_weight;
   Vector theta_prior_weight;       // W_θ, size np, towards the previous estimate
   Bounds theta_bounds;             // empty: unbounded
@@ -67,8 +71,8 @@ class MovingHorizonEstimator {
 
   // The control applied at step k and the measurement y_{k+1} that followed (non-finite: lost).
   void Push(const Vector& u, const Vector& y);
-  // Fits the current window (see the file comment) and returns its report; on success θ̂ and x̂
-  // are the window's, else they keep their last good values.
+  // Fits the current window (see the file comment) and returns its report (valid until the next
+  // call); on success θ̂ and x̂ are the window's, else they keep their last good values.
   const MheWindowReport& Estimate();
 
   int step() const { return step_; }                     // k: measurements y_0..y_k received
@@ -83,7 +87,8 @@ class MovingHorizonEstimator {
   const std::vector<MheWindowReport>& reports() const { return reports_; }
 
  private:
-  EstimationWindow MakeWindow(int h, Matrix* start) const;
+  // The window of the last h steps and its start states; whether they are the previous solution's.
+  EstimationWindow MakeWindow(int h, Matrix* start, bool* warm_started) const;
 
   std::shared_ptr<const DynamicsModel> model_;
   MovingHorizonEstimatorOptions options_;
