@@ -409,6 +409,15 @@ TEST(LeastSquares, KnownInitialStatesAreHeldByEveryForm) {
   EXPECT_LT((known - limit).norm(), 1e-5 * limit.norm());
   const Matrix unknown_x0 = LeastSquaresForm(PendulumWindow(0.01, 7)).ThetaInformation(ceres.states, theta);
   EXPECT_GT((known - unknown_x0).norm(), 1e-3 * known.norm());  // knowing x_0 adds information
+  // All of x_0 known: Ceres holds the whole block (both forms) and PDDP its whole θ' tail.
+  w.known_initial_states = {1, 0};
+  const LeastSquaresForm all(w);
+  for (const SolveReport& r : {CeresEstimator(all).Solve(), CeresEstimator(all, shooting_options).Solve(),
+                               PddpSolver(all.ShootingProblem(), po).Solve()}) {
+    ASSERT_EQ(r.status, SolveStatus::kConverged) << r.solver << ": " << r.reason;
+    EXPECT_EQ(r.theta[3], 0.4) << r.solver;
+    EXPECT_EQ(r.theta[4], -0.1) << r.solver;
+  }
 }
 
 TEST(LeastSquares, BadWindowsNameTheField) {
