@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "ddp/pddp_solver.h"
@@ -55,9 +56,26 @@ TEST(Ipopt, SwingUpsAgreeWithDdpFromTheSameStart) {
     std::printf("%s: DDP %.10f (%d it), Ipopt %.10f (%d it)\n", task.c_str(), ddp.cost, ddp.iterations, ipopt.cost,
                 ipopt.iterations);
     EXPECT_NEAR(ipopt.cost, ddp.cost, 1e-6 * ddp.cost) << task;
-    EXPECT_LE(ipopt.max_bound_violation, 1e-8) << task;
+    // On the bounds, or within Ipopt's bound_relax_factor (1e-8 relative to the bound) where
+    // projecting on them would open the defects (see IpoptSolver).
+    const double bound_scale = std::max(1.0, p.control_bounds(0).upper.cwiseAbs().maxCoeff());
+    EXPECT_LE(ipopt.max_bound_violation, 1e-8 * bound_scale) << task;
     EXPECT_LT(ipopt.max_defect, 1e-7) << task;  // Ipopt stops once its scaled error is below tol
   }
+}
+
+TEST(Ipopt, ConvergedPointKeepsItsConstraintsWithParametersAtBounds) {
+  // Cart-pole with θ free: the optimum has θ at its lower bounds (0.1, 0.01, 0.05), where the
+  // defects are sensitive to θ. Ipopt's own projection of its final iterate onto the original
+  // bounds had opened a defect of 2.8e-6 at a Solve_Succeeded (constr_viol_tol 1e-8).
+  const Problem p = tasks::FindTask("cartpole").make({100});
+  IpoptOptions o;
+  const SolveReport r = IpoptSolver(p, o).Solve();
+  ASSERT_EQ(r.status, SolveStatus::kConverged) << r.reason;
+  EXPECT_LE(r.max_defect, o.constraint_tolerance);
+  EXPECT_LE(r.max_bound_violation, 1e-8);  // bound_relax_factor · max(1, |θ_lo|)
+  EXPECT_NEAR(r.cost, 1.942977, 1e-6);
+  EXPECT_LT((r.theta - p.theta_bounds().lower).cwiseAbs().maxCoeff(), 1e-7);
 }
 
 // A model with first derivatives only (a physics engine's): the Lagrangian Hessian leaves out its

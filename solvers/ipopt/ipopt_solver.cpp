@@ -124,6 +124,8 @@ class TranscriptionTnlp final : public Ipopt::TNLP {
   }
 
   const Vector& solution() const { return solution_; }
+  const Vector& lower() const { return lower_; }  // z's bounds as Ipopt sees them (θ collapsed if fixed)
+  const Vector& upper() const { return upper_; }
   double objective() const { return objective_; }
   double dual_infeasibility() const { return dual_infeasibility_; }
   double constraint_violation() const { return constraint_violation_; }
@@ -249,6 +251,12 @@ SolveReport IpoptSolver::SolveUnchecked(const Matrix& initial_controls, const Ve
   set_string("mu_strategy", options_.mu_strategy);
   set_string("linear_solver", options_.linear_solver);
   set_string("hessian_approximation", options_.exact_hessian ? "exact" : "limited-memory");
+  // Ipopt relaxes the bounds by bound_relax_factor and, by default, moves its final iterate onto
+  // the original ones afterwards, without looking at the constraints: on the cart-pole with θ
+  // free (θ at bounds of 0.01–0.1, defects sensitive to them) that projection opened a defect of
+  // 2.8e-6 at a "Solve_Succeeded". The iterate is taken as Ipopt converged it and projected
+  // below only where the projection keeps the defects near tolerance (a user's setting wins).
+  set_string("honor_original_bounds", "no");
   for (const auto& [k, v] : options_.string_options) set_string(k, v);
   for (const auto& [k, v] : options_.numeric_options) set_number(k, v);
   for (const auto& [k, v] : options_.integer_options) set_integer(k, v);
@@ -285,7 +293,22 @@ SolveReport IpoptSolver::SolveUnchecked(const Matrix& initial_controls, const Ve
   report.timing.backward_s = report.timing.total_s - report.timing.derivatives_s;  // KKT factorisation and the rest
   report.iterations = report.history.empty() ? 0 : report.history.back().iteration;
   if (nlp->solution().size() == form.num_variables()) {
-    const Vector& z = nlp->solution();
+    Vector z = nlp->solution();
+    const Vector projected = z.cwiseMax(nlp->lower()).cwiseMin(nlp->upper());
+    const double defect = form.MaxDefect(z.data()), projected_defect = form.MaxDefect(projected.data());
+    // Kept within 10 × constraint_tolerance: defects of that order are the projection's round-off
+    // at a bound (measured: 1.8e-8 on the acrobot, Bryson–Denham's state bound at T = 200); the
+    // cart-pole's 2.8e-6 was 280 ×.
+    if (projected_defect <= 10.0 * std::max(options_.constraint_tolerance, defect)) {
+      z = projected;
+    } else if (report.status == SolveStatus::kConverged) {
+      char words[200];
+      std::snprintf(words, sizeof words,
+                    " (Ipopt's iterate, within bound_relax_factor of the bounds: projected on them, its defects "
+                    "would be %.2g)",
+                    projected_defect);
+      report.reason += words;
+    }
     form.Unpack(z, report.states, report.controls, report.theta);
     report.cost = form.Objective(z.data());
     report.max_defect = form.MaxDefect(z.data());
