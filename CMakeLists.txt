@@ -56,6 +56,7 @@ add_library(ocp
   src/derivative_check.cpp
   src/finite_difference.cpp
   src/integrator.cpp
+  src/kkt_residual.cpp
   src/least_squares_form.cpp
   src/models.cpp
   src/problem.cpp

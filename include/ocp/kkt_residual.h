@@ -1,0 +1,64 @@
+// KktResidual: one optimality measure for every solver's answer, the KKT error of the
+// transcription NLP (transcription_form.h) at a returned trajectory (X, U, θ).
+//
+// Each solver reports its own stationarity: the DDP family its projected reduced gradient (the
+// open-loop shooting gradient, which an unstable rollout inflates to 10 or more at a point that
+// is optimal to round-off), Ipopt and the SQP their scaled KKT errors. Those do not compare.
+// This check takes the returned trajectory alone and computes, on the same sparse NLP for every
+// solver,
+//
+//   primal  = max(|c(z)|∞, bound violation of z)             (defects, constraints, slacked g ≤ 0)
+//   dual    = ‖∇f(z) + ∂c(z)ᵀλ − ν‖∞                           (λ, ν: the multipliers below)
+//   complementarity = max_i ν_i · (distance of z_i to its bound)
+//   error   = max(dual / s_d, primal, complementarity / s_d)   (Ipopt's NLP error, unscaled NLP)
+//
+// with s_d = max(s_max, (‖λ‖₁ + ‖ν‖₁) / (m + n)) / s_max, s_max = 100 (Ipopt's dual scaling).
+// Multipliers: λ minimises the dual residual on the free variables (least squares, solved as a
+// sparse quasi-definite augmented system). A bounded variable is active at a bound when the
+// residual's sign allows it (ν ≥ 0) and ν · distance is below the residual it would leave as a
+// free one; during the fit only variables within active_tolerance of a bound may be active, and
+// λ is fitted again while roles change (at most max_active_set_passes times). Every choice of
+// roles gives a valid (λ, ν), so the error is that of one valid multiplier estimate: an upper
+// bound on the least KKT error of the point. A converged answer reads small whatever solver
+// produced it (interior-point answers a little off their bounds included), a point the gradient
+// pulls off a bound does not.
+//
+// Costs one constraint Jacobian and a few sparse factorisations of an (n + m)-square matrix
+// (13 ms for the cart-pole at T = 800): a check after a solve, not for inner loops.
+#pragma once
+
+#include <string>
+
+#include "ocp/transcription_form.h"
+
+namespace ocp {
+
+struct KktResidualOptions {
+  // While λ is fitted, z_i may be active at a bound only within this · max(1, |bound|) of it.
+  double active_tolerance = 1e-3;
+  // θ held at its given value (DDP, iLQR, the -fixed-theta solvers): its columns are not
+  // variables of the check.
+  bool theta_fixed = false;
+  double max_dual_scale = 100.0;  // Ipopt's s_max
+  int max_active_set_passes = 3;
+
+  // Names the first field that breaks a rule and the rule; true if none does.
+  bool IsValid(std::string* why) const;
+};
+
+struct KktResidual {
+  bool computed = false;         // false: see reason; the numbers are NaN
+  std::string reason;            // why it was not computed (bad sizes, non-finite trajectory, ...)
+  double primal = 0.0;           // max(|c(z)|∞, bound violation of z)
+  double dual = 0.0;             // unscaled
+  double complementarity = 0.0;  // unscaled
+  double dual_scale = 1.0;       // s_d
+  double error = 0.0;            // max(dual / s_d, primal, complementarity / s_d)
+  int active_bounds = 0;         // variables treated as active at the end
+  Vector multipliers;            // λ, one per transcription row (x_0, defects, c_T, slacked g and h)
+};
+
+KktResidual ComputeKktResidual(const TranscriptionForm& form, const Matrix& X, const Matrix& U,
+                               const ConstVectorRef& theta, const KktResidualOptions& options = {});
+
+}  // namespace ocp

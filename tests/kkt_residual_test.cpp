@@ -1,0 +1,139 @@
+// The solver-independent KKT check (ocp/kkt_residual.h): small at answers that independent
+// solvers agree on, whatever their own stationarity says; large where a point is not optimal,
+// including a variable held at a bound the gradient pulls it off; bad input named.
+#include "ocp/kkt_residual.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ddp/pddp_solver.h"
+#include "ipopt/ipopt_solver.h"
+#include "ocp/shooting_form.h"
+#include "problems/lqr.h"
+#include "problems/registry.h"
+
+namespace ocp {
+namespace {
+
+PddpOptions Ddp() {
+  PddpOptions o;
+  o.optimize_parameters = false;
+  return o;
+}
+
+KktResidual Check(const Problem& p, const SolveReport& r, bool theta_fixed) {
+  KktResidualOptions o;
+  o.theta_fixed = theta_fixed;
+  return ComputeKktResidual(TranscriptionForm(p), r.states, r.controls, r.theta, o);
+}
+
+TEST(KktResidual, LqrOptimumIsStationaryAndItsGuessIsNot) {
+  const Problem p = tasks::MakeLqr();
+  const SolveReport ddp = PddpSolver(p, Ddp()).Solve();
+  ASSERT_EQ(ddp.status, SolveStatus::kConverged);
+  const KktResidual at_optimum = Check(p, ddp, true);
+  ASSERT_TRUE(at_optimum.computed) << at_optimum.reason;
+  EXPECT_LT(at_optimum.error, 1e-10);
+  EXPECT_LT(at_optimum.primal, 1e-12);  // a rollout has no defect
+  // x_T's row: ∇Φ(x_T) + λ_T = 0, so λ_T is the negated terminal gradient (the costate).
+  TranscriptionForm form(p);
+  Vector grad(form.num_variables());
+  const Vector z = form.Pack(ddp.states, ddp.controls, ddp.theta);
+  form.ObjectiveGradient(z.data(), grad.data());
+  const int nx = p.nx(), T = p.horizon();
+  EXPECT_LT((at_optimum.multipliers.segment(T * nx, nx) + grad.segment(form.state_offset(T), nx)).norm(),
+            1e-10 * (1.0 + grad.segment(form.state_offset(T), nx).norm()));
+
+  SolveReport guess = ddp;
+  guess.controls.setZero();
+  ASSERT_TRUE(ShootingForm(p).Rollout(guess.controls, guess.theta, guess.states));
+  const KktResidual at_guess = Check(p, guess, true);
+  EXPECT_GT(at_guess.error, 1e-3);
+  EXPECT_LT(at_guess.primal, 1e-12);
+}
+
+TEST(KktResidual, ShootingOptimumOfAnUnstableRolloutPassesWhereItsGradientDoesNot) {
+  // The cart-pole with θ free ends with θ at its lower bounds (a light, short pole: an unstable
+  // rollout over 4 s). PDDP converges on its Newton decrement while its projected shooting
+  // gradient stays above 1; on the transcription both its answer and Ipopt's are KKT points.
+  const Problem p = tasks::FindTask("cartpole").make({100});
+  PddpOptions o;
+  o.max_iterations = 3000;
+  const SolveReport pddp = PddpSolver(p, o).Solve();
+  ASSERT_EQ(pddp.status, SolveStatus::kConverged) << pddp.reason;
+  EXPECT_GT(pddp.stationarity, 1.0);  // what the check is for: the shooting gradient misleads
+  IpoptOptions io;
+  io.tolerance = 1e-10;
+  const SolveReport ipopt = IpoptSolver(p, io).Solve();
+  ASSERT_EQ(ipopt.status, SolveStatus::kConverged) << ipopt.reason;
+  EXPECT_NEAR(pddp.cost, ipopt.cost, 1e-6 * ipopt.cost);
+  for (const SolveReport* r : {&pddp, &ipopt}) {
+    const KktResidual k = Check(p, *r, false);
+    ASSERT_TRUE(k.computed) << k.reason;
+    EXPECT_LT(k.error, 1e-6) << r->solver << ": dual " << k.dual << ", primal " << k.primal;
+    EXPECT_GE(k.active_bounds, p.np()) << r->solver;  // θ at its lower bounds
+  }
+
+  // θ freed at a point optimal only for fixed θ: ∂J/∂θ is not zero there.
+  const SolveReport ddp = PddpSolver(p, Ddp()).Solve();
+  ASSERT_EQ(ddp.status, SolveStatus::kConverged);
+  EXPECT_LT(Check(p, ddp, true).error, 1e-6);
+  EXPECT_GT(Check(p, ddp, false).error, 1e-3);
+}
+
+TEST(KktResidual, AVariableHeldAtTheWrongBoundIsNotStationary) {
+  // The cart-pole's θ optimum is at the lower bounds; DDP's optimum with θ held at the upper
+  // bounds is stationary for fixed θ, but as a point of the θ-free problem the gradient pulls θ
+  // off those bounds (lighter is cheaper): the multipliers would have the wrong sign.
+  ProblemDefinition def = tasks::FindTask("cartpole").make({100}).definition();
+  const Vector upper = def.theta_bounds.upper;
+  def.theta = upper;
+  const Problem p(def);
+  const SolveReport ddp = PddpSolver(p, Ddp()).Solve();
+  ASSERT_EQ(ddp.status, SolveStatus::kConverged) << ddp.reason;
+  ASSERT_EQ(ddp.theta, upper);
+  EXPECT_LT(Check(p, ddp, true).error, 1e-6);
+  const KktResidual free_theta = Check(p, ddp, false);
+  ASSERT_TRUE(free_theta.computed);
+  EXPECT_GT(free_theta.dual, 1e-3);
+}
+
+TEST(KktResidual, StateBoundActiveOverAnArc) {
+  // Bryson–Denham: x ≤ 1/9 is active over an arc, with terminal equality constraints.
+  const Problem p = tasks::FindTask("bryson_denham").make({});
+  IpoptOptions io;
+  io.tolerance = 1e-10;
+  const SolveReport ipopt = IpoptSolver(p, io).Solve();
+  ASSERT_EQ(ipopt.status, SolveStatus::kConverged) << ipopt.reason;
+  const KktResidual k = Check(p, ipopt, false);
+  ASSERT_TRUE(k.computed) << k.reason;
+  EXPECT_LT(k.error, 1e-6) << "dual " << k.dual << ", primal " << k.primal << ", compl " << k.complementarity;
+  EXPECT_GT(k.active_bounds, 0);
+  // Pushed into the bound's infeasible side the point is no longer primal feasible.
+  SolveReport shifted = ipopt;
+  shifted.states.row(0).array() += 0.01;
+  EXPECT_GT(Check(p, shifted, false).primal, 1e-3);
+}
+
+TEST(KktResidual, BadInputIsNamed) {
+  const Problem p = tasks::MakeLqr();
+  const TranscriptionForm form(p);
+  const SolveReport ddp = PddpSolver(p, Ddp()).Solve();
+  Matrix X = ddp.states;
+  X(0, 1) = std::nan("");
+  KktResidual r = ComputeKktResidual(form, X, ddp.controls, ddp.theta);
+  EXPECT_FALSE(r.computed);
+  EXPECT_NE(r.reason.find("not finite"), std::string::npos) << r.reason;
+  EXPECT_TRUE(std::isnan(r.error));
+  r = ComputeKktResidual(form, ddp.states.leftCols(2), ddp.controls, ddp.theta);
+  EXPECT_FALSE(r.computed);
+  EXPECT_NE(r.reason.find("X must be"), std::string::npos) << r.reason;
+  KktResidualOptions bad;
+  bad.active_tolerance = -1.0;
+  r = ComputeKktResidual(form, ddp.states, ddp.controls, ddp.theta, bad);
+  EXPECT_NE(r.reason.find("active_tolerance"), std::string::npos) << r.reason;
+}
+
+}  // namespace
+}  // namespace ocp
