@@ -243,6 +243,9 @@ TEST(Cli, TinyPlanEndToEndAndShardMerge) {
       EXPECT_TRUE(IsNumberOrEmpty(r.at(column))) << column << " = '" << r.at(column) << "'";
     EXPECT_EQ(r.at("status"), "converged") << r.at("task") << " " << r.at("solver");
     EXPECT_FALSE(r.at("git_revision").empty());
+    // Every row gets the same optimality check, whatever its solver (ocp/kkt_residual.h).
+    ASSERT_FALSE(r.at("kkt_error").empty()) << r.at("task") << " " << r.at("solver");
+    EXPECT_LT(std::stod(r.at("kkt_error")), 1e-6) << r.at("task") << " " << r.at("solver");
   }
   // The best cost of each group has gap 0; the pendulum's Ipopt row carries its setting.
   bool zero_gap = false, variant = false;

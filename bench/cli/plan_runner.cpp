@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -14,6 +15,7 @@
 
 #include "atomic_file.h"
 #include "ocp/integrator.h"
+#include "ocp/kkt_residual.h"
 #include "ocp/timing.h"
 #include "problems/ant.h"
 #include "problems/registry.h"
@@ -38,6 +40,17 @@ std::string ThetaMode(const std::string& solver, const Problem& p) {
   const bool fixed = solver.rfind("ddp", 0) == 0 || solver.rfind("ilqr", 0) == 0 ||
                      solver.find("-fixed-theta") != std::string::npos;
   return fixed ? "fixed" : "free";
+}
+
+// The same optimality check for every row (ocp/kkt_residual.h), also for failed ones: a failure
+// at a KKT point shows. NaN (an empty field) where it does not apply: a window solved without
+// process noise is another problem than the transcription's.
+double KktError(const Problem& problem, const std::string& theta_mode, const SolveReport& report) {
+  if (theta_mode == "free-no-process-noise") return std::numeric_limits<double>::quiet_NaN();
+  KktResidualOptions options;
+  options.theta_fixed = theta_mode == "fixed";
+  const KktResidual k = ComputeKktResidual(TranscriptionForm(problem), report.states, report.controls, report.theta, options);
+  return k.computed ? k.error : std::numeric_limits<double>::quiet_NaN();
 }
 
 std::string Number(double v) {
@@ -251,7 +264,7 @@ RunOutput RunPlan(const BenchmarkPlan& plan, const std::vector<Case>& cases, boo
                      repeat + 1, warnings.c_str());
       }
       context.repeat = repeat;
-      output.rows.push_back(MakeResultRow(context, report));
+      output.rows.push_back(MakeResultRow(context, report, KktError(problem, context.theta_mode, report)));
       if (!report.usable()) ++output.unusable;
       const std::string prefix = c.task + "," + std::to_string(problem.horizon()) + "," + c.integrator + "," +
                                  c.solver + "," + (c.variant.find(',') == std::string::npos ? c.variant : "\"" + c.variant + "\"") + ",";

@@ -90,7 +90,7 @@ const std::vector<std::string>& ResultColumns() {
       "integrator",    "theta_mode",     "nx",           "nu",          "np",
       "repeat",        "status",         "iterations",   "outer_iterations",
       "function_evaluations",            "cost",         "cost_gap",    "max_defect",
-      "max_bound_violation",             "stationarity", "wall_ms",     "ms_per_iteration",
+      "max_bound_violation",             "stationarity", "kkt_error",   "wall_ms",     "ms_per_iteration",
       "derivatives_ms", "backward_ms",   "forward_ms",   "theta",       "git_revision",
       "compiler_flags", "date",          "plan_hash",    "shard",       "shard_rows"};
   return columns;
@@ -99,7 +99,7 @@ const std::vector<std::string>& ResultColumns() {
 const std::string& ResultRow::at(const std::string& column) const { return fields.at(ColumnIndex(column)); }
 std::string& ResultRow::at(const std::string& column) { return fields.at(ColumnIndex(column)); }
 
-ResultRow MakeResultRow(const RunContext& c, const SolveReport& r) {
+ResultRow MakeResultRow(const RunContext& c, const SolveReport& r, double kkt_error) {
   ResultRow row;
   row.fields.assign(ResultColumns().size(), "");
   std::string theta;
@@ -124,6 +124,7 @@ ResultRow MakeResultRow(const RunContext& c, const SolveReport& r) {
   row.at("max_defect") = Number(r.max_defect);
   row.at("max_bound_violation") = Number(r.max_bound_violation);
   row.at("stationarity") = Number(r.stationarity);
+  row.at("kkt_error") = std::isnan(kkt_error) ? "" : Number(kkt_error);
   row.at("wall_ms") = Number(wall_ms);
   row.at("ms_per_iteration") = r.iterations > 0 ? Number(wall_ms / r.iterations) : "";
   row.at("derivatives_ms") = Number(1e3 * r.timing.derivatives_s);
@@ -231,7 +232,7 @@ std::vector<ResultRow> ReadResultCsv(std::istream& in, const std::string& path, 
   static const std::vector<std::string> integers = {"horizon", "nx", "nu", "np", "repeat", "iterations",
                                                     "outer_iterations", "function_evaluations", "shard_rows"};
   static const std::vector<std::string> numbers = {"cost", "cost_gap", "max_defect", "max_bound_violation",
-                                                   "stationarity", "wall_ms", "ms_per_iteration", "derivatives_ms",
+                                                   "stationarity", "kkt_error", "wall_ms", "ms_per_iteration", "derivatives_ms",
                                                    "backward_ms", "forward_ms"};
   std::string line;
   if (!std::getline(in, line)) throw std::runtime_error(path + ":1: the file is empty (a shard still running, or killed?)");
@@ -293,10 +294,10 @@ void WriteSummary(const std::vector<ResultRow>& rows, const std::string& csv_pat
   AtomicFile csv_file(csv_path), md_file(markdown_path);
   std::ostream& csv = csv_file.stream();
   std::ostream& md = md_file.stream();
-  csv << "task,horizon,integrator,solver,variant,status,iterations_median,cost,cost_gap,wall_ms_median,wall_ms_min,"
-         "wall_ms_max,repeats\n";
-  md << "| task | T | solver | status | iterations | cost | cost gap | wall ms (median) | min–max |\n"
-     << "|---|---|---|---|---|---|---|---|---|\n";
+  csv << "task,horizon,integrator,solver,variant,status,iterations_median,cost,cost_gap,kkt_error,wall_ms_median,"
+         "wall_ms_min,wall_ms_max,repeats\n";
+  md << "| task | T | solver | status | iterations | cost | cost gap | KKT error | wall ms (median) | min–max |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Key& key : order) {
     const Cell& c = cells.at(key);
     const ResultRow& r = *c.first;
@@ -304,16 +305,19 @@ void WriteSummary(const std::vector<ResultRow>& rows, const std::string& csv_pat
                  hi = *std::max_element(c.wall.begin(), c.wall.end());
     csv << Quote(r.at("task")) << "," << r.at("horizon") << "," << r.at("integrator") << "," << r.at("solver") << ","
         << Quote(r.at("variant")) << "," << r.at("status") << "," << Number(Median(c.iterations)) << "," << r.at("cost")
-        << "," << r.at("cost_gap") << "," << Number(wall) << "," << Number(lo) << "," << Number(hi) << ","
+        << "," << r.at("cost_gap") << "," << r.at("kkt_error") << "," << Number(wall) << "," << Number(lo) << "," << Number(hi) << ","
         << c.wall.size() << "\n";
     char line[512];
     const double gap = ToDouble(r.at("cost_gap"));
     char gap_text[32] = "–";
     if (std::isfinite(gap)) std::snprintf(gap_text, sizeof gap_text, "%.2g", gap);
-    std::snprintf(line, sizeof line, "| %s | %s | %s%s | %s | %.0f | %.8g | %s | %.3g | %.3g–%.3g |\n",
+    const double kkt = ToDouble(r.at("kkt_error"));
+    char kkt_text[32] = "–";
+    if (std::isfinite(kkt)) std::snprintf(kkt_text, sizeof kkt_text, "%.1e", kkt);
+    std::snprintf(line, sizeof line, "| %s | %s | %s%s | %s | %.0f | %.8g | %s | %s | %.3g | %.3g–%.3g |\n",
                   r.at("task").c_str(), r.at("horizon").c_str(), r.at("solver").c_str(),
                   r.at("variant") == "default" ? "" : (" (" + r.at("variant") + ")").c_str(), r.at("status").c_str(),
-                  Median(c.iterations), ToDouble(r.at("cost")), gap_text, wall,
+                  Median(c.iterations), ToDouble(r.at("cost")), gap_text, kkt_text, wall,
                   lo, hi);
     md << line;
   }

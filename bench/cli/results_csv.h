@@ -7,7 +7,9 @@
 //   nx, nu, np, repeat (0-based, after the warm-up), status, iterations, outer_iterations,
 //   function_evaluations, cost, cost_gap ((cost − best) / max(1, |best|), best = lowest cost of a
 //   converged row with the same task, horizon, integrator and theta_mode; empty if none),
-//   max_defect, max_bound_violation, stationarity, wall_ms, ms_per_iteration,
+//   max_defect, max_bound_violation, stationarity (the solver's own measure), kkt_error (the same
+//   check for every solver: the transcription's KKT error at the returned trajectory,
+//   ocp/kkt_residual.h; empty where it does not apply or could not be computed), wall_ms, ms_per_iteration,
 //   derivatives_ms, backward_ms (backward pass / KKT factorisation), forward_ms (forward pass /
 //   line search), theta (space-separated), git_revision, compiler_flags, date (UTC, ISO 8601),
 //   plan_hash (16 hex digits: the whole plan's cases and repeats, PlanHash in plan_runner.h),
@@ -19,6 +21,7 @@
 #pragma once
 
 #include <istream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -42,7 +45,9 @@ struct RunContext {
   std::string plan_hash, shard = "0/1";
   int shard_rows = 0;
 };
-ResultRow MakeResultRow(const RunContext& context, const SolveReport& report);
+// kkt_error: NaN writes an empty field.
+ResultRow MakeResultRow(const RunContext& context, const SolveReport& report,
+                        double kkt_error = std::numeric_limits<double>::quiet_NaN());
 
 // Fills cost_gap of every row (see the schema) and sorts the rows.
 void FinalizeRows(std::vector<ResultRow>& rows);

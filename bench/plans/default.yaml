@@ -62,6 +62,12 @@ runs:
     horizon: 100
     solvers: [pddp, pddp-gn, pddp-gn-ms, ipopt, sqp]
     set: [pddp-gn-ms.linear_update=true]
+  # The same PDDP given the iterations it needs (1413): DDP with θ held at those bounds needs
+  # 1753 from the same guess, so the count is single shooting's on this pole, not the θ step's.
+  - task: cartpole
+    horizon: 100
+    solvers: [pddp]
+    set: [pddp.max_iterations=2000]
   - task: cartpole_estimation
     solvers: [pddp, pddp-gn, ipopt, sqp, slsqp, lbfgs, bilevel-lbfgs, bilevel-bobyqa]
   - task: switched_lq
