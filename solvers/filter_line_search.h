@@ -45,6 +45,14 @@ class FilterLineSearch {
                                                                                        : Verdict::kRejected;
   }
 
+  // True if (f, h) is below h_max and not dominated by the filter (a restoration phase's exit test).
+  bool Acceptable(double f, double h) const {
+    if (!std::isfinite(f) || !std::isfinite(h) || h > h_max_) return false;
+    for (const auto& [fe, he] : entries_)
+      if (h >= (1.0 - kGammaH) * he && f >= fe - kGammaF * he) return false;
+    return true;
+  }
+
   // After an accepted h-type step from (f, h): that point, with its margins, joins the filter.
   void Add(double f, double h) { entries_.emplace_back(f - kGammaF * h, (1.0 - kGammaH) * h); }
 

@@ -44,11 +44,8 @@ TEST(Sqp, LqrReachesTheDdpRiccatiOptimum) {
   std::printf("lqr: SQP %d iterations\n", r.iterations);
 }
 
-// The acrobot is left out: at T = 100 from rest, this SQP's multipliers and inertia
-// regularisation blow up and its restarts do not recover (no restoration phase), while DDP and
-// Ipopt converge.
 TEST(Sqp, SwingUpsAgreeWithDdpAndIpoptFromTheSameStart) {
-  for (const std::string task : {"pendulum", "cartpole", "quadrotor"}) {
+  for (const std::string task : {"pendulum", "cartpole", "quadrotor", "acrobot"}) {
     const Problem p = tasks::FindTask(task).make({});
     const SolveReport ddp = PddpSolver(p, Ddp()).Solve();
     IpoptOptions io;
@@ -103,19 +100,24 @@ TEST(Sqp, SwitchedLqReachesThePublishedSwitchTimeAndAgreesWithPddp) {
 
 // The acrobot swing-up at T = 150 from rest: within a dozen iterations the multipliers grow with
 // the nonconvex Hessian (dual infeasibility ~1e6) and the QP or line search fails. A restart
-// (multipliers and filter reset at the current iterate) carries the SQP on to the optimum that
-// DDP and Ipopt reach from the same start.
-TEST(Sqp, RestartRecoversTheAcrobotSwingUpThatDdpAndIpoptReach) {
+// (multipliers and filter reset at the current iterate), or the feasibility restoration that
+// comes first by default, carries the SQP on to the optimum that DDP and Ipopt reach.
+TEST(Sqp, RestartOrRestorationRecoversTheAcrobotSwingUpThatDdpAndIpoptReach) {
   tasks::TaskOptions options;
   options.horizon = 150;
   const Problem p = tasks::FindTask("acrobot").make(options);
-  SqpOptions no_restart = FixedTheta();
-  no_restart.max_restarts = 0;
-  const SolveReport failed = SqpSolver(p, no_restart).Solve();
+  SqpOptions neither = FixedTheta();
+  neither.max_restarts = 0;
+  neither.max_restorations = 0;
+  const SolveReport failed = SqpSolver(p, neither).Solve();
   EXPECT_EQ(failed.status, SolveStatus::kNumericalFailure) << failed.reason;
+  SqpOptions restarts_only = FixedTheta();
+  restarts_only.max_restorations = 0;
+  const SolveReport restarted = SqpSolver(p, restarts_only).Solve();
+  ASSERT_EQ(restarted.status, SolveStatus::kConverged) << restarted.FullReport();
+  EXPECT_NE(restarted.reason.find("restart"), std::string::npos) << restarted.reason;
   const SolveReport sqp = SqpSolver(p, FixedTheta()).Solve();
   ASSERT_EQ(sqp.status, SolveStatus::kConverged) << sqp.FullReport();
-  EXPECT_NE(sqp.reason.find("restart"), std::string::npos) << sqp.reason;
   const SolveReport ddp = PddpSolver(p, Ddp()).Solve();
   ASSERT_EQ(ddp.status, SolveStatus::kConverged) << ddp.reason;
   IpoptOptions io;
@@ -123,11 +125,36 @@ TEST(Sqp, RestartRecoversTheAcrobotSwingUpThatDdpAndIpoptReach) {
   io.tolerance = 1e-10;
   const SolveReport ipopt = IpoptSolver(p, io).Solve();
   ASSERT_EQ(ipopt.status, SolveStatus::kConverged) << ipopt.reason;
-  std::printf("acrobot T=150: SQP %.10f (%d it, %s), DDP %.10f, Ipopt %.10f\n", sqp.cost, sqp.iterations,
-              sqp.reason.c_str(), ddp.cost, ipopt.cost);
-  EXPECT_NEAR(sqp.cost, ddp.cost, 1e-6 * ddp.cost);
+  std::printf("acrobot T=150: SQP %.10f (%d it, %s), restarts only %.10f (%d it), DDP %.10f, Ipopt %.10f\n", sqp.cost,
+              sqp.iterations, sqp.reason.c_str(), restarted.cost, restarted.iterations, ddp.cost, ipopt.cost);
+  for (const SolveReport* r : {&sqp, &restarted}) {
+    EXPECT_NEAR(r->cost, ddp.cost, 1e-6 * ddp.cost);
+    EXPECT_NEAR(r->cost, ipopt.cost, 1e-6 * ipopt.cost);
+    EXPECT_LT((r->controls - ddp.controls).cwiseAbs().maxCoeff(), 1e-3);
+    EXPECT_LT(r->max_defect, 1e-8);
+  }
+}
+
+// The acrobot at T = 100 from rest: a full step raises ‖c‖∞ from 0.95 to 241 (accepted by the
+// filter on a lower f), after which every step is rejected, and restarts (multipliers and filter
+// reset) did not recover: numerical failure at J = 60.9. The feasibility restoration phase
+// (least-distance Newton steps onto c = 0) takes it back to near-feasibility, and the SQP then
+// reaches Ipopt's optimum.
+TEST(Sqp, FeasibilityRestorationRecoversTheAcrobotAtT100) {
+  const Problem p = tasks::FindTask("acrobot").make({100});
+  SqpOptions no_restoration = FixedTheta();
+  no_restoration.max_restorations = 0;
+  const SolveReport failed = SqpSolver(p, no_restoration).Solve();
+  EXPECT_EQ(failed.status, SolveStatus::kNumericalFailure) << failed.reason;
+  const SolveReport sqp = SqpSolver(p, FixedTheta()).Solve();
+  ASSERT_EQ(sqp.status, SolveStatus::kConverged) << sqp.FullReport();
+  EXPECT_NE(sqp.reason.find("feasibility restoration"), std::string::npos) << sqp.reason;
+  IpoptOptions io;
+  io.optimize_parameters = false;
+  io.tolerance = 1e-10;
+  const SolveReport ipopt = IpoptSolver(p, io).Solve();
+  ASSERT_EQ(ipopt.status, SolveStatus::kConverged) << ipopt.reason;
   EXPECT_NEAR(sqp.cost, ipopt.cost, 1e-6 * ipopt.cost);
-  EXPECT_LT((sqp.controls - ddp.controls).cwiseAbs().maxCoeff(), 1e-3);
   EXPECT_LT(sqp.max_defect, 1e-8);
 }
 
@@ -139,6 +166,11 @@ TEST(Sqp, BadInputBecomesAStatus) {
   const SolveReport r = SqpSolver(p, bad).Solve();
   EXPECT_EQ(r.status, SolveStatus::kInvalidOptions);
   EXPECT_NE(r.reason.find("bound_push"), std::string::npos);
+  SqpOptions no_restoration_steps;
+  no_restoration_steps.max_restoration_iterations = 0;
+  const SolveReport named = SqpSolver(p, no_restoration_steps).Solve();
+  EXPECT_EQ(named.status, SolveStatus::kInvalidOptions);
+  EXPECT_NE(named.reason.find("max_restoration_iterations"), std::string::npos) << named.reason;
   SqpOptions infinite;  // "converged" after 0 iterations before
   infinite.tolerance = INFINITY;
   EXPECT_EQ(SqpSolver(p, infinite).Solve().status, SolveStatus::kInvalidOptions);

@@ -143,6 +143,8 @@ bool SqpOptions::IsValid(std::string* why) const {
   if (!(kkt_regularization > 0.0 && std::isfinite(kkt_regularization))) return fail("kkt_regularization must be finite and > 0");
   if (!(bound_push > 0.0 && bound_push < 0.5)) return fail("bound_push must lie in (0, 0.5)");
   if (max_restarts < 0) return fail("max_restarts must be >= 0");
+  if (max_restorations < 0) return fail("max_restorations must be >= 0");
+  if (max_restoration_iterations < 1) return fail("max_restoration_iterations must be >= 1");
   return true;
 }
 
@@ -253,13 +255,17 @@ SolveReport SqpSolver::SolveUnchecked(const Matrix& initial_controls, const Vect
     const double s_c = std::max(100.0, (zl.lpNorm<1>() + zu.lpNorm<1>()) / n) / 100.0;
     return std::max({stat / s_d, c.lpNorm<Eigen::Infinity>(), compl_ / s_c});
   };
-  int restarts = 0;
+  int restarts = 0, restorations = 0, restoration_steps = 0;  // restoration_steps: its QPs (not in iterations)
   auto finish = [&](SolveStatus status, const std::string& reason) {
     report.status = status;
     report.reason = reason;
     if (restarts > 0)
       report.reason += " (" + std::to_string(restarts) + (restarts == 1 ? " restart" : " restarts") +
                        ": multipliers and filter reset)";
+    if (restorations > 0)
+      report.reason += " (" + std::to_string(restorations) +
+                       (restorations == 1 ? " feasibility restoration, " : " feasibility restorations, ") +
+                       std::to_string(restoration_steps) + " QPs besides the iterations)";
     form.Unpack(z, report.states, report.controls, report.theta);
     report.cost = form.Objective(z.data());
     report.max_defect = form.MaxDefect(z.data());
@@ -275,8 +281,7 @@ SolveReport SqpSolver::SolveUnchecked(const Matrix& initial_controls, const Vect
   // cost's. At most max_restarts times; each is counted in the reason. (A rollout of the
   // current controls, open loop or under LQR feedback toward the states, was measured as a
   // restoration instead and did worse on the acrobot: the rolled-out swing-ups cost 1e3–1e4.)
-  auto restart = [&] {
-    if (restarts >= options_.max_restarts) return false;
+  auto restart_multipliers = [&] {
     lambda.setZero();
     for (int i = 0; i < n; ++i) {
       zl[i] = has_lo[i] ? 1.0 : 0.0;
@@ -284,44 +289,23 @@ SolveReport SqpSolver::SolveUnchecked(const Matrix& initial_controls, const Vect
     }
     delta = 0.0;
     evaluate(z, true);
+  };
+  auto restart = [&] {
+    if (restarts >= options_.max_restarts) return false;
+    restart_multipliers();
     filter.Reset(c.lpNorm<1>());
     ++restarts;
     return true;
   };
 
-  evaluate(z, true);
-  int acceptable_run = 0;  // consecutive iterations at the acceptable level
-  for (int iteration = 0;; ++iteration) {
-    double stationarity = 0.0;
-    const double error = kkt_error(&stationarity);
-    report.stationarity = stationarity;
-    report.history.push_back({iteration, SecondsSince(start), f, c.lpNorm<Eigen::Infinity>(), stationarity,
-                              iteration == 0 ? 0.0 : report.history.back().step, delta});
-    if (options_.verbose)
-      std::fprintf(stderr, "sqp it %3d f %.10e inf_pr %.2e inf_du %.2e delta %.1e step %.3g\n", iteration, f,
-                   c.lpNorm<Eigen::Infinity>(), stationarity, delta, report.history.size() > 1 ? report.history[report.history.size() - 2].step : 0.0);
-    if (!std::isfinite(error)) return finish(SolveStatus::kDiverged, "non-finite function or derivative values");
-    if (error <= options_.tolerance && c.lpNorm<Eigen::Infinity>() <= options_.constraint_tolerance)
-      return finish(SolveStatus::kConverged, "KKT error below tolerance (Ipopt's scaled definition)");
-    const bool acceptable = error <= options_.acceptable_tolerance &&
-                            c.lpNorm<Eigen::Infinity>() <= options_.acceptable_constraint_tolerance;
-    acceptable_run = acceptable ? acceptable_run + 1 : 0;
-    if (options_.acceptable_iterations > 0 && acceptable_run >= options_.acceptable_iterations) {
-      char text[160];
-      std::snprintf(text, sizeof text,
-                    "solved to acceptable level: KKT error %.2e <= acceptable_tolerance for %d iterations "
-                    "(tolerance %.0e not reached)",
-                    error, acceptable_run, options_.tolerance);
-      return finish(SolveStatus::kConverged, text);
-    }
-    if (iteration == options_.max_iterations)
-      return finish(SolveStatus::kMaxIterations, "reached max_iterations = " + std::to_string(options_.max_iterations));
-    report.iterations = iteration + 1;
-
-    // ---- QP by primal-dual interior point, with inertia-correcting δ ----
+  // The QP at the current z, g, c, J and Hessian values: primal-dual interior point with
+  // inertia-correcting δ (raised here when the factorisation asks). Its KKT error sets the
+  // QP tolerance. False if it did not converge (the residuals are in qp_primal, ...).
+  double qp_primal = kInf, qp_dual = kInf, qp_complementarity = kInf;  // the QP's last residuals
+  Vector extra_diagonal = Vector::Zero(n);  // added to W (the restoration phase's D_R²; else 0)
+  auto solve_qp = [&](double error) {
     mask_fixed();
     bool qp_ok = false;
-    double qp_primal = kInf, qp_dual = kInf, qp_complementarity = kInf;  // the QP's last residuals
     for (int attempt = 0; attempt < 30 && !qp_ok; ++attempt) {
       d.setZero();
       y = lambda;
@@ -333,6 +317,7 @@ SolveReport SqpSolver::SolveUnchecked(const Matrix& initial_controls, const Vect
       for (int k = 0; k < options_.max_qp_iterations; ++k) {
         // Residuals of the QP's KKT conditions.
         HessianTimes(form, hess, d, Wd);
+        Wd.array() += extra_diagonal.array() * d.array();
         JacobianTransposeTimes(form, jac, y, Jt_l);
         JacobianTimes(form, jac, d, Jd);
         double r_dual = 0.0, r_primal = (Jd + c).lpNorm<Eigen::Infinity>(), avg = 0.0;
@@ -359,7 +344,7 @@ SolveReport SqpSolver::SolveUnchecked(const Matrix& initial_controls, const Vect
         // targets r_lo, r_hi (ζ s → r), the reduced Newton system is
         //   (W + δI + Σ) Δd + Jᵀ Δy = -r_dual + r_lo/s_lo - r_hi/s_hi,   J Δd - εΔy = -(J d + c).
         for (int i = 0; i < n; ++i)
-          diag[i] = fixed[i] ? 1.0 : delta + (has_lo[i] ? ql[i] / sl[i] : 0.0) + (has_hi[i] ? qu[i] / su[i] : 0.0);
+          diag[i] = fixed[i] ? 1.0 : delta + extra_diagonal[i] + (has_lo[i] ? ql[i] / sl[i] : 0.0) + (has_hi[i] ? qu[i] / su[i] : 0.0);
         const auto t = Clock::now();
         const bool factored = kkt.Factor(hess_free, jac_free, diag, options_.kkt_regularization);
         if (!factored || !kkt.HasCorrectInertia()) {
@@ -418,7 +403,112 @@ SolveReport SqpSolver::SolveUnchecked(const Matrix& initial_controls, const Vect
       }
       if (!qp_ok) break;
     }
+    return qp_ok;
+  };
+
+  // Feasibility restoration, where the line search fails at an infeasible iterate (Ipopt's
+  // remedy, here in its simplest form): from z_R, Newton steps onto c(z) = 0 of least weighted
+  // distance, the QP  min ½ ‖D_R (z + d − z_R)‖²  s.t.  J d + c = 0,  z_lo ≤ z + d ≤ z_hi
+  // (D_R = diag(min(1, 1/|z_R|)), Ipopt's scaling), each backtracked on ‖c‖₁, until ‖c‖₁ ≤
+  // 1e-3 ‖c(z_R)‖₁ and the filter (which z_R joins) accepts the point, or for at most
+  // max_restoration_iterations QPs (then the filter restarts at the point reached, if ‖c‖₁ fell
+  // by 10 %). The multipliers start afresh. Measured on the acrobot from rest (T = 100): a full
+  // SQP step raised ‖c‖∞ from 0.95 to 241, after which every step was rejected and restarts did
+  // not help (failure at J = 60.9). Leaving at Ipopt's 0.9 ‖c(z_R)‖₁ left ‖c‖∞ at 14 and the SQP
+  // failed again; the 30 steps took ‖c‖₁ from 307 to 2.8 (steps of 1/32 to 1: the dynamics are
+  // far from linear there), and from that point the SQP reaches Ipopt's optimum, 18.623.
+  Vector z_restoration(n), distance_weight(n);
+  auto restore = [&] {
+    if (restorations >= options_.max_restorations) return false;
+    ++restorations;
+    const double h_start = c.lpNorm<1>();
+    filter.Add(f, h_start);
+    z_restoration = z;
+    for (int i = 0; i < n; ++i) distance_weight[i] = std::pow(std::min(1.0, 1.0 / std::abs(z[i])), 2);
+    for (int k = 0; k < options_.max_restoration_iterations; ++k) {
+      // The restoration QP's data in the SQP's buffers: a zero Hessian plus the diagonal D_R²,
+      // g = D_R² (z − z_R), fresh multipliers.
+      std::fill(hess.begin(), hess.end(), 0.0);
+      extra_diagonal = distance_weight;
+      for (int i = 0; i < n; ++i) g[i] = distance_weight[i] * (z[i] - z_restoration[i]);
+      lambda.setZero();
+      for (int i = 0; i < n; ++i) {
+        zl[i] = has_lo[i] ? 1.0 : 0.0;
+        zu[i] = has_hi[i] ? 1.0 : 0.0;
+      }
+      delta = 0.0;
+      const double h_now = c.lpNorm<1>();
+      const bool qp_ok = solve_qp(h_now);
+      extra_diagonal.setZero();
+      if (!qp_ok) break;
+      double alpha = 1.0;
+      bool decreased = false;
+      z_old = z;
+      for (; alpha >= 1e-8; alpha *= 0.5) {
+        z = z_old + alpha * d;
+        form.Constraints(z.data(), c.data());
+        if (c.allFinite() && c.lpNorm<1>() <= (1.0 - 1e-4 * alpha) * h_now) {
+          decreased = true;
+          break;
+        }
+      }
+      if (!decreased) {
+        z = z_old;
+        break;
+      }
+      ++restoration_steps;
+      evaluate(z, false);
+      if (options_.verbose)
+        std::fprintf(stderr, "  restoration %2d ||c||_1 %.3e (from %.3e) step %.3g f %.6e filter-acceptable %d\n", k,
+                     c.lpNorm<1>(), h_start, alpha, f, filter.Acceptable(f, c.lpNorm<1>()) ? 1 : 0);
+      if (c.lpNorm<1>() <= 1e-3 * h_start && filter.Acceptable(f, c.lpNorm<1>())) {
+        restart_multipliers();
+        return true;
+      }
+    }
+    // Not acceptable to the filter within max_restoration_iterations: if ‖c‖₁ came down by 10 %
+    // at least, the SQP starts afresh there (multipliers and filter, as a restart does); else
+    // the restoration failed.
+    restart_multipliers();
+    if (!(c.lpNorm<1>() <= 0.9 * h_start)) return false;
+    filter.Reset(c.lpNorm<1>());
+    return true;
+  };
+
+  evaluate(z, true);
+  int acceptable_run = 0;  // consecutive iterations at the acceptable level
+  for (int iteration = 0;; ++iteration) {
+    double stationarity = 0.0;
+    const double error = kkt_error(&stationarity);
+    report.stationarity = stationarity;
+    report.history.push_back({iteration, SecondsSince(start), f, c.lpNorm<Eigen::Infinity>(), stationarity,
+                              iteration == 0 ? 0.0 : report.history.back().step, delta});
+    if (options_.verbose)
+      std::fprintf(stderr, "sqp it %3d f %.10e inf_pr %.2e inf_du %.2e delta %.1e step %.3g\n", iteration, f,
+                   c.lpNorm<Eigen::Infinity>(), stationarity, delta, report.history.size() > 1 ? report.history[report.history.size() - 2].step : 0.0);
+    if (!std::isfinite(error)) return finish(SolveStatus::kDiverged, "non-finite function or derivative values");
+    if (error <= options_.tolerance && c.lpNorm<Eigen::Infinity>() <= options_.constraint_tolerance)
+      return finish(SolveStatus::kConverged, "KKT error below tolerance (Ipopt's scaled definition)");
+    const bool acceptable = error <= options_.acceptable_tolerance &&
+                            c.lpNorm<Eigen::Infinity>() <= options_.acceptable_constraint_tolerance;
+    acceptable_run = acceptable ? acceptable_run + 1 : 0;
+    if (options_.acceptable_iterations > 0 && acceptable_run >= options_.acceptable_iterations) {
+      char text[160];
+      std::snprintf(text, sizeof text,
+                    "solved to acceptable level: KKT error %.2e <= acceptable_tolerance for %d iterations "
+                    "(tolerance %.0e not reached)",
+                    error, acceptable_run, options_.tolerance);
+      return finish(SolveStatus::kConverged, text);
+    }
+    if (iteration == options_.max_iterations)
+      return finish(SolveStatus::kMaxIterations, "reached max_iterations = " + std::to_string(options_.max_iterations));
+    report.iterations = iteration + 1;
+
+    // ---- QP by primal-dual interior point, with inertia-correcting δ ----
+    const bool qp_ok = solve_qp(error);
+    const bool infeasible = c.lpNorm<Eigen::Infinity>() > options_.constraint_tolerance;
     if (!qp_ok) {
+      if (infeasible && restore()) continue;
       if (restart()) continue;
       return finish(SolveStatus::kNumericalFailure,
                     "QP subproblem did not converge: last primal residual " + Num(qp_primal) + ", dual residual " +
@@ -465,6 +555,8 @@ SolveReport SqpSolver::SolveUnchecked(const Matrix& initial_controls, const Vect
       zl = zl_old;
       zu = zu_old;
       f = f_old;
+      evaluate(z, true);
+      if (infeasible && restore()) continue;
       if (restart()) continue;
       return finish(SolveStatus::kNumericalFailure, "filter line search failed (step below 1e-12)");
     }

@@ -9,9 +9,11 @@
 // factorisation must show n positive and m negative pivots, else δ grows (×10 from 1e-8,
 // Ipopt-style) and the QP restarts, so every QP is convex on the null space of J.
 // Globalisation: the filter line search of Wächter & Biegler (2006) on (f, ‖c‖₁)
-// (solvers/filter_line_search.h), without a feasibility restoration phase: a failed QP or line
-// search restarts the multipliers and the filter at the current iterate (at most max_restarts
-// times, counted in the reason), then is reported as a numerical failure.
+// (solvers/filter_line_search.h). A failed QP or line search at an infeasible iterate enters a
+// feasibility restoration phase (least-distance Newton steps onto c = 0 until the filter accepts
+// the point; at most max_restorations); otherwise, or if that fails, the multipliers and the
+// filter restart at the current iterate (at most max_restarts times); each is counted in the
+// reason, and then the failure is reported as a numerical failure.
 // Stopping: Ipopt's KKT error with its scaling s_d (s_max = 100) on stationarity
 // ∇f + Jᵀλ - ζ_lo + ζ_hi, primal infeasibility ‖c‖∞ and complementarity, below tolerance; or,
 // as Ipopt's "solved to acceptable level", below acceptable_tolerance (with ‖c‖∞ below
@@ -41,6 +43,11 @@ struct SqpOptions {
   // Restarts (multipliers and filter reset at the current iterate, see sqp_solver.cpp) before
   // a failed QP or line search is final.
   int max_restarts = 3;
+  // Feasibility restorations (see sqp_solver.cpp: least-distance Newton steps onto c = 0 until
+  // the filter accepts) where a QP or line search fails at an infeasible iterate, before a restart;
+  // each takes at most max_restoration_iterations QPs.
+  int max_restorations = 5;
+  int max_restoration_iterations = 30;
   bool verbose = false;             // one line per iteration on stderr
 
   bool IsValid(std::string* why) const;
