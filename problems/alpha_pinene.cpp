@@ -37,7 +37,7 @@ EstimationWindow MakeAlphaPineneWindow(const std::string& csv_path, int stages, 
   for (const DataRow& row : ReadDataRows(path, "alpha-pinene data")) {  // time,y1..y5
     if (row.fields.size() != 6) throw std::runtime_error(path + ":" + std::to_string(row.line) + ": expected 6 fields");
     std::vector<double> values;
-    for (const std::string& field : row.fields) values.push_back(std::stod(field));
+    for (int column = 0; column < 6; ++column) values.push_back(NumberField(row, column, path));
     times.push_back(values[0]);
     samples.push_back(Eigen::Map<const Vector>(values.data() + 1, 5));
   }

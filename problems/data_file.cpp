@@ -1,5 +1,7 @@
 #include "problems/data_file.h"
 
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -26,6 +28,16 @@ std::vector<DataRow> ReadDataRows(const std::string& path, const std::string& wh
     rows.push_back(std::move(row));
   }
   return rows;
+}
+
+double NumberField(const DataRow& row, int column, const std::string& path) {
+  const std::string& field = row.fields.at(static_cast<size_t>(column));
+  char* end = nullptr;
+  const double value = std::strtod(field.c_str(), &end);
+  if (field.empty() || *end != '\0' || !std::isfinite(value))
+    throw std::runtime_error(path + ":" + std::to_string(row.line) + ": column " + std::to_string(column + 1) + ": '" +
+                             field + "' is not a finite number");
+  return value;
 }
 
 }  // namespace ocp::tasks

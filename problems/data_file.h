@@ -15,4 +15,8 @@ struct DataRow {
 // Throws std::runtime_error("cannot read the <what> '<path>'") if the file cannot be opened.
 std::vector<DataRow> ReadDataRows(const std::string& path, const std::string& what);
 
+// Field `column` (0-based) of a row as a finite number (the whole field); else throws
+// std::runtime_error("<path>:<line>: column <column + 1>: '<field>' is not a finite number").
+double NumberField(const DataRow& row, int column, const std::string& path);
+
 }  // namespace ocp::tasks

@@ -9,8 +9,8 @@
 
 #include "ocp/autodiff.h"
 #include "problems/alpha_pinene.h"
-#include "problems/data_file.h"
 #include "problems/cartpole.h"
+#include "problems/data_file.h"
 #include "problems/pendulum.h"
 #include "problems/quadrotor.h"
 
@@ -145,11 +145,11 @@ EstimationWindow MakeCartpoleClosedLoopWindow(int horizon, Integrator integrator
   for (const DataRow& row : ReadDataRows(path, "closed-loop data")) {  // step,u,y0..y3,x0..x3
     const std::string where = path + ":" + std::to_string(row.line);
     if (row.fields.size() != 10) throw std::runtime_error(where + ": expected 10 fields");
-    if (std::stoi(row.fields[0]) != static_cast<int>(y.size()))
+    if (NumberField(row, 0, path) != static_cast<double>(y.size()))
       throw std::runtime_error(where + ": steps must count up from 0");
-    if (!row.fields[1].empty()) u.push_back(std::stod(row.fields[1]));
+    if (!row.fields[1].empty()) u.push_back(NumberField(row, 1, path));
     Vector yk(4);
-    for (int i = 0; i < 4; ++i) yk[i] = std::stod(row.fields[2 + i]);
+    for (int i = 0; i < 4; ++i) yk[i] = NumberField(row, 2 + i, path);
     y.push_back(yk);
   }
   const int steps = static_cast<int>(u.size());

@@ -127,6 +127,24 @@ TEST(EstimationTasks, ClosedLoopWindowIsTheRunsDataAndSolversAgreeOnIt) {
   EXPECT_THROW(tasks::MakeCartpoleClosedLoopWindow(221), InvalidProblemError);
 }
 
+TEST(EstimationTasks, AMalformedDataFileIsNamedByFileLineAndColumn) {
+  const std::string path = ::testing::TempDir() + "bad_closed_loop.csv";
+  {
+    std::ofstream out(path);
+    out << "# a comment\nstep,u,y0,y1,y2,y3,x0,x1,x2,x3\n";
+    out << "0,0.5,0,3.14,0,0,0,3.14,0,0\n";
+    out << "1,0.1,0,3.1x,0,0,0,3.1,0,0\n";
+    out << "2,,0,3.0,0,0,0,3.0,0,0\n";
+  }
+  try {
+    tasks::MakeCartpoleClosedLoopWindow(1, Integrator::kRK4, path);
+    FAIL() << "a malformed number was read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ":4: column 4: '3.1x' is not a finite number"), std::string::npos)
+        << e.what();
+  }
+}
+
 // The COPS α-pinene fit as a CLI task: every solver that converges reaches the reference sum of
 // squares 19.87216693 (published 19.872). The SQP gets there by Ipopt's acceptable-level rule:
 // round-off holds its dual infeasibility at 4.5e-8 (gradients of order 1e6), above 1e-8; Ipopt

@@ -98,7 +98,7 @@ TEST(MovingHorizonEstimator, ExactDataGiveTheTrueThetaAndState) {
       ASSERT_EQ(r.status, SolveStatus::kConverged) << r.reason;
     }
   }
-  EXPECT_EQ(mhe.reports().back().horizon, 20);
+  EXPECT_EQ(mhe.last_report().horizon, 20);
   EXPECT_LT((mhe.theta() - d.theta_true).lpNorm<Eigen::Infinity>(), 1e-6);
   EXPECT_LT((mhe.state() - d.X.col(40)).lpNorm<Eigen::Infinity>(), 1e-6);
   EXPECT_GT(mhe.theta_arrival().information().norm(), 0.0);  // full windows carried θ's information

@@ -128,8 +128,8 @@ const MheWindowReport& MovingHorizonEstimator::Estimate() {
   const int h = std::min(options_.window, step_);
   if (h < options_.min_window) {
     report.reason = "too little history";
-    reports_.push_back(report);
-    return reports_.back();
+    last_report_ = std::move(report);
+    return last_report_;
   }
   report.horizon = h;
   Matrix start;
@@ -160,8 +160,8 @@ const MheWindowReport& MovingHorizonEstimator::Estimate() {
   }
   last_window_ = std::move(w);
   report.total_ms = 1e3 * SecondsSince(start_time);
-  reports_.push_back(report);
-  return reports_.back();
+  last_report_ = std::move(report);
+  return last_report_;
 }
 
 }  // namespace ocp

@@ -84,7 +84,9 @@ class MovingHorizonEstimator {
   // The last window as it was solved, and its solution's states (nx × (h + 1)).
   const EstimationWindow& last_window() const { return last_window_; }
   const Matrix& last_states() const { return last_states_; }
-  const std::vector<MheWindowReport>& reports() const { return reports_; }
+  // The last Estimate()'s report (one only: a long-running estimator keeps no history; the
+  // caller records what it needs).
+  const MheWindowReport& last_report() const { return last_report_; }
 
  private:
   // The window of the last h steps and its start states; whether they are the previous solution's.
@@ -102,7 +104,7 @@ class MovingHorizonEstimator {
   Matrix previous_states_;
   EstimationWindow last_window_;
   Matrix last_states_;
-  std::vector<MheWindowReport> reports_;
+  MheWindowReport last_report_;
 };
 
 }  // namespace ocp
