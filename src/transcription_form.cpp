@@ -358,4 +358,35 @@ double TranscriptionForm::MaxDefect(const double* z) const {
   return c.cwiseAbs().maxCoeff();
 }
 
+std::string TranscriptionForm::DescribeVariable(int i) const {
+  auto quoted = [](const std::string& name) { return "'" + name + "'"; };
+  if (i < 0 || i >= n_) return "variable " + std::to_string(i) + " (out of range)";
+  if (i < theta_offset()) {
+    const int t = i / (nx_ + nu_), k = i % (nx_ + nu_);
+    if (k < nx_) return "state " + quoted(problem_.state_name(k)) + " at stage " + std::to_string(t);
+    return "control " + quoted(problem_.control_name(k - nx_)) + " at stage " + std::to_string(t);
+  }
+  if (i < theta_offset() + np_) return "theta " + quoted(problem_.parameter_name(i - theta_offset()));
+  const int s = i - theta_offset() - np_;
+  for (int t = 0; t <= horizon_; ++t)
+    if (s < path_start_[t + 1])
+      return t < horizon_ ? "slack of path inequality " + std::to_string(s - path_start_[t]) + " at stage " + std::to_string(t)
+                          : "slack of terminal inequality " + std::to_string(s - path_start_[t]);
+  return "variable " + std::to_string(i);
+}
+
+std::string TranscriptionForm::DescribeConstraint(int j) const {
+  if (j < 0 || j >= m_) return "constraint " + std::to_string(j) + " (out of range)";
+  if (j < nx_) return "initial state '" + problem_.state_name(j) + "'";
+  if (j < (horizon_ + 1) * nx_)
+    return "defect of '" + problem_.state_name(j % nx_) + "' at stage " + std::to_string(j / nx_);
+  if (j < (horizon_ + 1) * nx_ + nc_) return "terminal constraint " + std::to_string(j - (horizon_ + 1) * nx_);
+  const int s = j - (horizon_ + 1) * nx_ - nc_;
+  for (int t = 0; t <= horizon_; ++t)
+    if (s < path_start_[t + 1])
+      return t < horizon_ ? "path inequality " + std::to_string(s - path_start_[t]) + " at stage " + std::to_string(t)
+                          : "terminal inequality " + std::to_string(s - path_start_[t]);
+  return "constraint " + std::to_string(j);
+}
+
 }  // namespace ocp

@@ -148,7 +148,7 @@ TEST(Sqp, FeasibilityRestorationRecoversTheAcrobotAtT100) {
   EXPECT_EQ(failed.status, SolveStatus::kNumericalFailure) << failed.reason;
   const SolveReport sqp = SqpSolver(p, FixedTheta()).Solve();
   ASSERT_EQ(sqp.status, SolveStatus::kConverged) << sqp.FullReport();
-  EXPECT_NE(sqp.reason.find("feasibility restoration"), std::string::npos) << sqp.reason;
+  EXPECT_NE(sqp.reason.find("feasibility restorations: 1"), std::string::npos) << sqp.reason;
   IpoptOptions io;
   io.optimize_parameters = false;
   io.tolerance = 1e-10;
@@ -156,6 +156,21 @@ TEST(Sqp, FeasibilityRestorationRecoversTheAcrobotAtT100) {
   ASSERT_EQ(ipopt.status, SolveStatus::kConverged) << ipopt.reason;
   EXPECT_NEAR(sqp.cost, ipopt.cost, 1e-6 * ipopt.cost);
   EXPECT_LT(sqp.max_defect, 1e-8);
+}
+
+TEST(Sqp, AFailedQpNamesWhereItsResidualsAreLargest) {
+  // One interior-point iteration per QP cannot converge; the reason says where each residual is
+  // largest, by the problem's names, instead of raw numbers alone.
+  const Problem p = tasks::FindTask("bryson_denham").make({});
+  SqpOptions o;
+  o.max_qp_iterations = 2;
+  o.max_restarts = 0;
+  const SolveReport r = SqpSolver(p, o).Solve();
+  ASSERT_EQ(r.status, SolveStatus::kNumericalFailure) << r.reason;
+  EXPECT_NE(r.reason.find("QP subproblem did not converge"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("dual residual"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("(largest: control 'acceleration [-]' at stage"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("bound of state 'position [-]' at stage"), std::string::npos) << r.reason;
 }
 
 TEST(Sqp, BadInputBecomesAStatus) {

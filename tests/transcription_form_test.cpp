@@ -189,6 +189,20 @@ TEST(TranscriptionForm, PathInequalitiesBecomeSlackedRows) {
   }
   EXPECT_GT(c[form.path_row_offset(2)], 0.0);
   EXPECT_EQ(c[form.path_row_offset(0)], 0.0);  // feasible at t = 0
+  // Messages name entries by the layout: the slacks and the path rows included.
+  EXPECT_EQ(form.DescribeVariable(form.slack_offset(3)), "slack of path inequality 0 at stage 3");
+  EXPECT_EQ(form.DescribeConstraint(form.path_row_offset(2)), "path inequality 0 at stage 2");
+}
+
+TEST(TranscriptionForm, EntriesAreDescribedByTheProblemsNames) {
+  const TranscriptionForm form(tasks::FindTask("cartpole").make({10}));
+  EXPECT_EQ(form.DescribeVariable(form.state_offset(3) + 1), "state 'pole angle [rad]' at stage 3");
+  EXPECT_EQ(form.DescribeVariable(form.control_offset(9)), "control 'cart force [N]' at stage 9");
+  EXPECT_EQ(form.DescribeVariable(form.state_offset(10)), "state 'cart position [m]' at stage 10");
+  EXPECT_EQ(form.DescribeVariable(form.theta_offset() + 1), "theta 'pole mass [kg]'");
+  EXPECT_EQ(form.DescribeConstraint(2), "initial state 'cart velocity [m/s]'");
+  EXPECT_EQ(form.DescribeConstraint(4 * 5 + 1), "defect of 'pole angle [rad]' at stage 5");
+  EXPECT_NE(form.DescribeVariable(form.num_variables()).find("out of range"), std::string::npos);
 }
 
 }  // namespace

@@ -18,6 +18,7 @@
 // TranscriptionForm per solver and thread; the Problem inside is shared and immutable.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "ocp/problem.h"
@@ -72,6 +73,13 @@ class TranscriptionForm {
   bool gauss_newton_hessian() const { return gauss_newton_hessian_; }
   // max |c_i(z)| over defects, terminal constraints and slacked path and terminal inequality rows.
   double MaxDefect(const double* z) const;
+
+  // Words for entry i of z and for constraint row j, for messages: "control 'cart force [N]' at
+  // stage 12", "theta 'pole mass [kg]'", "slack of path inequality 0 at stage 4"; "defect of
+  // 'pole angle [rad]' at stage 5" (the row x_5 − F_4), "initial state 'x[0]'", "terminal
+  // constraint 1", "path inequality 0 at stage 4", "terminal inequality 0".
+  std::string DescribeVariable(int i) const;
+  std::string DescribeConstraint(int j) const;
 
  private:
   void BuildPatterns();

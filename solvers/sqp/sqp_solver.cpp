@@ -263,9 +263,8 @@ SolveReport SqpSolver::SolveUnchecked(const Matrix& initial_controls, const Vect
       report.reason += " (" + std::to_string(restarts) + (restarts == 1 ? " restart" : " restarts") +
                        ": multipliers and filter reset)";
     if (restorations > 0)
-      report.reason += " (" + std::to_string(restorations) +
-                       (restorations == 1 ? " feasibility restoration, " : " feasibility restorations, ") +
-                       std::to_string(restoration_steps) + " QPs besides the iterations)";
+      report.reason += " (feasibility restorations: " + std::to_string(restorations) + ", with " +
+                       std::to_string(restoration_steps) + " accepted steps besides the iterations)";
     form.Unpack(z, report.states, report.controls, report.theta);
     report.cost = form.Objective(z.data());
     report.max_defect = form.MaxDefect(z.data());
@@ -302,6 +301,9 @@ SolveReport SqpSolver::SolveUnchecked(const Matrix& initial_controls, const Vect
   // inertia-correcting δ (raised here when the factorisation asks). Its KKT error sets the
   // QP tolerance. False if it did not converge (the residuals are in qp_primal, ...).
   double qp_primal = kInf, qp_dual = kInf, qp_complementarity = kInf;  // the QP's last residuals
+  // Where they are largest: a constraint row, a variable, a bound pair (lower or upper).
+  int qp_worst_primal = -1, qp_worst_dual = -1, qp_worst_pair = -1;
+  bool qp_worst_pair_lower = true;
   Vector extra_diagonal = Vector::Zero(n);  // added to W (the restoration phase's D_R²; else 0)
   auto solve_qp = [&](double error) {
     mask_fixed();
@@ -320,13 +322,25 @@ SolveReport SqpSolver::SolveUnchecked(const Matrix& initial_controls, const Vect
         Wd.array() += extra_diagonal.array() * d.array();
         JacobianTransposeTimes(form, jac, y, Jt_l);
         JacobianTimes(form, jac, d, Jd);
-        double r_dual = 0.0, r_primal = (Jd + c).lpNorm<Eigen::Infinity>(), avg = 0.0;
+        double r_dual = 0.0, r_primal = 0.0, avg = 0.0, worst_product = -1.0;
+        for (int j = 0; j < m; ++j) {
+          const double v = std::abs(Jd[j] + c[j]);
+          if (v > r_primal) r_primal = v, qp_worst_primal = j;
+        }
         for (int i = 0; i < n; ++i) {
           sl[i] = has_lo[i] ? z[i] + d[i] - lo[i] : 1.0;
           su[i] = has_hi[i] ? hi[i] - z[i] - d[i] : 1.0;
-          if (has_lo[i]) avg += ql[i] * sl[i];
-          if (has_hi[i]) avg += qu[i] * su[i];
-          if (!fixed[i]) r_dual = std::max(r_dual, std::abs(Wd[i] + delta * d[i] + g[i] + Jt_l[i] - ql[i] + qu[i]));
+          if (has_lo[i]) {
+            avg += ql[i] * sl[i];
+            if (ql[i] * sl[i] > worst_product) worst_product = ql[i] * sl[i], qp_worst_pair = i, qp_worst_pair_lower = true;
+          }
+          if (has_hi[i]) {
+            avg += qu[i] * su[i];
+            if (qu[i] * su[i] > worst_product) worst_product = qu[i] * su[i], qp_worst_pair = i, qp_worst_pair_lower = false;
+          }
+          if (fixed[i]) continue;
+          const double v = std::abs(Wd[i] + delta * d[i] + g[i] + Jt_l[i] - ql[i] + qu[i]);
+          if (v > r_dual) r_dual = v, qp_worst_dual = i;
         }
         avg = count > 0 ? avg / count : 0.0;
         qp_primal = r_primal;
@@ -510,11 +524,17 @@ SolveReport SqpSolver::SolveUnchecked(const Matrix& initial_controls, const Vect
     if (!qp_ok) {
       if (infeasible && restore()) continue;
       if (restart()) continue;
-      return finish(SolveStatus::kNumericalFailure,
-                    "QP subproblem did not converge: last primal residual " + Num(qp_primal) + ", dual residual " +
-                        Num(qp_dual) + ", complementarity " + Num(qp_complementarity) +
-                        (delta > 1e20 ? ", inertia not corrected by delta up to 1e20" : "") + " (Hessian shift delta " +
-                        Num(delta) + ")");
+      auto at = [](int index, const std::string& words) { return index >= 0 ? " (largest: " + words + ")" : ""; };
+      return finish(
+          SolveStatus::kNumericalFailure,
+          "QP subproblem did not converge: last primal residual " + Num(qp_primal) +
+              at(qp_worst_primal, form.DescribeConstraint(qp_worst_primal)) + ", dual residual " + Num(qp_dual) +
+              at(qp_worst_dual, form.DescribeVariable(qp_worst_dual)) + ", mean complementarity " +
+              Num(qp_complementarity) +
+              at(qp_worst_pair, std::string(qp_worst_pair_lower ? "lower" : "upper") + " bound of " +
+                                    form.DescribeVariable(qp_worst_pair)) +
+              (delta > 1e20 ? ", inertia not corrected by delta up to 1e20" : "") + " (Hessian shift delta " +
+              Num(delta) + ")");
     }
 
     // ---- filter line search (Wächter & Biegler 2006, the rule Ipopt uses; filter_line_search.h) ----
