@@ -5,8 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "ocp/free_final_time.h"
-#include "solver_registry.h"
+#include <ocp/free_final_time.h>
+#include <ocp/solvers/solver_registry.h>
 
 struct Cart {  // physical time: ẋ = v, v̇ = u
   static constexpr int kNx = 2, kNu = 1, kNp = 0;

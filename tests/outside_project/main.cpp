@@ -3,12 +3,12 @@
 #include <cmath>
 #include <cstdio>
 
-#include "ddp/pddp_solver.h"
-#include "ipopt/ipopt_solver.h"
-#include "ocp/autodiff.h"
-#include "ocp/derivative_check.h"
-#include "ocp/problem.h"
-#include "problems/registry.h"
+#include <ocp/autodiff.h>
+#include <ocp/derivative_check.h>
+#include <ocp/problem.h>
+#include <ocp/solvers/ipopt_solver.h>
+#include <ocp/solvers/pddp_solver.h>
+#include <ocp/tasks/registry.h>
 
 struct MassSpring {
   static constexpr int kNx = 2, kNu = 1, kNp = 1;
