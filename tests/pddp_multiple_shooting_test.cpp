@@ -9,6 +9,7 @@
 #include "ipopt/ipopt_solver.h"
 #include "problems/lqr.h"
 #include "problems/pendulum.h"
+#include "problems/registry.h"
 
 namespace ocp {
 namespace {
@@ -111,6 +112,24 @@ TEST(MultipleShooting, SwingUpFromAStateGuessAgreesWithIpopt) {
     EXPECT_NEAR(r.cost, ipopt.cost, 1e-6 * ipopt.cost);
     EXPECT_LE(r.max_defect, 1e-9);
   }
+}
+
+TEST(MultipleShooting, LinearUpdateThatStallsWithGapsOpenGivesWayToTheFeasibilityDrivenOne) {
+  // The cart-pole swing-up at T = 80 with the linear update: the filter accepted h-type steps
+  // while J rose, until the line search failed at μ = 1e11 with gaps open (numerical failure at
+  // J = 17.28). The feasibility-driven rollout closes the gaps and the solve reaches DDP's optimum.
+  const Problem p = tasks::FindTask("cartpole").make({80});
+  PddpOptions single;
+  single.optimize_parameters = false;
+  const SolveReport ddp = PddpSolver(p, single).Solve();
+  ASSERT_EQ(ddp.status, SolveStatus::kConverged) << ddp.reason;
+  PddpOptions o = MultipleShooting(PddpOptions::SecondOrder::kFull, false);
+  o.linear_update = true;
+  const SolveReport r = PddpSolver(p, o).Solve();
+  ASSERT_EQ(r.status, SolveStatus::kConverged) << r.reason;
+  EXPECT_NE(r.reason.find("the feasibility-driven update"), std::string::npos) << r.reason;
+  EXPECT_NEAR(r.cost, ddp.cost, 1e-6 * ddp.cost);
+  EXPECT_LE(r.max_defect, 1e-9);
 }
 
 TEST(MultipleShooting, RejectsAStateGuessOfTheWrongSize) {

@@ -128,6 +128,10 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
   }
   double cost = std::numeric_limits<double>::quiet_NaN();
   int gauss_newton_iterations = 0;  // full second order: iterations that fell back to Gauss-Newton
+  // Multiple shooting's update; the linear one gives way to the feasibility-driven one where its
+  // line search fails with gaps open (see the failure branch below), at the iteration recorded.
+  bool linear_update = options_.linear_update;
+  int switched_update_at = -1;
   auto finish = [&](SolveStatus status, const std::string& reason) {
     report.status = status;
     report.reason = reason;
@@ -136,6 +140,9 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
       report.reason += " (" + std::to_string(gauss_newton_iterations) +
                        " iterations took Gauss-Newton steps: full terms indefinite, or regularised beyond "
                        "gauss_newton_regularization and beaten)";
+    if (switched_update_at >= 0)
+      report.reason += " (from iteration " + std::to_string(switched_update_at) +
+                       " the feasibility-driven update: the linear update's line search had failed with gaps open)";
     report.cost = cost;
     report.theta = w.theta;
     report.states = w.X;
@@ -240,7 +247,7 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
     // Multiple shooting with gaps open: the filter decides, on J's slope along the step and the
     // gaps' ℓ1 norm h. Once the gaps are closed (to feasibility_tolerance) the iteration is
     // single shooting's, Armijo on the expected decrease (TrialPoint leaves no gap to close).
-    const bool use_filter = multiple && (!feasible || options_.linear_update);
+    const bool use_filter = multiple && (!feasible || linear_update);
     const double gap_l1 = use_filter ? w.gaps.lpNorm<1>() : 0.0;
     if (use_filter && !filter_started) filter.Reset(gap_l1);
     filter_started = filter_started || use_filter;
@@ -266,7 +273,7 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
         if (trial > 0) r.step *= 0.5;
         double actual = 0.0, trial_gaps = kInf;
         if (use_filter) {
-          r.new_cost = options_.linear_update ? pddp::LinearTrialPoint(p, r.step, w, &trial_gaps)
+          r.new_cost = linear_update ? pddp::LinearTrialPoint(p, r.step, w, &trial_gaps)
                                               : pddp::TrialPoint(p, r.step, w, &trial_gaps);
           actual = r.new_cost - cost;
           const FilterLineSearch::Verdict verdict = filter.Judge(cost, gap_l1, slope, r.step, r.new_cost, trial_gaps);
@@ -382,6 +389,17 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
         return finish(SolveStatus::kNumericalFailure, detail);
       }
       mu = std::max(mu * options_.regularization_factor, options_.min_regularization);
+      if (mu > options_.max_regularization && multiple && linear_update && !feasible) {
+        // The linear update keeps the gaps second order in the step, so an iterate far from
+        // feasible can leave the filter nothing to accept (measured: the cart-pole at T = 80,
+        // J rising under h-type steps until μ = 1e11). The feasibility-driven update's rollout
+        // closes the gaps with the full step: it takes over, from μ = 0 and an empty filter.
+        linear_update = false;
+        switched_update_at = iteration;
+        mu = options_.initial_regularization;
+        filter_started = false;
+        continue;
+      }
       if (mu > options_.max_regularization) {
         return finish(SolveStatus::kNumericalFailure, "line search found no decrease even with regularization " + Num(mu));
       }

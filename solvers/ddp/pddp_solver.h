@@ -67,7 +67,9 @@ struct PddpOptions {
   // the rollout of U the iterates are single shooting's. True: the linear update of direct
   // multiple shooting, (X, U, θ) + ε δ with δ propagated on the linearised dynamics, which keeps
   // a state guess's shape (the rollout replaces it at the first full step); the filter then
-  // decides every step (the gaps are second order in the step, not closed).
+  // decides every step (the gaps are second order in the step, not closed). Where its line
+  // search fails with gaps open, the feasibility-driven update takes over (the reason says from
+  // which iteration).
   bool linear_update = false;
   // Multiple shooting: converged also needs max_t ‖d_t‖∞ ≤ this · max(1, ‖X‖∞).
   double feasibility_tolerance = 1e-9;
