@@ -89,13 +89,25 @@ TEST(CliProcess, BadInputExitsTwoNamingTheCulprit) {
   WriteAll(dir + "/header_only.csv", header);
   WriteAll(dir + "/partial.csv", good.substr(0, good.rfind('\n', good.size() - 2) + 1));
   {
-    std::string old = "";
+    // Two older schemas: before the kkt_error column, and before the shard columns too.
+    const int kkt_column = static_cast<int>(
+        std::find(ResultColumns().begin(), ResultColumns().end(), "kkt_error") - ResultColumns().begin());
+    std::string old = "", before_kkt = "";
     std::istringstream lines(good);
     for (std::string line; std::getline(lines, line);) {
-      for (int k = 0; k < 3; ++k) line = line.substr(0, line.rfind(','));
-      old += line + "\n";
+      std::vector<std::string> fields;
+      std::stringstream split(line);
+      for (std::string field; std::getline(split, field, ',');) fields.push_back(field);
+      if (!line.empty() && line.back() == ',') fields.emplace_back();
+      fields.erase(fields.begin() + kkt_column);
+      std::string joined;
+      for (size_t j = 0; j < fields.size(); ++j) joined += (j ? "," : "") + fields[j];
+      before_kkt += joined + "\n";
+      for (int k = 0; k < 3; ++k) joined = joined.substr(0, joined.rfind(','));
+      old += joined + "\n";
     }
     WriteAll(dir + "/old_schema.csv", old);
+    WriteAll(dir + "/before_kkt.csv", before_kkt);
   }
   const std::string shard_run = "run --task lqr --solver ddp,ilqr --no-warmup -q --out " + dir + "/sh.csv";
   ASSERT_EQ(RunCli(shard_run + " --repeats 1 --shard 0/2").exit_code, 0);
@@ -198,7 +210,8 @@ TEST(CliProcess, BadInputExitsTwoNamingTheCulprit) {
       {"merge -o " + dir + "/m.csv", 2, "inputs"},
       {"merge " + dir + "/header_only.csv -o " + dir + "/m.csv", 2, "header_only.csv: holds no rows"},
       {"merge " + dir + "/partial.csv -o " + dir + "/m.csv", 2, "is partial: 1 of its 2 rows"},
-      {"merge " + dir + "/old_schema.csv -o " + dir + "/m.csv", 2, "written by an older ocpbench"},
+      {"merge " + dir + "/old_schema.csv -o " + dir + "/m.csv", 2, "no plan_hash, shard, shard_rows columns"},
+      {"merge " + dir + "/before_kkt.csv -o " + dir + "/m.csv", 2, "no kkt_error column"},
       {"merge " + dir + "/sh.shard0of2.csv -o " + dir + "/m.csv", 2, "shard(s) 1 of 2 missing"},
       {"merge " + dir + "/sh.shard0of2.csv " + dir + "/sh.shard1of2.csv -o " + dir + "/m.csv", 2, "missing"},
       {"merge --plan " + dir + "/no_runs.yaml", 2, "--shards"},

@@ -238,7 +238,11 @@ std::vector<ResultRow> ReadResultCsv(std::istream& in, const std::string& path, 
   if (!std::getline(in, line)) throw std::runtime_error(path + ":1: the file is empty (a shard still running, or killed?)");
   const std::vector<std::string> header = SplitCsvLine(line);
   if (header != ResultColumns()) {
-    const std::vector<std::string> before_shards(ResultColumns().begin(), ResultColumns().end() - 3);
+    std::vector<std::string> before_kkt = ResultColumns();  // the schema before the kkt_error column
+    before_kkt.erase(std::find(before_kkt.begin(), before_kkt.end(), "kkt_error"));
+    if (header == before_kkt)
+      throw std::runtime_error(path + ":1: written by an older ocpbench (no kkt_error column); run it again");
+    const std::vector<std::string> before_shards(before_kkt.begin(), before_kkt.end() - 3);
     if (header == before_shards)
       throw std::runtime_error(path + ":1: written by an older ocpbench (no plan_hash, shard, shard_rows columns); run it again");
     throw std::runtime_error(path + ":1: the header is not the ocpbench result schema");
