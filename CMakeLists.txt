@@ -88,6 +88,7 @@ add_library(ocp_tasks
   problems/alpha_pinene.cpp
   problems/ant.cpp
   problems/ant_tangent_step.cpp
+  problems/mujoco_smooth_contact.cpp
   problems/brachistochrone.cpp
   problems/bryson_denham.cpp
   problems/cartpole.cpp

@@ -1,5 +1,6 @@
 #include "problems/ant.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #ifdef OCP_HAVE_MUJOCO
@@ -29,6 +30,7 @@ std::shared_ptr<const CostModel> MakeAntStageCost(double, double, const Eigen::V
 std::shared_ptr<const CostModel> MakeAntTerminalCost(double, const Eigen::Vector3d&, double) { NoMujoco(); }
 AntTask MakeAntTask(const AntModelOptions&) { NoMujoco(); }
 AntModelOptions AntSmoothContacts() { NoMujoco(); }
+AntModelOptions AntSmoothContactModel() { NoMujoco(); }
 Problem MakeAnt(const TaskOptions&, const AntModelOptions&, const std::string&) { NoMujoco(); }
 
 #else
@@ -193,11 +195,21 @@ AntModelOptions AntSmoothContacts() {
   return o;
 }
 
+AntModelOptions AntSmoothContactModel() {
+  AntModelOptions o;
+  o.smooth_contacts = true;
+  // the explicit forces' stiffest slope, friction's μ f_s / v_s ≈ 470 N s/m on a ~1 kg foot,
+  // needs a step well below 2 m / slope = 4 ms: 2.5 ms, 20 per 0.05 s stage
+  o.timestep = 0.0025;
+  o.frame_skip = 20;
+  return o;
+}
+
 Problem MakeAnt(const TaskOptions& options, const AntModelOptions& model, const std::string& name) {
   const AntConstants c;
   const int T = options.horizon == 0 ? c.default_horizon : options.horizon;
   if (T < 1) throw InvalidProblemError("horizon", "must be >= 0 (0: the task's default)");
-  const double dt = model.frame_skip * c.step;
+  const double dt = model.frame_skip * (model.timestep > 0.0 ? model.timestep : c.step);
   const AntTask task = MakeAntTask(model);
   const Eigen::Vector3d p_ref = task.q_ref.head<3>();
   ProblemDefinition def;

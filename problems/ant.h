@@ -61,6 +61,7 @@ std::string TakeMujocoWarnings();
 // MuJoCo settings of the ant's model; the defaults are the physical model of data/ant.xml.
 struct AntModelOptions {
   int frame_skip = 5;   // MuJoCo steps per stage
+  double timestep = 0.0;  // MuJoCo's step [s]; 0 = the model's (0.01). A stage is frame_skip of them.
   std::string mjcf;     // "" = the project's data/ant.xml
   // Softness of the constraints (contacts and joint limits), for gradients; 0 = the model's own.
   // MuJoCo's constraint force does not vanish where a constraint switches on (a body arriving
@@ -79,6 +80,20 @@ struct AntModelOptions {
   double solver_tolerance = 0.0;
   int solver_iterations = 0;
   double derivative_step = 1e-6;  // mjd_transitionFD's ε; the mass difference's relative step
+  // The smooth contact model (problems/mujoco_smooth_contact.h) in place of MuJoCo's contact
+  // and joint-limit constraints (the options above then do not apply): ground forces at every
+  // capsule end and sphere centre, a softplus spring of stiffness contact_stiffness over
+  // contact_width, normal damping, smoothed Coulomb friction (μ = friction, slip_velocity), and
+  // softplus joint-limit torques; C∞ in the state, so the step has derivatives everywhere.
+  bool smooth_contacts = false;
+  double contact_stiffness = 2000.0;  // [N/m]
+  double contact_damping = 60.0;      // [N s/m]
+  double contact_width = 0.03;        // [m] (the spring pushes k·width·ln 2 at zero distance)
+  double friction = 1.0;            // μ
+  double slip_velocity = 0.1;       // [m/s]
+  double limit_stiffness = 1000.0;  // [N m/rad]
+  double limit_damping = 5.0;       // [N m s/rad]
+  double limit_width = 0.02;        // [rad]
 };
 
 // The ant's stage in tangent coordinates about q_ref (nq entries, e.g. the standing qpos):
@@ -125,6 +140,12 @@ AntTask MakeAntTask(const AntModelOptions& options = {});
 // to 0.95 over 2 cm, MuJoCo's solver to 1e-14 (continuous where constraints switch on; measured
 // in the note of issue #22: no solver converges on either model).
 AntModelOptions AntSmoothContacts();
+// The task "ant_smooth": the smooth contact model (AntModelOptions::smooth_contacts) with its
+// defaults at a 2.5 ms MuJoCo step. It starts from the physical model's standing pose, which is
+// not at rest on this model: smoothed friction holds no static load (a foot under a sideways
+// force slides at ~v_s · force ratio), so with u = 0 the legs splay and the torso sinks; the
+// task's height cost makes the controller hold it up.
+AntModelOptions AntSmoothContactModel();
 
 Problem MakeAnt(const TaskOptions& options = {}, const AntModelOptions& model = {}, const std::string& name = "ant");
 

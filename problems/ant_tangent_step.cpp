@@ -3,12 +3,14 @@
 #ifdef OCP_HAVE_MUJOCO
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include <Eigen/LU>
 
 #include "problems/ant.h"
 #include "problems/mujoco_runtime.h"
+#include "problems/mujoco_smooth_contact.h"
 
 namespace ocp::tasks {
 namespace {
@@ -21,6 +23,8 @@ struct TangentWorkspace : mujoco::Workspace {
   Matrix chain, bu;    // the stage's: product of the steps' A, accumulated B
   Matrix scratch;
   Vector q, q_next, plus, minus;
+  // The smooth contact model's registration of `model` (declared after it: destroyed first).
+  std::unique_ptr<mujoco::SmoothContactRegistration> smooth;
 };
 
 // The rows/columns of the tangent vector that hold a rotation vector (free and ball joints).
@@ -57,11 +61,24 @@ class AntTangentStep final : public DynamicsModel {
         pool_([this] { return MakeWorkspace(); }) {
     if (q_ref_.size() != model_->nq) throw InvalidProblemError("q_ref", "must have nq = " + std::to_string(model_->nq) + " entries");
     if (options_.frame_skip < 1) throw InvalidProblemError("frame_skip", "must be >= 1");
+    if (!(options_.timestep >= 0.0)) throw InvalidProblemError("timestep", "must be >= 0 (0: the model's own)");
     if (!(options_.derivative_step > 0.0)) throw InvalidProblemError("derivative_step", "must be > 0");
     if (options_.contact_timeconst < 0.0) throw InvalidProblemError("contact_timeconst", "must be >= 0 (0: the model's own)");
     if (!(options_.contact_dampratio > 0.0)) throw InvalidProblemError("contact_dampratio", "must be > 0");
     if (options_.solver_tolerance < 0.0) throw InvalidProblemError("solver_tolerance", "must be >= 0 (0: the model's own)");
     if (options_.solver_iterations < 0) throw InvalidProblemError("solver_iterations", "must be >= 0 (0: the model's own)");
+    if (options_.smooth_contacts) {
+      const std::pair<const char*, double> positive[] = {
+          {"contact_stiffness", options_.contact_stiffness}, {"contact_width", options_.contact_width},
+          {"slip_velocity", options_.slip_velocity},         {"limit_stiffness", options_.limit_stiffness},
+          {"limit_width", options_.limit_width}};
+      for (const auto& [name, value] : positive)
+        if (!(value > 0.0 && std::isfinite(value))) throw InvalidProblemError(name, "must be > 0 and finite");
+      const std::pair<const char*, double> nonnegative[] = {
+          {"contact_damping", options_.contact_damping}, {"friction", options_.friction}, {"limit_damping", options_.limit_damping}};
+      for (const auto& [name, value] : nonnegative)
+        if (!(value >= 0.0 && std::isfinite(value))) throw InvalidProblemError(name, "must be >= 0 and finite");
+    }
     if (options_.impedance_min != 0.0) {
       if (!(options_.impedance_min > 0.0 && options_.impedance_min < 1.0))
         throw InvalidProblemError("impedance_min", "must be in (0, 1) (0: the model's own)");
@@ -194,7 +211,21 @@ class AntTangentStep final : public DynamicsModel {
   std::unique_ptr<TangentWorkspace> MakeWorkspace() const {
     auto w = std::make_unique<TangentWorkspace>();
     w->model.reset(mj_copyModel(nullptr, model_.get()));
-    Soften(*w->model);
+    if (options_.smooth_contacts) {
+      mujoco::SmoothContactParameters p;
+      p.stiffness = options_.contact_stiffness;
+      p.damping = options_.contact_damping;
+      p.width = options_.contact_width;
+      p.friction = options_.friction;
+      p.slip_velocity = options_.slip_velocity;
+      p.limit_stiffness = options_.limit_stiffness;
+      p.limit_damping = options_.limit_damping;
+      p.limit_width = options_.limit_width;
+      w->smooth = std::make_unique<mujoco::SmoothContactRegistration>(w->model.get(), p);
+    } else {
+      Soften(*w->model);
+    }
+    if (options_.timestep > 0.0) w->model->opt.timestep = options_.timestep;
     if (options_.solver_tolerance > 0.0) w->model->opt.tolerance = options_.solver_tolerance;
     if (options_.solver_iterations > 0) w->model->opt.iterations = options_.solver_iterations;
     // No clamp of u inside the step: the solvers hold |u| <= 1 as bounds, and a clamp at the

@@ -88,6 +88,11 @@ const std::vector<TaskInfo>& AllTasks() {
                      "the ant with softened contacts and joint limits (continuous where they switch on), "
                      "MuJoCo's solver to 1e-14",
                      [](const TaskOptions& o) { return MakeAnt(o, AntSmoothContacts(), "ant_soft"); }});
+    if (HaveMujoco())
+      all.push_back({"ant_smooth",
+                     "the ant with a smooth contact model (softplus ground springs, smoothed Coulomb friction, "
+                     "softplus joint limits) in place of MuJoCo's constraints: derivatives everywhere",
+                     [](const TaskOptions& o) { return MakeAnt(o, AntSmoothContactModel(), "ant_smooth"); }});
     return all;
   }();
   return tasks;

@@ -194,6 +194,111 @@ TEST(AntTangent, BadOptionsAreNamed) {
   EXPECT_THROW(tasks::MakeAntTangentDynamics(q_ref.head(7)), InvalidProblemError);
 }
 
+// The smooth contact model (AntModelOptions::smooth_contacts, task ant_smooth).
+tasks::AntModelOptions SmoothModel() { return tasks::AntSmoothContactModel(); }
+
+// On the ground and sliding, where MuJoCo's constraints make the step's derivatives hold only
+// to 1e-4 (above), the smooth model's chained transition differences agree with differences of
+// the whole stage to 1e-6, and forward differences agree with central ones: a smooth step.
+TEST(AntSmooth, StepIsSmoothOnTheGround) {
+  SKIP_WITHOUT_MUJOCO();
+  const tasks::AntTask task = tasks::MakeAntTask(SmoothModel());
+  const Vector u = Vector::LinSpaced(8, -0.6, 0.6), theta = Vector::Constant(1, 2.5);
+  Vector x = task.x0;
+  x.segment(14, 3) << 0.3, -0.2, 0.0;  // the torso sliding: feet slip, contacts load and unload
+  FiniteDifferenceOptions central, forward;
+  central.scheme = FiniteDifferenceOptions::Scheme::kCentral;
+  central.relative_step = 1e-6;
+  central.second_order = false;
+  forward = central;
+  forward.scheme = FiniteDifferenceOptions::Scheme::kForward;
+  forward.relative_step = 1e-8;
+  Vector next(28);
+  Matrix J(28, 37), J_central(28, 37), J_forward(28, 37);
+  task.dynamics->Jacobian(x, u, theta, next, J);
+  FiniteDifferenceDynamics(task.dynamics, central).Jacobian(x, u, theta, next, J_central);
+  FiniteDifferenceDynamics(task.dynamics, forward).Jacobian(x, u, theta, next, J_forward);
+  EXPECT_LT(RelativeError(J, J_central), 1e-6);
+  EXPECT_LT(RelativeError(J_forward, J_central), 1e-5);
+  EXPECT_GT(J.block(14, 28, 14, 8).cwiseAbs().maxCoeff(), 1e-3);  // the controls act
+}
+
+// Released in the air the ant moves as MuJoCo's own model does (no ground force, no limit
+// torque mid-range); on its feet the ground holds it; a motor pressing a joint past its limit is
+// held near the limit.
+TEST(AntSmooth, FallsFreelyStandsAndHoldsItsJointLimits) {
+  SKIP_WITHOUT_MUJOCO();
+  const tasks::AntModelOptions model = SmoothModel();
+  const tasks::AntTask task = tasks::MakeAntTask(model);
+  tasks::AntModelOptions same_step;  // MuJoCo's contacts and limits, the smooth model's step
+  same_step.timestep = model.timestep;
+  same_step.frame_skip = model.frame_skip;
+  const auto physical = tasks::MakeAntTangentDynamics(task.q_ref, same_step);
+  const Vector zero = Vector::Zero(8), mass = Vector::Constant(1, 2.0);
+  Vector air = task.x0, next(28), next_physical(28);
+  air[2] = 2.0;
+  task.dynamics->Evaluate(air, zero, mass, next);
+  physical->Evaluate(air, zero, mass, next_physical);
+  // measured 9e-9: the limit torques' softplus tails, e^{-distance/width} inside the range
+  EXPECT_LT((next - next_physical).cwiseAbs().maxCoeff(), 1e-7);
+  EXPECT_LT(next[16], -0.9 * 9.81 * model.frame_skip * model.timestep) << "falling";
+
+  Vector x = task.x0;
+  for (int k = 0; k < 20; ++k) {  // 1 s with the motors off
+    task.dynamics->Evaluate(x, zero, mass, next);
+    x = next;
+  }
+  EXPECT_GT(task.q_ref[2] + x[2], 0.1) << "the torso (radius 0.2) is held above the ground";
+  EXPECT_LT(x.tail(14).norm(), 0.5) << "and comes to rest";
+
+  // ankle 1 (tangent index 7, qpos 8) driven at full torque towards its upper limit for 1 s
+  Vector drive = zero;
+  drive[1] = 1.0;
+  x = task.x0;
+  for (int k = 0; k < 20; ++k) {
+    task.dynamics->Evaluate(x, drive, mass, next);
+    x = next;
+  }
+  const double ankle = task.q_ref[8] + x[7], upper = 60.0 * M_PI / 180.0;
+  EXPECT_LT(ankle, upper + 0.1) << "held at the upper limit";
+  EXPECT_GT(ankle, upper - 0.2) << "the motor drives it there";
+}
+
+// The smooth forces apply to the smooth model's own copies only: the physical model's step is
+// the same before, while and after a smooth model exists.
+TEST(AntSmooth, OtherModelsAreUntouched) {
+  SKIP_WITHOUT_MUJOCO();
+  const tasks::AntTask physical = tasks::MakeAntTask();
+  const Vector u = Vector::Constant(8, 0.4), mass = Vector::Constant(1, 2.0);
+  Vector before(28), during(28), after(28);
+  physical.dynamics->Evaluate(physical.x0, u, mass, before);
+  {
+    const tasks::AntTask smooth = tasks::MakeAntTask(SmoothModel());
+    Vector next(28);
+    smooth.dynamics->Evaluate(smooth.x0, u, mass, next);
+    physical.dynamics->Evaluate(physical.x0, u, mass, during);
+  }
+  physical.dynamics->Evaluate(physical.x0, u, mass, after);
+  EXPECT_EQ(before, during);
+  EXPECT_EQ(before, after);
+}
+
+TEST(AntSmooth, BadOptionsAreNamed) {
+  SKIP_WITHOUT_MUJOCO();
+  const Vector q_ref = tasks::AntStandingState().head(15);
+  tasks::AntModelOptions o = SmoothModel();
+  o.slip_velocity = 0.0;
+  try {
+    tasks::MakeAntTangentDynamics(q_ref, o);
+    ADD_FAILURE() << "a zero slip velocity was accepted";
+  } catch (const InvalidProblemError& e) {
+    EXPECT_NE(std::string(e.what()).find("slip_velocity"), std::string::npos) << e.what();
+  }
+  o = SmoothModel();
+  o.timestep = -0.01;
+  EXPECT_THROW(tasks::MakeAntTangentDynamics(q_ref, o), InvalidProblemError);
+}
+
 TEST(Ant, ShortPddpSolveReducesTheCostWithAFiniteRollout) {
   SKIP_WITHOUT_MUJOCO();
   const Problem p = tasks::MakeAnt({10});

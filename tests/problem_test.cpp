@@ -242,7 +242,7 @@ TEST(TaskRegistry, BuildsEveryTaskAndRejectsUnknownNames) {
     // its data's).
     if (p.least_squares_window() && task.name != "alpha_pinene") {
       EXPECT_EQ(longer.time_step(), p.time_step());
-    } else if (task.name.rfind("ant", 0) != 0) {  // ant, ant_soft
+    } else if (task.name.rfind("ant", 0) != 0) {  // ant, ant_soft, ant_smooth
       EXPECT_NEAR(longer.time_step() * longer.horizon(), p.time_step() * p.horizon(), 1e-9 * p.time_step() * p.horizon());
     }
   }

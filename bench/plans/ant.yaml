@@ -1,8 +1,13 @@
 # The MuJoCo ant (tangent-space state, MuJoCo's transition differences, no second derivatives):
 # the shooting solvers run Gauss-Newton, Ipopt and the SQP a constrained Gauss-Newton Hessian
 # (transcription_form.h), 200 iterations at most; ant_soft is the same task with softened
-# contacts and joint limits (problems/ant.h: AntSmoothContacts). One timed run each: a run takes
-# seconds to a minute. bash scripts/run.sh runs it when the build has MuJoCo.
+# contacts and joint limits (problems/ant.h: AntSmoothContacts); ant_smooth replaces MuJoCo's
+# contact and limit constraints by smooth forces (problems/mujoco_smooth_contact.h), so the step
+# has derivatives everywhere. Without second derivatives ddp and ilqr take the same iterates
+# (both Gauss-Newton), so ant_smooth runs ddp only; Ipopt runs there with its limited-memory
+# Hessian (exact_hessian=false), which measured better than the constrained Gauss-Newton one.
+# One timed run each: a run takes seconds to two minutes. bash scripts/run.sh runs it when the
+# build has MuJoCo.
 name: ant
 repeats: 1
 warmup: false
@@ -19,3 +24,9 @@ runs:
   - task: ant_soft
     solvers: [ddp, ipopt]
     set: [ipopt.max_iterations=200]
+  - task: ant_smooth
+    solvers: [ddp, pddp]
+    set: [ddp.max_iterations=200, pddp.max_iterations=200]
+  - task: ant_smooth
+    solvers: [ipopt]
+    set: [ipopt.max_iterations=300, ipopt.exact_hessian=false]
