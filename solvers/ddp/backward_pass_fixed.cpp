@@ -2,6 +2,8 @@
 
 #include <Eigen/Cholesky>
 
+#include "box_qp_fixed.h"
+
 namespace ocp::pddp {
 namespace {
 
@@ -73,13 +75,16 @@ bool Run(const Problem& p, double mu, Workspace& w) {
       w.k[t] = k;
       w.expected_linear += k.dot(Qu);
       w.expected_quadratic += 0.5 * k.dot(Quu * k);
-    } else {
-      w.Qz = Qz;
-      w.Qzz = Qzz;
-      w.Quy = Quy;
-      if (!ComputeGains(p, t, mu, w)) return false;
+    } else {  // a bound binds (or Q_uu + μI is indefinite): the box QP, warm-started at the last k
+      const Bounds& b = p.control_bounds(t);
+      const VecU lower = b.lower - w.U.col(t), upper = b.upper - w.U.col(t);
+      FixedBoxQp<NU> qp;
       k = w.k[t];
-      Ky = Eigen::Map<const MatUY>(w.Ky.data());
+      if (!qp.Solve(Quu_reg, Qu, lower, upper, k)) return false;
+      Ky = qp.FreeGains(Quy);
+      w.k[t] = k;
+      w.expected_linear += k.dot(Qu);
+      w.expected_quadratic += 0.5 * k.dot(Quu * k);
     }
     w.K[t] = Ky.template leftCols<NX>();
     if constexpr (NPO > 0) w.M[t] = Ky.template rightCols<NPO>();
