@@ -47,6 +47,7 @@ TEST(AugmentedLagrangian, AnUnboundedSubproblemIsReportedAsDivergedWithTheLastAc
   EXPECT_NE(al.reason.find("reported: the initial guess"), std::string::npos) << al.reason;
   ASSERT_TRUE(std::isfinite(al.cost));
   EXPECT_EQ(al.cost, al.initial_cost);
+  EXPECT_TRUE(std::isfinite(al.stationarity)) << "measured at the guess by the first inner solve";
   ASSERT_EQ(al.controls.cols(), 50);
   EXPECT_TRUE(al.states.allFinite());
 }

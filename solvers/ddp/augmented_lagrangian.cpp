@@ -117,10 +117,14 @@ SolveReport AugmentedLagrangianSolver::SolveUnchecked(const Matrix& initial_cont
       record.time_s += elapsed;
       report.history.push_back(record);
     }
-    if (!r.usable())
+    if (!r.usable()) {
+      // The first inner solve measured the projected gradient at the guess (its record 0); later
+      // ones keep the last accepted solve's.
+      if (outer == 0 && !r.history.empty()) report.stationarity = r.history.front().stationarity;
       return finish(r.status, "inner " + inner.name() + " solve " + std::to_string(outer + 1) + ": " + r.reason +
                                   (outer == 0 ? " (reported: the initial guess)"
                                               : " (reported: outer iterate " + std::to_string(outer) + ")"));
+    }
     U = r.controls;
     theta = r.theta;
     X = r.states;
