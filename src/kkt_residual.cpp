@@ -68,7 +68,7 @@ KktResidual ComputeKktResidual(const TranscriptionForm& form, const Matrix& X, c
   // (λ, ν), so each variable takes the cheapest (Ipopt's NLP error weighs both by 1 / s_d).
   // While λ is fitted only variables near a bound (`near`) may be active: one far from its
   // bound taken out of the fit would leave its residual to λ's other rows, and be cheap as
-  // "active" only because its distance is below 1.
+  // "active" only because its distance is below 1. The error is evaluated with `choose`.
   // Held variables (equal bounds, or θ under theta_fixed) are fixed: no residual.
   auto distance = [&](int i, Activity role) {
     return std::max(0.0, role == Activity::kLower ? z[i] - lower[i] : upper[i] - z[i]);
@@ -77,14 +77,14 @@ KktResidual ComputeKktResidual(const TranscriptionForm& form, const Matrix& X, c
     const double bound = role == Activity::kLower ? lower[i] : upper[i];
     return std::isfinite(bound) && distance(i, role) <= options.active_tolerance * std::max(1.0, std::abs(bound));
   };
-  auto choose = [&](int i, double r_i, bool only_near) {
+  auto choose = [&](int i, double r_i) {
     if (activity[i] == Activity::kFixed) return Activity::kFixed;
     Activity best = Activity::kFree;
     double cost = std::abs(r_i);
     for (const Activity role : {Activity::kLower, Activity::kUpper}) {
       const bool bounded = std::isfinite(role == Activity::kLower ? lower[i] : upper[i]);
       const bool sign = role == Activity::kLower ? r_i >= 0.0 : r_i <= 0.0;
-      if (!bounded || !sign || (only_near && !near(i, role))) continue;
+      if (!bounded || !sign) continue;
       if (std::abs(r_i) * distance(i, role) < cost) {
         best = role;
         cost = std::abs(r_i) * distance(i, role);
@@ -119,14 +119,61 @@ KktResidual ComputeKktResidual(const TranscriptionForm& form, const Matrix& X, c
   Sparse J(m, n);
   J.setFromTriplets(triplets.begin(), triplets.end());
 
-  // λ minimising ‖(∇f + ∂cᵀλ)_F‖ solves the augmented system
+  // The error of the estimate (λ, ν(λ)): each variable in its cheapest valid role at λ.
+  struct Estimate {
+    double dual = 0.0, complementarity = 0.0, dual_scale = 1.0, error = INFINITY;
+    int active_bounds = 0;
+    Vector lambda;
+  };
+  auto evaluate = [&](const Vector& lambda, const Vector& residual) {
+    Estimate e;
+    double nu_l1 = 0.0;  // bound multipliers: ν_lower = residual ≥ 0, ν_upper = −residual ≥ 0
+    for (int i = 0; i < n; ++i) {
+      const Activity role = choose(i, residual[i]);  // valid for any λ
+      if (role == Activity::kFree) {
+        e.dual = std::max(e.dual, std::abs(residual[i]));
+      } else if (role != Activity::kFixed) {
+        ++e.active_bounds;
+        const double nu = std::abs(residual[i]);
+        nu_l1 += nu;
+        e.complementarity = std::max(e.complementarity, nu * distance(i, role));
+      }
+    }
+    const double average = (lambda.lpNorm<1>() + nu_l1) / std::max(1, m + n);
+    e.dual_scale = std::max(options.max_dual_scale, average) / options.max_dual_scale;
+    e.error = std::max({e.dual / e.dual_scale, r.primal, e.complementarity / e.dual_scale});
+    e.lambda = lambda;
+    return e;
+  };
+
+  // λ is fitted by minimising the convex, piecewise quadratic
+  //   φ(λ) = Σ_i h_i(r_i),  r = ∇f + ∂cᵀλ,
+  // h_i(r) = r² for a free variable, and for one near a bound min(0, r)² (lower) or max(0, r)²
+  // (upper): ν ≥ 0 takes the part of r its sign allows. Each pass minimises the current piece,
+  // the least squares over the variables whose residual ν does not take (F), and a backtracking
+  // line search on φ makes the step descend (a semi-smooth Newton method on a convex piecewise
+  // quadratic; without it the roles can alternate on a weakly active bound). The least squares
   //   [ I    J_Fᵀ ] [ r_F ]   [ ∇f_F ]
   //   [ J_F  −δI  ] [ −λ  ] = [  0   ]
-  // (the normal equations J_F J_Fᵀ would be dense: θ's columns touch every row). δ > 0 makes it
-  // quasi-definite, so LDLᵀ exists in any ordering; it is raised if the factorisation fails.
+  // is solved as this augmented system (the normal equations J_F J_Fᵀ would be dense: θ's
+  // columns touch every row). δ > 0 makes it quasi-definite, so LDLᵀ exists in any ordering; it
+  // is raised if the factorisation fails. Every pass's (λ, ν(λ)) is a valid estimate, and the one
+  // with the least error is kept.
+  auto absorbed = [&](int i, double r_i) {  // ν takes r_i: h_i = 0
+    if (activity[i] == Activity::kFixed) return true;
+    return (r_i >= 0.0 && near(i, Activity::kLower)) || (r_i <= 0.0 && near(i, Activity::kUpper));
+  };
+  auto objective = [&](const Vector& residual) {
+    double phi = 0.0;
+    for (int i = 0; i < n; ++i)
+      if (!absorbed(i, residual[i])) phi += residual[i] * residual[i];
+    return phi;
+  };
   Vector lambda = Vector::Zero(m), residual(n);
   std::vector<int> free_index(n);
-  for (int pass = 0;; ++pass) {
+  Estimate best;
+  double phi = INFINITY;
+  for (int pass = 0; pass <= options.max_active_set_passes; ++pass) {
     int n_free = 0;
     for (int i = 0; i < n; ++i) free_index[i] = activity[i] == Activity::kFree ? n_free++ : -1;
     const int size = n_free + m;
@@ -156,40 +203,44 @@ KktResidual ComputeKktResidual(const TranscriptionForm& form, const Matrix& X, c
       }
       if (shift > 1e-2 * row_scale) return NotComputed("the augmented least-squares system could not be factorised");
     }
-    lambda = -solution.tail(m);
-    residual = gradient + J.transpose() * lambda;
-    // Each bounded variable takes the role that costs the error least at this λ; λ is fitted
-    // again while roles change.
-    bool changed = false;
-    if (pass < options.max_active_set_passes) {
-      for (int i = 0; i < n; ++i) {
-        const Activity best = choose(i, residual[i], true);
-        changed = changed || best != activity[i];
-        activity[i] = best;
-      }
+    const Vector target = -solution.tail(m);
+    // The first pass starts the iteration (its roles are the starting guess's); later ones
+    // backtrack until φ does not increase.
+    Vector trial_residual = gradient + J.transpose() * target;
+    double trial_phi = objective(trial_residual);
+    double step = 1.0;
+    const Vector direction = target - lambda;
+    while (pass > 0 && !(trial_phi <= phi) && step > 1e-10) {
+      step *= 0.5;
+      trial_residual = gradient + J.transpose() * (lambda + step * direction);
+      trial_phi = objective(trial_residual);
     }
-    if (!changed) break;
+    if (pass > 0 && !(trial_phi <= phi)) break;  // no descent along the step: λ is φ's minimiser to round-off
+    lambda += step * direction;
+    residual = std::move(trial_residual);
+    const bool stalled = pass > 0 && phi - trial_phi <= 1e-14 * phi;
+    phi = trial_phi;
+    Estimate estimate = evaluate(lambda, residual);
+    if (estimate.error < best.error) best = std::move(estimate);
+    // The next piece: the variables whose residual ν does not take at this λ.
+    bool changed = false;
+    for (int i = 0; i < n; ++i) {
+      if (activity[i] == Activity::kFixed) continue;
+      const Activity role = !absorbed(i, residual[i]) ? Activity::kFree
+                            : residual[i] >= 0.0 && near(i, Activity::kLower) ? Activity::kLower
+                                                                                : Activity::kUpper;
+      changed = changed || role != activity[i];
+      activity[i] = role;
+    }
+    if ((!changed && step == 1.0) || stalled) break;  // at the minimiser of an unchanged piece, or no progress
   }
 
-  // Bound multipliers: ν_lower = residual ≥ 0, ν_upper = −residual ≥ 0 on the active variables.
-  double nu_l1 = 0.0;
-  r.dual = r.complementarity = 0.0;
-  r.active_bounds = 0;
-  for (int i = 0; i < n; ++i) {
-    const Activity role = choose(i, residual[i], false);  // valid for any λ, so also after the last fit
-    if (role == Activity::kFree) {
-      r.dual = std::max(r.dual, std::abs(residual[i]));
-    } else if (role != Activity::kFixed) {
-      ++r.active_bounds;
-      const double nu = std::abs(residual[i]);
-      nu_l1 += nu;
-      r.complementarity = std::max(r.complementarity, nu * distance(i, role));
-    }
-  }
-  const double average = (lambda.lpNorm<1>() + nu_l1) / std::max(1, m + n);
-  r.dual_scale = std::max(options.max_dual_scale, average) / options.max_dual_scale;
-  r.error = std::max({r.dual / r.dual_scale, r.primal, r.complementarity / r.dual_scale});
-  r.multipliers = std::move(lambda);
+  r.dual = best.dual;
+  r.complementarity = best.complementarity;
+  r.dual_scale = best.dual_scale;
+  r.error = best.error;
+  r.active_bounds = best.active_bounds;
+  r.multipliers = std::move(best.lambda);
   return r;
 }
 

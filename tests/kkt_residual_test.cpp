@@ -116,6 +116,24 @@ TEST(KktResidual, StateBoundActiveOverAnArc) {
   EXPECT_GT(Check(p, shifted, false).primal, 1e-3);
 }
 
+TEST(KktResidual, WeaklyActiveBoundsAtTheRobotArmOptimumAreVerified) {
+  // At the arm's minimum-time optimum two of the controls sit on a bound with a zero multiplier:
+  // the fit that first takes every near-bound variable out of the least squares meets a
+  // wrong-sign residual there, and one that alternates their roles stopped at 4e-4 (the four
+  // solvers that agree on t_f all read "not verified"). The line-searched fit verifies it.
+  const Problem p = tasks::FindTask("robot_arm").make({});
+  const SolveReport ipopt = IpoptSolver(p).Solve();
+  ASSERT_EQ(ipopt.status, SolveStatus::kConverged) << ipopt.reason;
+  const KktResidual k = Check(p, ipopt, false);
+  ASSERT_TRUE(k.computed) << k.reason;
+  EXPECT_LT(k.error, 1e-6) << "dual " << k.dual << ", primal " << k.primal << ", compl " << k.complementarity;
+  EXPECT_GT(k.active_bounds, 100);
+  // The same point with t_f 1 % shorter is infeasible (the final pose is missed), and the check says so.
+  SolveReport shorter = ipopt;
+  shorter.theta *= 0.99;
+  EXPECT_GT(Check(p, shorter, false).error, 1e-4);
+}
+
 TEST(KktResidual, BadInputIsNamed) {
   const Problem p = tasks::MakeLqr();
   const TranscriptionForm form(p);

@@ -13,15 +13,19 @@
 //   error   = max(dual / s_d, primal, complementarity / s_d)   (Ipopt's NLP error, unscaled NLP)
 //
 // with s_d = max(s_max, (‖λ‖₁ + ‖ν‖₁) / (m + n)) / s_max, s_max = 100 (Ipopt's dual scaling).
-// Multipliers: λ minimises the dual residual on the free variables (least squares, solved as a
-// sparse quasi-definite augmented system). A bounded variable is active at a bound when the
-// residual's sign allows it (ν ≥ 0) and ν · distance is below the residual it would leave as a
-// free one; during the fit only variables within active_tolerance of a bound may be active, and
-// λ is fitted again while roles change (at most max_active_set_passes times). Every choice of
-// roles gives a valid (λ, ν), so the error is that of one valid multiplier estimate: an upper
-// bound on the least KKT error of the point. A converged answer reads small whatever solver
-// produced it (interior-point answers a little off their bounds included), a point the gradient
-// pulls off a bound does not.
+// Multipliers: λ minimises the dual residual that the bound multipliers cannot take,
+//   φ(λ) = Σ_free r_i² + Σ_near lower min(0, r_i)² + Σ_near upper max(0, r_i)²,  r = ∇f + ∂cᵀλ,
+// where only variables within active_tolerance of a bound may carry ν ≥ 0 (a convex piecewise
+// quadratic: a bound-constrained least squares, minimised by a semi-smooth Newton method with a
+// line search on φ, each pass a sparse quasi-definite augmented system, at most
+// max_active_set_passes of them). At each λ a bounded variable then takes its cheapest valid
+// role: free (|r_i| in the dual residual) or active (ν = |r_i|, ν · distance in the
+// complementarity). Every (λ, ν) so built is a valid multiplier estimate, and the least error over
+// the passes is reported: an upper bound on the least KKT error of the point. A converged answer
+// reads small whatever solver produced it (interior-point answers a little off their bounds and
+// weakly active bounds with ν = 0 included), a point the gradient pulls off a bound does not.
+// The measure is absolute, as Ipopt's on an unscaled NLP: on a problem whose objective moves by
+// 1e-2 over its whole range (goddard_rocket) even the guess reads below 1e-4.
 //
 // Costs one constraint Jacobian and a few sparse factorisations of an (n + m)-square matrix
 // (13 ms for the cart-pole at T = 800): a check after a solve, not for inner loops.
@@ -40,7 +44,7 @@ struct KktResidualOptions {
   // variables of the check.
   bool theta_fixed = false;
   double max_dual_scale = 100.0;  // Ipopt's s_max
-  int max_active_set_passes = 3;
+  int max_active_set_passes = 50;  // semi-smooth Newton passes of the multiplier fit
 
   // Names the first field that breaks a rule and the rule; true if none does.
   bool IsValid(std::string* why) const;
