@@ -79,6 +79,9 @@ void AddPddpSetters(Setters<Options>& s, const std::string& prefix, PddpOptions&
   s[prefix + "linear_update"] = [get](Options& o, const std::string& k, const std::string& v) {
     get(o).linear_update = ParseBool(k, v);
   };
+  s[prefix + "track_state_guess"] = [get](Options& o, const std::string& k, const std::string& v) {
+    get(o).track_state_guess = ParseBool(k, v);
+  };
   s[prefix + "gauss_newton_fallback"] = [get](Options& o, const std::string& k, const std::string& v) {
     get(o).gauss_newton_fallback = ParseBool(k, v);
   };

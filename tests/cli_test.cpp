@@ -183,6 +183,23 @@ TEST(Cli, InitialisationStrategies) {
   EXPECT_NEAR(continued.cost, plain.cost, 1e-8 * plain.cost);
 }
 
+TEST(Cli, ContinuationKeepsSingleShootingOnTheCoarseGridsSwingUp) {
+  // Cart-pole at T = 800 by continuation from T = 50. Single shooting ignored the state guess,
+  // so the open-loop rollout of the resampled controls fell off the coarse swing-up and DDP
+  // ended in another minimum (J = 14.58 against 6.806, 341 iterations); the tracked start keeps it.
+  const tasks::TaskInfo& task = tasks::FindTask("cartpole");
+  const Problem p = task.make({800, Integrator::kRK4});
+  const SolveReport plain = SolveWithInitialization("cartpole", {800, Integrator::kRK4}, p, "ddp", {}, Initialization::kTask);
+  const SolveReport continued =
+      SolveWithInitialization("cartpole", {800, Integrator::kRK4}, p, "ddp", {}, Initialization::kContinuation);
+  ASSERT_EQ(plain.status, SolveStatus::kConverged) << plain.reason;
+  ASSERT_EQ(continued.status, SolveStatus::kConverged) << continued.reason;
+  EXPECT_NE(continued.reason.find("(start: the state guess tracked"), std::string::npos) << continued.reason;
+  EXPECT_NEAR(continued.cost, plain.cost, 1e-6 * plain.cost);
+  std::printf("cartpole T=800 ddp: plain %d iterations, continuation %d (J %.10g, %.10g)\n", plain.iterations,
+              continued.iterations, plain.cost, continued.cost);
+}
+
 std::string TempPath(const std::string& name) {
   const char* dir = std::getenv("TMPDIR");
   return std::string(dir ? dir : "/tmp") + "/ocpbench_cli_test_" + std::to_string(::getpid()) + "_" + name;

@@ -94,7 +94,8 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
   if (!ValidateSolveInputs(options_, problem_, initial_controls, initial_theta, report)) return report;
   const Problem& p = problem_;
   const bool multiple = options_.multiple_shooting;
-  if (multiple && initial_states.size() > 0 &&
+  const bool state_guess = initial_states.size() > 0 && (multiple || options_.track_state_guess);
+  if (state_guess &&
       (initial_states.rows() != p.nx() || initial_states.cols() != p.horizon() + 1 || !initial_states.allFinite())) {
     report.status = SolveStatus::kInvalidProblem;
     report.reason = "initial guess: X must be a finite nx x (T+1) = " + std::to_string(p.nx()) + " x " +
@@ -133,9 +134,10 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
   // line search fails with gaps open (see the failure branch below), at the iteration recorded.
   bool linear_update = options_.linear_update;
   int switched_update_at = -1;
+  std::string start_note;  // how a state guess was used in single shooting, for the reason
   auto finish = [&](SolveStatus status, const std::string& reason) {
     report.status = status;
-    report.reason = reason;
+    report.reason = reason + start_note;
     report.fallback_iterations = gauss_newton_iterations;
     if (gauss_newton_iterations > 0)
       report.reason += " (" + std::to_string(gauss_newton_iterations) +
@@ -153,13 +155,44 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
     report.timing.total_s = SecondsSince(start);
     return report;
   };
-  if (multiple && initial_states.size() > 0) {
+  if (multiple && state_guess) {
     w.X = initial_states;
     p.InitialState(w.theta, w.X.col(0));
-  } else if (!shooting.Rollout(w.U, w.theta, w.X)) {
+    cost = shooting.Cost(w.X, w.U, w.theta);
+  } else if (shooting.Rollout(w.U, w.theta, w.X)) {
+    cost = shooting.Cost(w.X, w.U, w.theta);
+  } else if (!state_guess) {
     return finish(SolveStatus::kDiverged, "initial rollout is not finite");
   }
-  cost = shooting.Cost(w.X, w.U, w.theta);
+  if (!multiple && state_guess) {
+    // Track the guess: linearise about (X̄, Ū), one backward pass (μ raised until it passes),
+    // and a rollout at ε = 0 with its gains.
+    const Matrix rollout = w.X;
+    w.X = initial_states;
+    p.InitialState(w.theta, w.X.col(0));
+    Clock::time_point phase = Clock::now();
+    pddp::EvaluateDerivatives(p, w, &pool);
+    report.timing.derivatives_s += SecondsSince(phase);
+    phase = Clock::now();
+    double mu_track = options_.initial_regularization;
+    w.contract_dynamics_hessians = true;
+    bool passed = false;
+    while (!(passed = pddp::BackwardPass(p, mu_track, w)) && mu_track <= options_.max_regularization)
+      mu_track = std::max(mu_track * options_.regularization_factor, options_.min_regularization);
+    report.timing.backward_s += SecondsSince(phase);
+    phase = Clock::now();
+    const double tracked = passed ? pddp::ForwardPass(p, 0.0, w) : INFINITY;
+    report.timing.forward_s += SecondsSince(phase);
+    if (tracked < cost || (std::isfinite(tracked) && !std::isfinite(cost))) {
+      w.U = w.U_trial;
+      w.X = w.X_trial;
+      cost = tracked;
+      start_note = " (start: the state guess tracked with one backward pass's gains)";
+    } else {
+      w.X = rollout;
+      start_note = " (start: the open-loop rollout, cheaper than tracking the state guess)";
+    }
+  }
   report.initial_cost = cost;
   if (!std::isfinite(cost)) return finish(SolveStatus::kDiverged, "initial cost is not finite");
 

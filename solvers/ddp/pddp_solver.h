@@ -71,6 +71,13 @@ struct PddpOptions {
   // search fails with gaps open, the feasibility-driven update takes over (the reason says from
   // which iteration).
   bool linear_update = false;
+  // Single shooting given a state guess X̄ (Solve with initial_states, e.g. a coarser grid's
+  // solution): the first rollout follows it, u_t = ū_t + K_t (x_t − x̄_t), with the gains K of
+  // one backward pass about (X̄, Ū) — on an unstable system the open-loop rollout of Ū leaves
+  // X̄ (a swing-up falls back), the optimal feedback keeps to it. Kept only if its cost is
+  // below the open-loop rollout's (the reason says which start was taken). False: the guess's
+  // states are ignored, as before.
+  bool track_state_guess = true;
   // Multiple shooting: converged also needs max_t ‖d_t‖∞ ≤ this · max(1, ‖X‖∞).
   double feasibility_tolerance = 1e-9;
   int max_iterations = 500;           // outer iterations (one backward + one forward pass each)
