@@ -109,6 +109,7 @@ add_library(ocp_tasks
   problems/quadrotor_sto.cpp
   problems/registry.cpp
   problems/robot_arm.cpp
+  problems/sampled_window.cpp
   problems/steering.cpp
   problems/switched_lq.cpp
   problems/switched_lq_sto.cpp

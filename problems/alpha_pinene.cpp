@@ -1,11 +1,10 @@
 #include "problems/alpha_pinene.h"
 
-#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "ocp/autodiff.h"
 #include "problems/data_file.h"
+#include "problems/sampled_window.h"
 
 #ifndef OCPBENCH_DATA_DIR
 #define OCPBENCH_DATA_DIR "data"
@@ -44,49 +43,8 @@ EstimationWindow MakeAlphaPineneWindow(const std::string& csv_path, int stages, 
   if (times.empty()) throw std::runtime_error(path + ": no data rows");
 
   const AlphaPineneConstants c;
-  const int intervals = static_cast<int>(times.size());
-  if (stages != 0 && stages < intervals)
-    throw InvalidProblemError("horizon", "alpha_pinene needs at least one stage per sample interval (" +
-                              std::to_string(intervals) + ")");
-  // Stages per interval between samples: about c.grid minutes each by default; for a given
-  // total, in proportion to the intervals' lengths (largest remainders), at least one each.
-  std::vector<int> per_interval(intervals);
-  std::vector<std::pair<double, int>> remainders;
-  int assigned = 0;
-  for (int k = 0; k < intervals; ++k) {
-    const double length = times[k] - (k ? times[k - 1] : 0.0);
-    const double share = stages ? stages * length / times.back() : length / c.grid;
-    per_interval[k] = std::max(1, static_cast<int>(stages ? std::floor(share) : std::ceil(share)));
-    remainders.emplace_back(share - per_interval[k], k);
-    assigned += per_interval[k];
-  }
-  std::sort(remainders.rbegin(), remainders.rend());
-  for (int r = 0; stages && assigned < stages; ++r, ++assigned) ++per_interval[remainders[r % intervals].second];
-  for (int r = 0; stages && assigned > stages; ++r)  // the minimum of one stage overshot: take back
-    if (per_interval[remainders[intervals - 1 - r % intervals].second] > 1) {
-      --per_interval[remainders[intervals - 1 - r % intervals].second];
-      --assigned;
-    }
-  EstimationWindow w;
-  w.name = "alpha_pinene";
-  std::vector<int> sample_stage;
-  double previous = 0.0;
-  for (int k = 0; k < intervals; ++k) {
-    const int n = per_interval[k];
-    const auto f = MakeDiscretizedDynamics(PineneKinetics{}, integrator, (times[k] - previous) / n);
-    for (int i = 0; i < n; ++i) w.dynamics.push_back(f);
-    sample_stage.push_back(static_cast<int>(w.dynamics.size()));
-    previous = times[k];
-  }
-  w.time_step = 60.0 * times.back() / static_cast<double>(w.dynamics.size());  // mean stage [s]
-  const int H = static_cast<int>(w.dynamics.size());
-  w.controls = Matrix::Zero(0, H);
-  w.measurements = Matrix::Zero(5, H + 1);
-  w.measured.assign(H + 1, false);
-  for (size_t k = 0; k < times.size(); ++k) {
-    w.measurements.col(sample_stage[k]) = samples[k];
-    w.measured[sample_stage[k]] = true;
-  }
+  EstimationWindow w = MakeSampledWindow("alpha_pinene", PineneKinetics{}, integrator, times, samples,
+                                         StagesPerSampleInterval(times, stages, c.grid, "alpha_pinene"), 60.0);
   w.measurement_weight = Vector::Ones(5);
   w.process_weight = Vector::Constant(5, 1e4);
   w.arrival_state = (Vector(5) << 100.0, 0.0, 0.0, 0.0, 0.0).finished();

@@ -7,8 +7,8 @@
 // As an EstimationWindow: θ in units of 1e-5 per minute (so the unknowns are of order 1: better
 // scaled for every solver; the report's θ × 1e-5 is the published θ), RK4 on a grid of about
 // 100 min (each interval between samples split evenly), the model exact up to a process weight
-// W_w = 1e3 (an exact model in the least-squares form; its effect on the optimum is below 1e-6),
-// x_0 pinned by an arrival weight 1e3 at y(0), W_y = 1 at the sample stages, none elsewhere.
+// W_w = 1e4 (an exact model in the least-squares form; its effect on the optimum is below 1e-6),
+// x_0 pinned by an arrival weight 1e4 at y(0), W_y = 1 at the sample stages, none elsewhere.
 // The form's objective is ½ Σ r², so the published sum of squares is twice the cost.
 // The model has no input: nu = 0, and the window's controls are 0 × H (the shooting form's
 // control is the process noise w).
