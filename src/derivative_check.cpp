@@ -31,7 +31,8 @@ std::shared_ptr<const T> NonOwning(const T& model) {
 FiniteDifferenceOptions ParameterScaledSteps(int n_state_control, const ConstVectorRef& theta) {
   FiniteDifferenceOptions options;
   options.typical_magnitude = Vector::Ones(n_state_control + theta.size());
-  options.typical_magnitude.tail(theta.size()) = theta.cwiseAbs().cwiseMax(1e-12);
+  for (Eigen::Index i = 0; i < theta.size(); ++i)  // a θ of 0 (a rate started on its bound) has no size of its own
+    options.typical_magnitude[n_state_control + i] = theta[i] != 0.0 ? std::abs(theta[i]) : 1.0;
   return options;
 }
 

@@ -28,7 +28,8 @@ struct DerivativeCheckResult {
 };
 
 // Finite-difference options whose steps are relative to 1 for the first `n_state_control`
-// components of z and to |θ_i| for the parameters (whose natural sizes vary widely).
+// components of z and to |θ_i| for the parameters (whose natural sizes vary widely; to 1 where
+// θ_i = 0, which has no size: a step of 1e-12 · ε measured round-off only).
 FiniteDifferenceOptions ParameterScaledSteps(int n_state_control, const ConstVectorRef& theta);
 
 // Compares Jacobian and WeightedHessian(λ) of `model` at (x, u, p) with finite differences.
