@@ -97,6 +97,7 @@ add_library(ocp_tasks
   problems/catalyst_mixing.cpp
   problems/data_file.cpp
   problems/estimation_windows.cpp
+  problems/gas_oil.cpp
   problems/goddard_rocket.cpp
   problems/hang_glider.cpp
   problems/lift_cruise.cpp

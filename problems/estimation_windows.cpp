@@ -9,6 +9,7 @@
 
 #include "ocp/autodiff.h"
 #include "problems/alpha_pinene.h"
+#include "problems/gas_oil.h"
 #include "problems/cartpole.h"
 #include "problems/data_file.h"
 #include "problems/pendulum.h"
@@ -204,6 +205,11 @@ Problem MakeCartpoleClosedLoopWindowTask(const TaskOptions& options) {
 Problem MakeAlphaPineneTask(const TaskOptions& options) {
   if (options.horizon < 0) throw InvalidProblemError("horizon", "must be >= 0 (0: the task's default)");
   return LeastSquaresForm(MakeAlphaPineneWindow("", options.horizon, options.integrator)).ShootingProblem();
+}
+
+Problem MakeGasOilTask(const TaskOptions& options) {
+  if (options.horizon < 0) throw InvalidProblemError("horizon", "must be >= 0 (0: the task's default)");
+  return LeastSquaresForm(MakeGasOilWindow("", options.horizon, options.integrator)).ShootingProblem();
 }
 
 }  // namespace ocp::tasks

@@ -68,5 +68,6 @@ Problem MakeCartpoleWindowTask(const TaskOptions& options = {});
 Problem MakeQuadrotorWindowTask(const TaskOptions& options = {});
 Problem MakeCartpoleClosedLoopWindowTask(const TaskOptions& options = {});
 Problem MakeAlphaPineneTask(const TaskOptions& options = {});
+Problem MakeGasOilTask(const TaskOptions& options = {});
 
 }  // namespace ocp::tasks

@@ -6,13 +6,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "ceres/ceres_estimator.h"
 #include "problems/estimation_windows.h"
+#include "problems/gas_oil.h"
 #include "problems/registry.h"
 #include "solver_registry.h"
 
@@ -159,6 +162,38 @@ TEST(EstimationTasks, AlphaPineneReachesTheReferenceFitInEverySolver) {
       EXPECT_NE(r.reason.find("acceptable level"), std::string::npos) << r.reason;
     }
   }
+}
+
+// The COPS gas-oil fit, started where COPS starts (θ = 0, every rate on its bound, the rollout
+// flat at y(0)): every solver reaches the published sum of squares 5.2366e-3 (to its last digit).
+// Ceres' projected steps first stall there; its active-set loop fixes a rate at 0, and must then
+// release it again (it had stopped at the fixed rate's optimum, 20 % above, as a failure).
+TEST(EstimationTasks, GasOilReachesThePublishedSumOfSquaresInEverySolver) {
+  const Problem problem = tasks::FindTask("gas_oil").make({});
+  const double published = tasks::GasOilConstants{}.published_sum_of_squares;
+  for (const char* solver : {"pddp", "pddp-gn", "ipopt", "sqp", "ceres", "ceres-single-shooting"}) {
+    const SolveReport r = RunSolver(solver, problem, {});
+    ASSERT_EQ(r.status, SolveStatus::kConverged) << solver << ": " << r.reason;
+    EXPECT_NEAR(2.0 * r.cost, published, 5e-8) << solver;
+  }
+}
+
+// A stiff process weight (1e8) slows Ceres' steps to nothing from θ = 0: it stopped on its
+// function tolerance at 2300 × the optimal cost, and MINPACK's per-column cosine, inflated by the
+// weight, called that converged. The Gauss-Newton test does not.
+TEST(EstimationTasks, AStalledCeresStopOnAStiffWindowIsNotCalledConverged) {
+  EstimationWindow w = tasks::MakeGasOilWindow();
+  w.process_weight.setConstant(1e8);
+  const SolveReport r = CeresEstimator(LeastSquaresForm(w)).Solve();
+  const double optimum = tasks::GasOilConstants{}.published_sum_of_squares / 2.0;
+  if (r.status == SolveStatus::kConverged) {
+    EXPECT_NEAR(r.cost, optimum, 1e-3 * optimum) << r.reason;
+  } else {
+    EXPECT_GT(r.cost, optimum);
+    EXPECT_TRUE(std::isfinite(r.cost));
+  }
+  std::printf("gas_oil with W_w = 1e8: ceres %s after %d iterations, cost %.6g (optimum %.6g)\n",
+              SolveStatusName(r.status).c_str(), r.iterations, r.cost, optimum);
 }
 
 // An unstable model: the pendulum released near upright (e-folding time 0.32 s) under the

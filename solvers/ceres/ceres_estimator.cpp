@@ -2,6 +2,10 @@
 
 #include <ceres/ceres.h>
 
+#include <Eigen/OrderingMethods>
+#include <Eigen/SparseCore>
+#include <Eigen/SparseQR>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -213,29 +217,30 @@ CeresEstimator::CeresEstimator(LeastSquaresForm form, CeresEstimatorOptions opti
 SolveReport CeresEstimator::Solve() const { return Solve(form_.StartStates(), form_.window().theta_guess); }
 
 namespace {
-// MINPACK's gtol measure at the solution: the largest cosine between the residual r and a
-// column J_j of its Jacobian, |J_jᵀ r| / (‖J_j‖ ‖r‖), over the parameters free to move (one at a
-// bound with the gradient pushing it outward is not counted). 0 at a zero residual. Unlike the
-// gradient it does not scale with the residuals or the parameters, and it is 0 at a Gauss-Newton
-// fixed point even when the Jacobian is a finite-difference one.
+// The first-order measure at a stop: the share of the residual r that the Gauss-Newton step on
+// the parameters free to move could still remove, ‖J_F δ‖ / ‖r‖ with δ = argmin ‖J_F δ + r‖
+// (the sine of the angle between r and the range of J_F complements it: 0 at a stationary point).
+// Its square is the decrease the Gauss-Newton model predicts, relative to the cost. Free: not in
+// a constant block, and not on a bound with the gradient pushing it outward. Invariant under
+// scaling of the parameters and of the residuals; MINPACK's per-column cosine |J_jᵀ r| / (‖J_j‖
+// ‖r‖), used before, is not invariant under weighting one residual block against another: on
+// gas_oil a process weight of 1e8 inflated every ‖J_j‖, and a stop 2300 × above the optimum
+// passed it (cosine 7e-7). 0 at a zero residual; NaN if it cannot be computed.
 constexpr int kActiveSetRounds = 5;  // each round fixes the bound-held set anew (HeldByBounds)
 
-double MaxGradientCosine(ceres::Problem& problem) {
+double GaussNewtonResidualRatio(ceres::Problem& problem) {
   ceres::Problem::EvaluateOptions options;
   problem.GetParameterBlocks(&options.parameter_blocks);
   double cost = 0.0;
   std::vector<double> residuals, gradient;
   ceres::CRSMatrix jacobian;
   if (!problem.Evaluate(options, &cost, &residuals, &gradient, &jacobian)) return std::numeric_limits<double>::quiet_NaN();
-  const double r_norm = Eigen::Map<const Eigen::VectorXd>(residuals.data(), static_cast<Eigen::Index>(residuals.size())).norm();
+  const Eigen::Map<const Eigen::VectorXd> r(residuals.data(), static_cast<Eigen::Index>(residuals.size()));
+  const double r_norm = r.norm();
   if (!std::isfinite(r_norm)) return std::numeric_limits<double>::quiet_NaN();
   if (r_norm == 0.0) return 0.0;
-  std::vector<double> column_norm2(gradient.size(), 0.0);
-  for (int row = 0; row < jacobian.num_rows; ++row)
-    for (int k = jacobian.rows[row]; k < jacobian.rows[row + 1]; ++k)
-      column_norm2[jacobian.cols[k]] += jacobian.values[k] * jacobian.values[k];
-  double worst = 0.0;
-  int j = 0;
+  std::vector<int> free_column(gradient.size(), -1);
+  int n_free = 0, j = 0;
   for (double* block : options.parameter_blocks) {
     // A block with a manifold (x_0 with known components) has its tangent size of entries here,
     // and no bounds.
@@ -243,19 +248,30 @@ double MaxGradientCosine(ceres::Problem& problem) {
     const bool bounded = size == problem.ParameterBlockSize(block);
     for (int i = 0; i < size; ++i, ++j) {
       const double g = gradient[j];
-      if (!std::isfinite(g) || !std::isfinite(column_norm2[j])) return std::numeric_limits<double>::quiet_NaN();
-      if (g == 0.0 || column_norm2[j] == 0.0 || problem.IsParameterBlockConstant(block)) continue;
-      if (!bounded) {
-        worst = std::max(worst, std::abs(g) / (std::sqrt(column_norm2[j]) * r_norm));
-        continue;
-      }
+      if (!std::isfinite(g)) return std::numeric_limits<double>::quiet_NaN();
+      if (problem.IsParameterBlockConstant(block)) continue;
       // Descent moves along -g: held by a lower bound when g > 0, by an upper one when g < 0.
-      if (g > 0.0 && block[i] <= problem.GetParameterLowerBound(block, i)) continue;
-      if (g < 0.0 && block[i] >= problem.GetParameterUpperBound(block, i)) continue;
-      worst = std::max(worst, std::abs(g) / (std::sqrt(column_norm2[j]) * r_norm));
+      if (bounded && g > 0.0 && block[i] <= problem.GetParameterLowerBound(block, i)) continue;
+      if (bounded && g < 0.0 && block[i] >= problem.GetParameterUpperBound(block, i)) continue;
+      free_column[j] = n_free++;
     }
   }
-  return worst;
+  if (n_free == 0) return 0.0;
+  std::vector<Eigen::Triplet<double>> triplets;
+  for (int row = 0; row < jacobian.num_rows; ++row)
+    for (int k = jacobian.rows[row]; k < jacobian.rows[row + 1]; ++k) {
+      if (!std::isfinite(jacobian.values[k])) return std::numeric_limits<double>::quiet_NaN();
+      if (free_column[jacobian.cols[k]] >= 0) triplets.emplace_back(row, free_column[jacobian.cols[k]], jacobian.values[k]);
+    }
+  Eigen::SparseMatrix<double> J(jacobian.num_rows, n_free);
+  J.setFromTriplets(triplets.begin(), triplets.end());
+  J.makeCompressed();
+  // QR, not the normal equations: a stiff window's JᵀJ squares a condition number of 1e8.
+  Eigen::SparseQR<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> qr(J);
+  if (qr.info() != Eigen::Success) return std::numeric_limits<double>::quiet_NaN();
+  const Eigen::VectorXd step = qr.solve(-r);
+  if (qr.info() != Eigen::Success || !step.allFinite()) return std::numeric_limits<double>::quiet_NaN();
+  return (J * step).norm() / r_norm;
 }
 
 // The components of a bounded block that a bound holds: on the bound, with the gradient of
@@ -400,7 +416,7 @@ SolveReport CeresEstimator::SolveUnchecked(const Matrix& states, const Vector& t
   auto stopped_on_step_or_cost = [](const ceres::Solver::Summary& s) {
     return s.termination_type == ceres::CONVERGENCE && s.message.find("Gradient tolerance") == std::string::npos;
   };
-  double cosine = stopped_on_step_or_cost(summary) ? MaxGradientCosine(problem) : 0.0;
+  double gauss_newton_ratio = stopped_on_step_or_cost(summary) ? GaussNewtonResidualRatio(problem) : 0.0;
   // Ceres keeps bounds by projecting its steps. When the step points through a bound the
   // projection can shrink it to nothing, and Ceres stops on the parameter tolerance away from
   // the minimum (a pendulum fit with its damping on the bound stalled at twice the optimal
@@ -408,21 +424,25 @@ SolveReport CeresEstimator::SolveUnchecked(const Matrix& states, const Vector& t
   // and the rest solved again: an active-set outer loop, whose set is rebuilt every round, so a
   // component whose gradient turns inward is released.
   std::vector<int> held;
+  int most_held = 0;  // for the reason
   for (int round = 0; round < kActiveSetRounds && np > 0 && w.theta_bounds.size() &&
-                      summary.termination_type == ceres::CONVERGENCE && !(cosine <= options_.stationarity_tolerance);
+                      summary.termination_type == ceres::CONVERGENCE && !(gauss_newton_ratio <= options_.stationarity_tolerance);
        ++round) {
     const std::vector<int> now_held = HeldByBounds(problem, theta.data());
-    if (now_held.empty() || now_held == held) break;
+    if (now_held == held) break;  // the same set (none, at first) again: nothing new to try
+    // An empty set after a held round releases every component: one more solve, all free (the
+    // gradient of a component fixed at 0 turned inward once the others had moved: gas_oil).
     held = now_held;
+    most_held = std::max(most_held, static_cast<int>(held.size()));
     if (static_cast<int>(held.size()) == np)
       problem.SetParameterBlockConstant(theta.data());
-    else
+    else if (!held.empty())
       problem.SetManifold(theta.data(), new ceres::SubsetManifold(np, held));
     ceres::Solve(o, &problem, &summary);
     problem.SetParameterBlockVariable(theta.data());
     problem.SetManifold(theta.data(), nullptr);
     record(summary);
-    cosine = summary.termination_type == ceres::CONVERGENCE ? MaxGradientCosine(problem) : cosine;
+    gauss_newton_ratio = summary.termination_type == ceres::CONVERGENCE ? GaussNewtonResidualRatio(problem) : gauss_newton_ratio;
   }
   const bool checked_for_stationarity = stopped_on_step_or_cost(summary) || !held.empty();
 
@@ -435,7 +455,9 @@ SolveReport CeresEstimator::SolveUnchecked(const Matrix& states, const Vector& t
     default: report.status = SolveStatus::kNumericalFailure; break;
   }
   report.reason = "Ceres: " + summary.message;
-  if (!held.empty()) report.reason += " (after fixing " + std::to_string(held.size()) + " theta component(s) on their bounds)";
+  if (most_held > 0)
+    report.reason += " (after fixing up to " + std::to_string(most_held) + " theta component(s) on their bounds" +
+                     (held.empty() ? ", then none" : "") + ")";
   report.cost = summary.final_cost;
   if (shooting) X = form_.Rollout(X.col(0), theta);
   report.states = X;
@@ -450,18 +472,18 @@ SolveReport CeresEstimator::SolveUnchecked(const Matrix& states, const Vector& t
   report.stationarity = summary.iterations.empty() ? NAN : summary.iterations.back().gradient_max_norm;
   // Ceres' CONVERGENCE also covers a step or cost change below tolerance, which a stalled
   // iteration reaches away from a minimum (from a far guess Ceres stopped at gradient 2.4):
-  // such a stop is converged only if MINPACK's scale-free test holds there too, or if the fit
-  // is a zero-residual one (where the cosine between round-off residuals and J means nothing).
+  // such a stop is converged only if the Gauss-Newton test above holds there too, or if the fit
+  // is a zero-residual one (where the angle between round-off residuals and J means nothing).
   if (report.status == SolveStatus::kConverged && checked_for_stationarity) {
     const double zero_residual = options_.zero_residual_tolerance * options_.zero_residual_tolerance *
                                  std::max(1.0, initial_cost);  // costs are ½‖r‖²
-    if (!(cosine <= options_.stationarity_tolerance) && !(summary.final_cost <= zero_residual)) {
+    if (!(gauss_newton_ratio <= options_.stationarity_tolerance) && !(summary.final_cost <= zero_residual)) {
       report.status = SolveStatus::kNumericalFailure;
       char text[200];
       std::snprintf(text, sizeof text,
-                    " (stopped away from a minimum: max_j |J_j^T r| / (|J_j| |r|) = %.3g > stationarity_tolerance = "
-                    "%.3g, and |r| is not a zero residual)",
-                    cosine, options_.stationarity_tolerance);
+                    " (stopped away from a minimum: the Gauss-Newton step would remove |J d| / |r| = %.3g > "
+                    "stationarity_tolerance = %.3g of the residual, and |r| is not a zero residual)",
+                    gauss_newton_ratio, options_.stationarity_tolerance);
       report.reason += text;
     }
   }

@@ -41,9 +41,10 @@ struct CeresEstimatorOptions {
   double gradient_tolerance = 1e-14;   // Ceres: max-norm of the projected gradient, relative
   double parameter_tolerance = 1e-14;  // Ceres: relative step
   // Ceres calls a stop on function_tolerance or parameter_tolerance convergence; here it is
-  // `converged` only if MINPACK's scale-free first-order test also holds there:
-  // max_j |J_jᵀ r| / (‖J_j‖ ‖r‖) ≤ this over the free parameters, else a numerical failure
-  // saying so (a stalled step is not a minimum) — unless the fit has a zero residual:
+  // `converged` only if a scale-free first-order test also holds there: the Gauss-Newton step
+  // on the free parameters would remove at most this share of the residual, ‖J_F δ‖ / ‖r‖ with
+  // δ = argmin ‖J_F δ + r‖ (the square root of its predicted relative decrease), else a
+  // numerical failure saying so (a stalled step is not a minimum) — unless the fit has a zero residual:
   // ‖r‖ ≤ zero_residual_tolerance · max(1, ‖r_0‖), where the residuals are round-off and their
   // cosine with J means nothing. A stop on gradient_tolerance is converged as Ceres says.
   double stationarity_tolerance = 1e-6;
