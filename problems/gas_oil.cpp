@@ -3,7 +3,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "problems/data_file.h"
 #include "problems/sampled_window.h"
 
 #ifndef OCPBENCH_DATA_DIR
@@ -27,27 +26,15 @@ struct GasOilCracking {
 
 EstimationWindow MakeGasOilWindow(const std::string& csv_path, int stages, Integrator integrator) {
   const std::string path = csv_path.empty() ? std::string(OCPBENCH_DATA_DIR) + "/gas_oil.csv" : csv_path;
-  std::vector<double> times;
-  std::vector<Vector> samples;
-  for (const DataRow& row : ReadDataRows(path, "gas-oil data")) {  // time,y1,y2
-    if (row.fields.size() != 3) throw std::runtime_error(path + ":" + std::to_string(row.line) + ": expected 3 fields");
-    times.push_back(NumberField(row, 0, path));
-    samples.push_back((Vector(2) << NumberField(row, 1, path), NumberField(row, 2, path)).finished());
-  }
-  if (times.size() < 2 || times.front() != 0.0)
-    throw std::runtime_error(path + ": expected y(0) at time 0 and at least one sample after it");
-  const Vector initial_state = samples.front();
-  times.erase(times.begin());
-  samples.erase(samples.begin());
-
+  const SampledData d = ReadSampledData(path, "gas-oil data", 2);
   const GasOilConstants c;
-  EstimationWindow w = MakeSampledWindow("gas_oil", GasOilCracking{}, integrator, times, samples,
-                                         StagesPerSampleInterval(times, stages, c.grid, "gas_oil"), 1.0);
+  EstimationWindow w = MakeSampledWindow("gas_oil", GasOilCracking{}, integrator, d.times, d.samples,
+                                         StagesPerSampleInterval(d.times, stages, c.grid, "gas_oil"), 1.0);
   w.measurement_weight = Vector::Ones(2);
   w.process_weight = Vector::Constant(2, c.process_weight);
-  w.arrival_state = initial_state;
+  w.arrival_state = d.initial_state;
   w.arrival_weight = Vector::Zero(2);
-  w.x0_guess = initial_state;
+  w.x0_guess = d.initial_state;
   w.known_initial_states = {0, 1};
   w.theta_prior = Vector::Zero(3);
   w.theta_prior_weight = Vector::Zero(3);

@@ -6,8 +6,27 @@
 #include <utility>
 
 #include "ocp/problem.h"
+#include "problems/data_file.h"
 
 namespace ocp::tasks {
+
+SampledData ReadSampledData(const std::string& path, const std::string& what, int species) {
+  SampledData d;
+  for (const DataRow& row : ReadDataRows(path, what)) {  // time,y1..yn
+    if (static_cast<int>(row.fields.size()) != species + 1)
+      throw std::runtime_error(path + ":" + std::to_string(row.line) + ": expected " + std::to_string(species + 1) + " fields");
+    d.times.push_back(NumberField(row, 0, path));
+    Vector y(species);
+    for (int i = 0; i < species; ++i) y[i] = NumberField(row, i + 1, path);
+    d.samples.push_back(y);
+  }
+  if (d.times.size() < 2 || d.times.front() != 0.0)
+    throw std::runtime_error(path + ": expected y(0) at time 0 and at least one sample after it");
+  d.initial_state = d.samples.front();
+  d.times.erase(d.times.begin());
+  d.samples.erase(d.samples.begin());
+  return d;
+}
 
 std::vector<int> StagesPerSampleInterval(const std::vector<double>& times, int stages, double grid,
                                          const std::string& task) {

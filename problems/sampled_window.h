@@ -21,6 +21,16 @@ namespace ocp::tasks {
 std::vector<int> StagesPerSampleInterval(const std::vector<double>& times, int stages, double grid,
                                          const std::string& task);
 
+// A data table "time,y1,...,yn" whose first row is y(0) at time 0 (comments as in data_file.h):
+// the sample times after 0, the samples, and y(0). Throws std::runtime_error naming the file and
+// line on a missing or malformed file (`what` names the data in the message).
+struct SampledData {
+  std::vector<double> times;    // t_1 < ... < t_K, all > 0
+  std::vector<Vector> samples;  // y(t_k)
+  Vector initial_state;         // y(0)
+};
+SampledData ReadSampledData(const std::string& path, const std::string& what, int species);
+
 // The window's dynamics, time step and measurements: `per_interval[k]` stages of equal length in
 // interval k, every state measured at the sample stages and nowhere else, no controls.
 // seconds_per_unit converts the data's time unit for EstimationWindow::time_step. The caller
