@@ -102,6 +102,7 @@ add_library(ocp_tasks
   problems/hang_glider.cpp
   problems/lift_cruise.cpp
   problems/lqr.cpp
+  problems/methanol.cpp
   problems/min_time_double_integrator.cpp
   problems/mujoco_runtime.cpp
   problems/path_constrained_lq.cpp

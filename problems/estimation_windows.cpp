@@ -10,6 +10,7 @@
 #include "ocp/autodiff.h"
 #include "problems/alpha_pinene.h"
 #include "problems/gas_oil.h"
+#include "problems/methanol.h"
 #include "problems/cartpole.h"
 #include "problems/data_file.h"
 #include "problems/pendulum.h"
@@ -210,6 +211,11 @@ Problem MakeAlphaPineneTask(const TaskOptions& options) {
 Problem MakeGasOilTask(const TaskOptions& options) {
   if (options.horizon < 0) throw InvalidProblemError("horizon", "must be >= 0 (0: the task's default)");
   return LeastSquaresForm(MakeGasOilWindow("", options.horizon, options.integrator)).ShootingProblem();
+}
+
+Problem MakeMethanolTask(const TaskOptions& options) {
+  if (options.horizon < 0) throw InvalidProblemError("horizon", "must be >= 0 (0: the task's default)");
+  return LeastSquaresForm(MakeMethanolWindow("", options.horizon, options.integrator)).ShootingProblem();
 }
 
 }  // namespace ocp::tasks

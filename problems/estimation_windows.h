@@ -69,5 +69,6 @@ Problem MakeQuadrotorWindowTask(const TaskOptions& options = {});
 Problem MakeCartpoleClosedLoopWindowTask(const TaskOptions& options = {});
 Problem MakeAlphaPineneTask(const TaskOptions& options = {});
 Problem MakeGasOilTask(const TaskOptions& options = {});
+Problem MakeMethanolTask(const TaskOptions& options = {});
 
 }  // namespace ocp::tasks

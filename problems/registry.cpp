@@ -5,6 +5,7 @@
 #include "problems/acrobot.h"
 #include "problems/alpha_pinene.h"
 #include "problems/gas_oil.h"
+#include "problems/methanol.h"
 #include "problems/ant.h"
 #include "problems/brachistochrone.h"
 #include "problems/bryson_denham.h"
@@ -54,6 +55,9 @@ const std::vector<TaskInfo>& AllTasks() {
       {"gas_oil", "COPS gas-oil cracking fit (Tjoa & Biegler 1991 data): 3 rate constants from theta = 0; published SSQ 5.2366e-3",
        MakeGasOilTask,
        {GasOilConstants{}.published_sum_of_squares / 2.0, "COPS 3.0: sum of squares 5.2366e-3, the cost is half of it"}},
+      {"methanol", "COPS methanol-to-hydrocarbons fit (Maria 1989 data): 5 rate constants, a rational model; published SSQ 9.02229e-3",
+       MakeMethanolTask,
+       {MethanolConstants{}.published_sum_of_squares / 2.0, "COPS 3.0: sum of squares 9.02229e-3, the cost is half of it"}},
       {"cartpole_sto", "cart-pole swing-up then balance, mode durations theta = (d1, d2), d1 + d2 = 4 s",
        MakeCartpoleSto},
       {"acrobot", "elbow-actuated acrobot swing-up (Spong/Drake); theta = (m1, m2, l1, l2)", MakeAcrobot},

@@ -16,6 +16,7 @@
 #include "ceres/ceres_estimator.h"
 #include "problems/estimation_windows.h"
 #include "problems/gas_oil.h"
+#include "problems/methanol.h"
 #include "problems/registry.h"
 #include "solver_registry.h"
 
@@ -175,6 +176,19 @@ TEST(EstimationTasks, GasOilReachesThePublishedSumOfSquaresInEverySolver) {
     const SolveReport r = RunSolver(solver, problem, {});
     ASSERT_EQ(r.status, SolveStatus::kConverged) << solver << ": " << r.reason;
     EXPECT_NEAR(2.0 * r.cost, published, 5e-8) << solver;
+  }
+}
+
+// The COPS methanol fit (a rational model, singular where θ2 = θ5 = 0), from COPS' θ = 1: every
+// solver reaches the published 9.02229e-3 (to 1e-8: the full-state forms' process weight 1e4
+// lowers the sum of squares by 3e-7 relative against the exact model of single shooting).
+TEST(EstimationTasks, MethanolReachesThePublishedSumOfSquaresInEverySolver) {
+  const Problem problem = tasks::FindTask("methanol").make({});
+  const double published = tasks::MethanolConstants{}.published_sum_of_squares;
+  for (const char* solver : {"pddp", "pddp-gn", "ipopt", "sqp", "ceres", "ceres-single-shooting"}) {
+    const SolveReport r = RunSolver(solver, problem, {});
+    ASSERT_EQ(r.status, SolveStatus::kConverged) << solver << ": " << r.reason;
+    EXPECT_NEAR(2.0 * r.cost, published, 1e-8) << solver;
   }
 }
 
