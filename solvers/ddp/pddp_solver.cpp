@@ -298,6 +298,9 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
       bool accepted = false, h_type = false, below_roundoff = false;
       double step = 1.0, new_cost = kInf, predicted = kInf;
     };
+    auto admissible = [&] {
+      return !options_.trial_admissible || options_.trial_admissible(w.X_trial, w.U_trial, w.theta_trial);
+    };
     auto line_search = [&]() {
       LineSearch r;
       const double slope = use_filter ? pddp::LinearStep(p, w) : 0.0;
@@ -309,13 +312,14 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
         if (use_filter) {
           r.new_cost = linear_update ? pddp::LinearTrialPoint(p, r.step, w, &trial_gaps)
                                               : pddp::TrialPoint(p, r.step, w, &trial_gaps);
+          if (!admissible()) continue;
           actual = r.new_cost - cost;
           const FilterLineSearch::Verdict verdict = filter.Judge(cost, gap_l1, slope, r.step, r.new_cost, trial_gaps);
           r.accepted = verdict != FilterLineSearch::Verdict::kRejected;
           r.h_type = verdict == FilterLineSearch::Verdict::kHType;
         } else {
           r.new_cost = multiple ? pddp::TrialPoint(p, r.step, w, &trial_gaps) : pddp::ForwardPass(p, r.step, w);
-          if (!std::isfinite(r.new_cost)) continue;
+          if (!std::isfinite(r.new_cost) || !admissible()) continue;
           actual = r.new_cost - cost;
           const double expected = r.step * w.expected_linear + r.step * r.step * w.expected_quadratic;
           r.accepted = expected < 0.0 ? actual <= options_.armijo * expected : actual < 0.0;

@@ -119,6 +119,11 @@ struct PddpOptions {
   // (results/default_summary.md: cartpole, quadrotor slower on 2 threads).
   int threads = 1;
   bool verbose = false;                  // one line per iteration on stderr
+  // A trial point of the line search that this returns false for is rejected like one whose
+  // cost is not finite (ε halves): e.g. the augmented-Lagrangian loop's funnel on the state
+  // bounds, which keeps the inner iterates out of regions where the model is singular. Called
+  // with the trial's (X, U, θ); empty: every finite trial is admissible. It must not throw.
+  std::function<bool(const Matrix& X, const Matrix& U, const Vector& theta)> trial_admissible;
   // Called after every accepted iteration with (iteration, cost, θ) — e.g. to record the mode
   // durations of a switching-time problem. Empty: not called. It must not throw.
   std::function<void(int iteration, double cost, const Vector& theta)> iteration_callback;
