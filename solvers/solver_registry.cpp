@@ -100,7 +100,8 @@ const Setters<AugmentedLagrangianOptions>& AlSetters() {
     Setters<AugmentedLagrangianOptions> s = {OCP_DOUBLE(constraint_tolerance), OCP_DOUBLE(initial_inner_tolerance),
                                              OCP_DOUBLE(initial_penalty),
                                              OCP_DOUBLE(penalty_factor),       OCP_DOUBLE(max_penalty),
-                                             OCP_INT(max_outer_iterations),    OCP_BOOL(verbose)};
+                                             OCP_INT(max_outer_iterations),    OCP_DOUBLE(state_bound_funnel),
+                                             OCP_BOOL(verbose)};
     AddPddpSetters<AugmentedLagrangianOptions>(
         s, "inner.", [](AugmentedLagrangianOptions& o) -> PddpOptions& { return o.inner; });
     return s;

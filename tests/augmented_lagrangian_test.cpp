@@ -39,9 +39,15 @@ SolveReport TightIpopt(const Problem& p) {
 // accepted J = -1e152, then reported numerical failure with cost NaN). The status must say
 // diverged, and the report carry the last iterate the outer loop accepted — here the guess —
 // with its finite cost.
+// goddard_rocket without the state-bound funnel: burnt past its empty mass the rocket's T/m runs
+// to infinity, and with it the altitude, so the penalised subproblem is unbounded below (it
+// accepted J = -1e10 ... -1e152 and reported cost NaN). With the funnel (the default) it
+// converges: reference_problems_test.
 TEST(AugmentedLagrangian, AnUnboundedSubproblemIsReportedAsDivergedWithTheLastAcceptedIterate) {
   const Problem p = tasks::MakeGoddardRocket({50});
-  const SolveReport al = AugmentedLagrangianSolver(p).Solve();
+  AugmentedLagrangianOptions o;
+  o.state_bound_funnel = INFINITY;
+  const SolveReport al = AugmentedLagrangianSolver(p, o).Solve();
   EXPECT_EQ(al.status, SolveStatus::kDiverged) << al.reason;
   EXPECT_NE(al.reason.find("diverge"), std::string::npos) << al.reason;
   EXPECT_NE(al.reason.find("reported: the initial guess"), std::string::npos) << al.reason;

@@ -201,6 +201,7 @@ TEST(CliProcess, BadInputExitsTwoNamingTheCulprit) {
       {"run --task pendulum --solver lbfgs --set lbfgs.max_evaluations=0" + out, 2, "max_evaluations"},
       {"run --task pendulum --solver sqp --set sqp.max_restarts=-1" + out, 2, "max_restarts"},
       {"run --task pendulum --solver sqp --set sqp.restoration_penalty=0" + out, 2, "restoration_penalty"},
+      {"run --task goddard_rocket --solver pddp-al --set pddp-al.state_bound_funnel=-1" + out, 2, "state_bound_funnel"},
       {"run --task pendulum --solver ipopt --set ipopt.print_level=99" + out, 2, "print_level"},
       {"solve --task pendulum --solver ddp --set ddp.verbose=sometimes", 2, "'sometimes'"},
       {"solve --task pendulum --solver ddp --set ddp.armijo=1e999", 2, "armijo"},

@@ -126,18 +126,25 @@ TEST(ReferenceProblems, RobotArmFinalTimeMatchesTheCopsValue) {
 // COPS' Goddard rocket: maximal altitude, free final time, state bounds (the mass on its lower
 // bound over the last arc) and a singular arc. Ipopt and the SQP must agree and reach COPS'
 // published 1.01283 (trapezoid, 400 intervals) to its digits; the grid's optimum moves by 4e-7
-// between T = 50 and 200. (PDDP-AL diverges here: augmented_lagrangian_test.)
+// between T = 50 and 200. PDDP-AL agrees with them: its subproblem is unbounded below beyond the
+// mass bound, and the state-bound funnel keeps its inner iterates out of there
+// (augmented_lagrangian_test has the run without it).
 TEST(ReferenceProblems, GoddardRocketReachesTheCopsAltitude) {
   const tasks::GoddardRocketConstants constants;
   for (int T : {50, 100}) {
     const Problem p = tasks::MakeGoddardRocket({T});
     const SolveReport ipopt = IpoptSolver(p, TightIpopt()).Solve();
     const SolveReport sqp = SqpSolver(p).Solve();
+    const SolveReport al = AugmentedLagrangianSolver(p).Solve();
     ASSERT_EQ(ipopt.status, SolveStatus::kConverged) << ipopt.reason;
     ASSERT_EQ(sqp.status, SolveStatus::kConverged) << sqp.reason;
-    std::printf("goddard_rocket T=%d: Ipopt h(t_f) = %.9f (t_f %.6f), SQP %.9f (COPS, 400 intervals: %.5f)\n", T,
-                -ipopt.cost, ipopt.theta[0], -sqp.cost, constants.cops_final_height_400);
+    ASSERT_EQ(al.status, SolveStatus::kConverged) << al.reason;
+    std::printf("goddard_rocket T=%d: Ipopt h(t_f) = %.9f (t_f %.6f), SQP %.9f, PDDP-AL %.9f in %d iterations "
+                "(COPS, 400 intervals: %.5f)\n", T, -ipopt.cost, ipopt.theta[0], -sqp.cost, -al.cost, al.iterations,
+                constants.cops_final_height_400);
     EXPECT_NEAR(sqp.cost, ipopt.cost, 1e-6);
+    EXPECT_NEAR(al.cost, ipopt.cost, 1e-6 * std::abs(ipopt.cost));
+    EXPECT_LE(al.max_bound_violation, 1e-8);
     EXPECT_NEAR(-ipopt.cost, constants.cops_final_height_400, 1e-5);
     EXPECT_LE(sqp.max_bound_violation, 1e-9);
     EXPECT_LT(sqp.max_defect, 1e-8);

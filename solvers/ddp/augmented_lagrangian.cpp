@@ -13,6 +13,19 @@
 namespace ocp {
 namespace {
 
+// max over t = 1..T and the bounded components of the violation / max(1, |bound|).
+double RelativeStateBoundViolation(const Problem& p, const Matrix& X) {
+  double worst = 0.0;
+  for (int t = 1; t <= p.horizon(); ++t) {
+    const Bounds& b = p.state_bounds(t);
+    for (int i = 0; i < p.nx(); ++i) {
+      if (X(i, t) < b.lower[i]) worst = std::max(worst, (b.lower[i] - X(i, t)) / std::max(1.0, std::abs(b.lower[i])));
+      if (X(i, t) > b.upper[i]) worst = std::max(worst, (X(i, t) - b.upper[i]) / std::max(1.0, std::abs(b.upper[i])));
+    }
+  }
+  return worst;
+}
+
 std::string Scientific(double v) {
   char text[32];
   std::snprintf(text, sizeof text, "%.3g", v);
@@ -36,6 +49,7 @@ bool AugmentedLagrangianOptions::IsValid(std::string* why) const {
   if (!(max_penalty >= initial_penalty)) return fail("max_penalty must be >= initial_penalty");
   if (max_outer_iterations < 1) return fail("max_outer_iterations must be >= 1");
   if (!(initial_inner_tolerance > 0.0 && std::isfinite(initial_inner_tolerance))) return fail("initial_inner_tolerance must be finite and > 0");
+  if (!(state_bound_funnel > 0.0)) return fail("state_bound_funnel must be > 0 (infinity: none)");
   return true;
 }
 
@@ -101,6 +115,15 @@ SolveReport AugmentedLagrangianSolver::SolveUnchecked(const Matrix& initial_cont
   for (int outer = 0;; ++outer) {
     PddpOptions inner_options = options_.inner;
     inner_options.gradient_tolerance = inner_tolerance;
+    if (p.has_state_bounds() && std::isfinite(options_.state_bound_funnel)) {
+      Matrix X_start;
+      const double start = original.Rollout(U, theta, X_start) ? RelativeStateBoundViolation(p, X_start) : INFINITY;
+      const double width = std::max(options_.state_bound_funnel, 10.0 * start);
+      if (std::isfinite(width))
+        inner_options.trial_admissible = [&p, width](const Matrix& X, const Matrix&, const Vector&) {
+          return RelativeStateBoundViolation(p, X) <= width;
+        };
+    }
     const bool final_tolerance = inner_tolerance <= options_.inner.gradient_tolerance;
     PddpSolver inner(inner_problem, inner_options);
     const SolveReport r = inner.Solve(U, theta);

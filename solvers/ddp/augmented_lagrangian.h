@@ -37,6 +37,13 @@ struct AugmentedLagrangianOptions {
   double penalty_factor = 10.0;         // ρ growth when the violation stalls (> 1)
   double max_penalty = 1e12;            // numerical failure beyond this
   int max_outer_iterations = 50;        // multiplier updates
+  // A funnel on the state bounds (Gould & Toint's funnel, on the bounds only): an inner trial
+  // whose largest state-bound violation, relative to max(1, |bound|), exceeds
+  // max(state_bound_funnel, 10 × that of the inner solve's start) is rejected by the inner line
+  // search. The penalty alone cannot bound a subproblem whose model is singular beyond a bound
+  // (goddard_rocket: a rocket burnt past its empty mass has T/m → ∞ and an unbounded altitude);
+  // inside the funnel its minimum is the penalised one. ∞: no funnel.
+  double state_bound_funnel = 0.1;
   bool verbose = false;                 // one line per outer iteration on stderr
 
   bool IsValid(std::string* why) const;
