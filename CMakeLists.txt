@@ -100,6 +100,7 @@ add_library(ocp_tasks
   problems/gas_oil.cpp
   problems/goddard_rocket.cpp
   problems/hang_glider.cpp
+  problems/hanging_chain.cpp
   problems/lift_cruise.cpp
   problems/lqr.cpp
   problems/methanol.cpp

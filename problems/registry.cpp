@@ -23,6 +23,7 @@
 #include "problems/quadrotor_sto.h"
 #include "problems/goddard_rocket.h"
 #include "problems/hang_glider.h"
+#include "problems/hanging_chain.h"
 #include "problems/robot_arm.h"
 #include "problems/steering.h"
 #include "problems/switched_lq.h"
@@ -75,6 +76,8 @@ const std::vector<TaskInfo>& AllTasks() {
        MakeBrachistochroneConstrained, {BrachistochroneConstants::OptimalFinalTime(), "analytic: t_f = sqrt(pi x_f / g)"}},
       {"bryson_denham", "state-constrained double integrator x <= 1/9, terminal constraints (J* = 4); no theta",
        MakeBrysonDenham, {BrysonDenhamConstants::OptimalCost(), "analytic (Bryson & Ho): J = 4 / (9 l), l = 1/9"}},
+      {"hanging_chain", "chain of length 4 of minimal potential energy between heights 1 and 3 (COPS); a catenary; no theta",
+       MakeHangingChain, {HangingChainConstants{}.catenary_energy, "analytic: the catenary's energy (COPS 3.0, 199 intervals: 5.06891)"}},
       {"path_constrained_lq", "LQ problem with the time-varying path constraint x2 <= 8(t-0.5)^2 - 0.5 (MISER3, J* = 0.16982); no theta",
        MakePathConstrainedLq, {PathConstrainedLqConstants::kPublishedOptimum, "TOMLAB PROPT example 27 / MISER3 problem 2"}},
       {"catalyst_mixing", "two-catalyst plug-flow reactor, bang-singular-bang control (COPS); no theta",

@@ -13,6 +13,7 @@
 #include "problems/catalyst_mixing.h"
 #include "problems/goddard_rocket.h"
 #include "problems/hang_glider.h"
+#include "problems/hanging_chain.h"
 #include "problems/robot_arm.h"
 #include "problems/steering.h"
 #include "sqp/sqp_solver.h"
@@ -44,6 +45,36 @@ TEST(ReferenceProblems, BrysonDenhamApproachesFourWithIpoptAndSqp) {
     previous_error = error;
   }
   EXPECT_LT(previous_error, 1e-3);
+}
+
+// COPS' hanging chain: the energy of the chain between (0, 1) and (1, 3) with length 4. Ipopt,
+// the SQP and DDP-AL agree on every grid, the grid's error falls as 1/T² (piecewise-constant
+// slopes), and Richardson's extrapolation from T = 100 and 200 is the catenary's energy, which
+// the header derives in closed form (COPS' trapezoid on 199 intervals: 5.06891).
+TEST(ReferenceProblems, HangingChainExtrapolatesToTheCatenary) {
+  const tasks::HangingChainConstants constants;
+  double previous = 0.0;
+  for (int T : {100, 200}) {
+    const Problem p = tasks::MakeHangingChain({T});
+    const SolveReport ipopt = IpoptSolver(p, TightIpopt()).Solve();
+    const SolveReport sqp = SqpSolver(p).Solve();
+    const SolveReport al = AugmentedLagrangianSolver(p).Solve();
+    ASSERT_EQ(ipopt.status, SolveStatus::kConverged) << ipopt.reason;
+    ASSERT_EQ(sqp.status, SolveStatus::kConverged) << sqp.reason;
+    ASSERT_EQ(al.status, SolveStatus::kConverged) << al.reason;
+    std::printf("hanging_chain T=%d: Ipopt E = %.10f, SQP %.10f, DDP-AL %.10f (catenary %.9f)\n", T, ipopt.cost,
+                sqp.cost, al.cost, constants.catenary_energy);
+    EXPECT_NEAR(sqp.cost, ipopt.cost, 1e-8 * ipopt.cost);
+    EXPECT_NEAR(al.cost, ipopt.cost, 1e-8 * ipopt.cost);  // the AL's constraint_tolerance
+    EXPECT_GT(ipopt.cost, constants.catenary_energy);
+    EXPECT_NEAR(ipopt.states(0, T), constants.b, 1e-8);
+    EXPECT_NEAR(ipopt.states(1, T), constants.length, 1e-8);
+    if (previous > 0.0) {
+      EXPECT_NEAR((previous - constants.catenary_energy) / (ipopt.cost - constants.catenary_energy), 4.0, 0.05);
+      EXPECT_NEAR((4.0 * ipopt.cost - previous) / 3.0, constants.catenary_energy, 1e-8);
+    }
+    previous = ipopt.cost;
+  }
 }
 
 TEST(ReferenceProblems, SteeringFinalTimeApproachesTheCopsOptimum) {

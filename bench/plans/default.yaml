@@ -103,6 +103,8 @@ runs:
     solvers: [pddp-al, pddp-gn-al, ipopt, sqp]
   - task: bryson_denham
     solvers: [ddp-al, ilqr-al, ipopt, sqp]
+  - task: hanging_chain
+    solvers: [ddp-al, ilqr-al, ipopt, sqp]
   - task: path_constrained_lq
     solvers: [ddp-al, ilqr-al, ipopt, sqp]
   - task: min_time_double_integrator
