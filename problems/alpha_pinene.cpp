@@ -45,14 +45,7 @@ EstimationWindow MakeAlphaPineneWindow(const std::string& csv_path, int stages, 
   const AlphaPineneConstants c;
   EstimationWindow w = MakeSampledWindow("alpha_pinene", PineneKinetics{}, integrator, times, samples,
                                          StagesPerSampleInterval(times, stages, c.grid, "alpha_pinene"), 60.0);
-  w.measurement_weight = Vector::Ones(5);
-  w.process_weight = Vector::Constant(5, 1e4);
-  w.arrival_state = (Vector(5) << 100.0, 0.0, 0.0, 0.0, 0.0).finished();
-  w.arrival_weight = Vector::Constant(5, 1e4);
-  w.theta_prior = Vector::Zero(5);
-  w.theta_prior_weight = Vector::Zero(5);
-  w.theta_bounds = Bounds::Box(Vector::Zero(5), Vector::Constant(5, INFINITY));
-  w.theta_guess = Vector::Ones(5);
+  SetRateFitWeights(w, (Vector(5) << 100.0, 0.0, 0.0, 0.0, 0.0).finished(), 1e4, 1e4, Vector::Ones(5));
   return w;
 }
 

@@ -30,16 +30,7 @@ EstimationWindow MakeGasOilWindow(const std::string& csv_path, int stages, Integ
   const GasOilConstants c;
   EstimationWindow w = MakeSampledWindow("gas_oil", GasOilCracking{}, integrator, d.times, d.samples,
                                          StagesPerSampleInterval(d.times, stages, c.grid, "gas_oil"), 1.0);
-  w.measurement_weight = Vector::Ones(2);
-  w.process_weight = Vector::Constant(2, c.process_weight);
-  w.arrival_state = d.initial_state;
-  w.arrival_weight = Vector::Zero(2);
-  w.x0_guess = d.initial_state;
-  w.known_initial_states = {0, 1};
-  w.theta_prior = Vector::Zero(3);
-  w.theta_prior_weight = Vector::Zero(3);
-  w.theta_bounds = Bounds::Box(Vector::Zero(3), Vector::Constant(3, INFINITY));
-  w.theta_guess = Vector::Zero(3);
+  SetRateFitWeights(w, d.initial_state, c.process_weight, INFINITY, Vector::Zero(3));
   return w;
 }
 

@@ -30,16 +30,7 @@ EstimationWindow MakeMethanolWindow(const std::string& csv_path, int stages, Int
   const MethanolConstants c;
   EstimationWindow w = MakeSampledWindow("methanol", MethanolKinetics{}, integrator, d.times, d.samples,
                                          StagesPerSampleInterval(d.times, stages, c.grid, "methanol"), 1.0);
-  w.measurement_weight = Vector::Ones(3);
-  w.process_weight = Vector::Constant(3, c.process_weight);
-  w.arrival_state = d.initial_state;
-  w.arrival_weight = Vector::Zero(3);
-  w.x0_guess = d.initial_state;
-  w.known_initial_states = {0, 1, 2};
-  w.theta_prior = Vector::Zero(5);
-  w.theta_prior_weight = Vector::Zero(5);
-  w.theta_bounds = Bounds::Box(Vector::Zero(5), Vector::Constant(5, INFINITY));
-  w.theta_guess = Vector::Ones(5);
+  SetRateFitWeights(w, d.initial_state, c.process_weight, INFINITY, Vector::Ones(5));
   return w;
 }
 

@@ -57,4 +57,24 @@ std::vector<int> StagesPerSampleInterval(const std::vector<double>& times, int s
   return per_interval;
 }
 
+void SetRateFitWeights(EstimationWindow& w, const Vector& initial_state, double process_weight, double arrival_weight,
+                       const Vector& theta_guess) {
+  const int nx = static_cast<int>(initial_state.size()), np = static_cast<int>(theta_guess.size());
+  w.measurement_weight = Vector::Ones(nx);
+  w.process_weight = Vector::Constant(nx, process_weight);
+  w.arrival_state = initial_state;
+  if (std::isinf(arrival_weight)) {
+    w.arrival_weight = Vector::Zero(nx);
+    w.x0_guess = initial_state;
+    w.known_initial_states.resize(nx);
+    for (int i = 0; i < nx; ++i) w.known_initial_states[i] = i;
+  } else {
+    w.arrival_weight = Vector::Constant(nx, arrival_weight);
+  }
+  w.theta_prior = Vector::Zero(np);
+  w.theta_prior_weight = Vector::Zero(np);
+  w.theta_bounds = Bounds::Box(Vector::Zero(np), Vector::Constant(np, INFINITY));
+  w.theta_guess = theta_guess;
+}
+
 }  // namespace ocp::tasks

@@ -63,4 +63,11 @@ EstimationWindow MakeSampledWindow(std::string name, const ContinuousModel& mode
   return w;
 }
 
+// The rest of a rate-constant fit: every state measured with W_y = 1, the model exact up to
+// W_w = process_weight, y(0) = initial_state known exactly (arrival_weight = ∞: every form holds
+// it, EstimationWindow::known_initial_states) or pinned by that arrival weight, θ ≥ 0 with no
+// prior, starting from theta_guess.
+void SetRateFitWeights(EstimationWindow& w, const Vector& initial_state, double process_weight, double arrival_weight,
+                       const Vector& theta_guess);
+
 }  // namespace ocp::tasks
