@@ -165,30 +165,26 @@ TEST(EstimationTasks, AlphaPineneReachesTheReferenceFitInEverySolver) {
   }
 }
 
-// The COPS gas-oil fit, started where COPS starts (θ = 0, every rate on its bound, the rollout
-// flat at y(0)): every solver reaches the published sum of squares 5.2366e-3 (to its last digit).
-// Ceres' projected steps first stall there; its active-set loop fixes a rate at 0, and must then
-// release it again (it had stopped at the fixed rate's optimum, 20 % above, as a failure).
-TEST(EstimationTasks, GasOilReachesThePublishedSumOfSquaresInEverySolver) {
-  const Problem problem = tasks::FindTask("gas_oil").make({});
-  const double published = tasks::GasOilConstants{}.published_sum_of_squares;
-  for (const char* solver : {"pddp", "pddp-gn", "ipopt", "sqp", "ceres", "ceres-single-shooting"}) {
-    const SolveReport r = RunSolver(solver, problem, {});
-    ASSERT_EQ(r.status, SolveStatus::kConverged) << solver << ": " << r.reason;
-    EXPECT_NEAR(2.0 * r.cost, published, 5e-8) << solver;
-  }
-}
-
-// The COPS methanol fit (a rational model, singular where θ2 = θ5 = 0), from COPS' θ = 1: every
-// solver reaches the published 9.02229e-3 (to 1e-8: the full-state forms' process weight 1e4
-// lowers the sum of squares by 3e-7 relative against the exact model of single shooting).
-TEST(EstimationTasks, MethanolReachesThePublishedSumOfSquaresInEverySolver) {
-  const Problem problem = tasks::FindTask("methanol").make({});
-  const double published = tasks::MethanolConstants{}.published_sum_of_squares;
-  for (const char* solver : {"pddp", "pddp-gn", "ipopt", "sqp", "ceres", "ceres-single-shooting"}) {
-    const SolveReport r = RunSolver(solver, problem, {});
-    ASSERT_EQ(r.status, SolveStatus::kConverged) << solver << ": " << r.reason;
-    EXPECT_NEAR(2.0 * r.cost, published, 1e-8) << solver;
+// The COPS gas-oil and methanol fits: every solver reaches the published sum of squares.
+// gas_oil starts where COPS starts (θ = 0, every rate on its bound, the rollout flat at y(0)):
+// Ceres' projected steps first stall there; its active-set loop fixes a rate at 0 and must then
+// release it again (it had stopped at the fixed rate's optimum, 20 % above, as a failure); tested
+// to the published digits. methanol (a rational model, singular where θ2 = θ5 = 0) from COPS'
+// θ = 1, to 1e-8: the full-state forms' process weight 1e4 lowers the sum of squares by 3e-7
+// relative against the exact model of single shooting.
+TEST(EstimationTasks, CopsRateFitsReachThePublishedSumOfSquaresInEverySolver) {
+  struct Fit {
+    const char* task;
+    double published, tolerance;
+  };
+  for (const Fit& fit : {Fit{"gas_oil", tasks::GasOilConstants{}.published_sum_of_squares, 5e-8},
+                         Fit{"methanol", tasks::MethanolConstants{}.published_sum_of_squares, 1e-8}}) {
+    const Problem problem = tasks::FindTask(fit.task).make({});
+    for (const char* solver : {"pddp", "pddp-gn", "ipopt", "sqp", "ceres", "ceres-single-shooting"}) {
+      const SolveReport r = RunSolver(solver, problem, {});
+      ASSERT_EQ(r.status, SolveStatus::kConverged) << fit.task << ", " << solver << ": " << r.reason;
+      EXPECT_NEAR(2.0 * r.cost, fit.published, fit.tolerance) << fit.task << ", " << solver;
+    }
   }
 }
 
