@@ -103,6 +103,7 @@ add_library(ocp_tasks
   problems/hanging_chain.cpp
   problems/lift_cruise.cpp
   problems/lqr.cpp
+  problems/marine.cpp
   problems/methanol.cpp
   problems/min_time_double_integrator.cpp
   problems/mujoco_runtime.cpp

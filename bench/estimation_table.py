@@ -5,7 +5,7 @@
 
 Per task and window length H, each solver's status, iterations, median time and cost, and the
 estimate's error against the data's θ (the synthetic windows' θ_true, problems/estimation_windows.h;
-for alpha_pinene the COPS reference fit, problems/alpha_pinene.h; none for gas_oil and methanol); then, per window task and
+for alpha_pinene the COPS reference fit, problems/alpha_pinene.h; none for gas_oil, methanol and marine); then, per window task and
 solver, the exponent of time per window against H (least-squares slope of log time on log H,
 over the H where the solver converged).
 """
@@ -80,7 +80,7 @@ def main():
             f"| {task} | {horizon} | {solver} | {first['status']} | {first['iterations']} | {ms:.3g} | "
             f"{float(first['cost']):.10g} | {err:.2e} |"
         )
-        if first["status"] == "converged" and task not in ("alpha_pinene", "gas_oil", "methanol"):  # one data set, no H
+        if first["status"] == "converged" and task not in ("alpha_pinene", "gas_oil", "methanol", "marine"):  # one data set, no H
             scaling[(task, solver)].append((horizon, ms))
     lines += ["", "Time per window against H: fitted exponent p in time ∝ H^p (converged rows).", "",
               "| task | solver | exponent | H |", "|---|---|---|---|"]

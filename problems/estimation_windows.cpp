@@ -10,6 +10,7 @@
 #include "ocp/autodiff.h"
 #include "problems/alpha_pinene.h"
 #include "problems/gas_oil.h"
+#include "problems/marine.h"
 #include "problems/methanol.h"
 #include "problems/cartpole.h"
 #include "problems/data_file.h"
@@ -216,6 +217,11 @@ Problem MakeGasOilTask(const TaskOptions& options) {
 Problem MakeMethanolTask(const TaskOptions& options) {
   if (options.horizon < 0) throw InvalidProblemError("horizon", "must be >= 0 (0: the task's default)");
   return LeastSquaresForm(MakeMethanolWindow("", options.horizon, options.integrator)).ShootingProblem();
+}
+
+Problem MakeMarineTask(const TaskOptions& options) {
+  if (options.horizon < 0) throw InvalidProblemError("horizon", "must be >= 0 (0: the task's default)");
+  return LeastSquaresForm(MakeMarineWindow("", options.horizon, options.integrator)).ShootingProblem();
 }
 
 }  // namespace ocp::tasks

@@ -70,5 +70,6 @@ Problem MakeCartpoleClosedLoopWindowTask(const TaskOptions& options = {});
 Problem MakeAlphaPineneTask(const TaskOptions& options = {});
 Problem MakeGasOilTask(const TaskOptions& options = {});
 Problem MakeMethanolTask(const TaskOptions& options = {});
+Problem MakeMarineTask(const TaskOptions& options = {});
 
 }  // namespace ocp::tasks

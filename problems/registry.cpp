@@ -5,6 +5,7 @@
 #include "problems/acrobot.h"
 #include "problems/alpha_pinene.h"
 #include "problems/gas_oil.h"
+#include "problems/marine.h"
 #include "problems/methanol.h"
 #include "problems/ant.h"
 #include "problems/brachistochrone.h"
@@ -59,6 +60,10 @@ const std::vector<TaskInfo>& AllTasks() {
       {"methanol", "COPS methanol-to-hydrocarbons fit (Maria 1989 data): 5 rate constants, a rational model; published SSQ 9.02229e-3",
        MakeMethanolTask,
        {MethanolConstants{}.published_sum_of_squares / 2.0, "COPS 3.0: sum of squares 9.02229e-3, the cost is half of it"}},
+      {"marine", "COPS marine population fit: 8 stages, 7 growth rates and 8 mortalities from theta = 0, x_0 estimated; published SSQ 1.97462e7",
+       MakeMarineTask,
+       {MarineConstants{}.continuous_sum_of_squares / 2e6,
+        "COPS 3.0's discretisation (published 1.97462e7 at 100 intervals) extrapolated to 1.9746529e7 counts^2; the cost is half of it in thousands^2"}},
       {"cartpole_sto", "cart-pole swing-up then balance, mode durations theta = (d1, d2), d1 + d2 = 4 s",
        MakeCartpoleSto},
       {"acrobot", "elbow-actuated acrobot swing-up (Spong/Drake); theta = (m1, m2, l1, l2)", MakeAcrobot},

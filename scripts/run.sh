@@ -12,7 +12,7 @@ mkdir -p results/plots
 /usr/bin/python3 bench/plot.py results/default.csv --history results/default_history.csv \
   --trajectories results/default_trajectories.csv --out results/plots
 # Estimation windows (the least-squares form): PDDP, Ipopt, the SQP and Ceres on the same window
-# at H = 10 to 200, and the COPS alpha-pinene, gas-oil and methanol fits: results/estimation.{csv,md} and a plot.
+# at H = 10 to 200, and the COPS alpha-pinene, gas-oil, methanol and marine fits: results/estimation.{csv,md} and a plot.
 ./build/bench/ocpbench plan bench/plans/estimation.yaml
 /usr/bin/python3 bench/estimation_table.py results/estimation.csv --out results/estimation.md \
   --plot results/plots/estimation_scaling.png

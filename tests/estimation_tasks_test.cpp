@@ -16,6 +16,7 @@
 #include "ceres/ceres_estimator.h"
 #include "problems/estimation_windows.h"
 #include "problems/gas_oil.h"
+#include "problems/marine.h"
 #include "problems/methanol.h"
 #include "problems/registry.h"
 #include "solver_registry.h"
@@ -185,6 +186,25 @@ TEST(EstimationTasks, CopsRateFitsReachThePublishedSumOfSquaresInEverySolver) {
       ASSERT_EQ(r.status, SolveStatus::kConverged) << fit.task << ", " << solver << ": " << r.reason;
       EXPECT_NEAR(2.0 * r.cost, fit.published, fit.tolerance) << fit.task << ", " << solver;
     }
+  }
+}
+
+// The COPS marine fit (8 stages, 15 rates from θ = 0, x_0 estimated): PDDP, PDDP-GN, Ipopt, the
+// SQP and Ceres' single shooting agree, at the continuous optimum that COPS' own discretisation
+// extrapolates to (its published 1.97462e7 is that discretisation at 100 intervals, 1.7e-5 below).
+// Ceres' full-state form stalls from the flat start; its status must say so.
+TEST(EstimationTasks, MarineReachesTheContinuousLimitOfTheCopsFit) {
+  const Problem problem = tasks::FindTask("marine").make({});
+  const tasks::MarineConstants c;
+  for (const char* solver : {"pddp", "pddp-gn", "ipopt", "sqp", "ceres-single-shooting"}) {
+    const SolveReport r = RunSolver(solver, problem, {});
+    ASSERT_EQ(r.status, SolveStatus::kConverged) << solver << ": " << r.reason;
+    EXPECT_NEAR(2e6 * r.cost, c.continuous_sum_of_squares, 2e-7 * c.continuous_sum_of_squares) << solver;
+    EXPECT_NEAR(2e6 * r.cost, c.published_sum_of_squares, 2e-5 * c.published_sum_of_squares) << solver;
+  }
+  const SolveReport ceres = RunSolver("ceres", problem, {});
+  if (ceres.status == SolveStatus::kConverged) {
+    EXPECT_NEAR(2e6 * ceres.cost, c.continuous_sum_of_squares, 1e-6 * c.continuous_sum_of_squares);
   }
 }
 

@@ -239,8 +239,9 @@ TEST(TaskRegistry, BuildsEveryTaskAndRejectsUnknownNames) {
     // A longer horizon keeps the final time (finer steps) — except the ant, whose stage is a
     // fixed number of MuJoCo steps (a physics engine's step is its own), and the estimation
     // windows, whose horizon is the window's length at a fixed step (alpha_pinene's span is
-    // its data's, as gas_oil's and methanol's).
-    const bool data_span = task.name == "alpha_pinene" || task.name == "gas_oil" || task.name == "methanol";
+    // its data's, as those of the other COPS rate fits).
+    const bool data_span = task.name == "alpha_pinene" || task.name == "gas_oil" || task.name == "methanol" ||
+                           task.name == "marine";
     if (p.least_squares_window() && !data_span) {
       EXPECT_EQ(longer.time_step(), p.time_step());
     } else if (task.name.rfind("ant", 0) != 0) {  // ant, ant_soft, ant_smooth
