@@ -2,9 +2,8 @@
 
 #include <ceres/ceres.h>
 
-#include <Eigen/OrderingMethods>
+#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
-#include <Eigen/SparseQR>
 
 #include <algorithm>
 #include <cmath>
@@ -263,15 +262,35 @@ double GaussNewtonResidualRatio(ceres::Problem& problem) {
       if (!std::isfinite(jacobian.values[k])) return std::numeric_limits<double>::quiet_NaN();
       if (free_column[jacobian.cols[k]] >= 0) triplets.emplace_back(row, free_column[jacobian.cols[k]], jacobian.values[k]);
     }
-  Eigen::SparseMatrix<double> J(jacobian.num_rows, n_free);
-  J.setFromTriplets(triplets.begin(), triplets.end());
-  J.makeCompressed();
-  // QR, not the normal equations: a stiff window's JᵀJ squares a condition number of 1e8.
-  Eigen::SparseQR<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> qr(J);
-  if (qr.info() != Eigen::Success) return std::numeric_limits<double>::quiet_NaN();
-  const Eigen::VectorXd step = qr.solve(-r);
-  if (qr.info() != Eigen::Success || !step.allFinite()) return std::numeric_limits<double>::quiet_NaN();
-  return (J * step).norm() / r_norm;
+  // The least squares as the quasi-definite augmented system (accurate where JᵀJ would square
+  // a stiff window's condition number of 1e8; a sparse LDLᵀ, where a sparse QR took seconds on
+  // the quadrotor window): with s = r + J δ and y = −δ,
+  //   [ I    J  ] [ s ]   [ r ]
+  //   [ Jᵀ  −εI ] [ y ] = [ 0 ],   ε = 1e-12 · max(1, max ‖J_j‖²), refined toward ε = 0;
+  // then J δ = s − r.
+  const int m = jacobian.num_rows, size = m + n_free;
+  std::vector<Eigen::Triplet<double>> k_triplets;
+  k_triplets.reserve(size + triplets.size());
+  std::vector<double> column_norm2(n_free, 0.0);
+  for (const auto& t : triplets) column_norm2[t.col()] += t.value() * t.value();
+  double scale = 1.0;
+  for (double v : column_norm2) scale = std::max(scale, v);
+  const double shift = 1e-12 * scale;
+  for (int i = 0; i < m; ++i) k_triplets.emplace_back(i, i, 1.0);
+  for (int i = 0; i < n_free; ++i) k_triplets.emplace_back(m + i, m + i, -shift);
+  for (const auto& t : triplets) k_triplets.emplace_back(m + t.col(), t.row(), t.value());  // lower triangle: Jᵀ
+  Eigen::SparseMatrix<double> K(size, size);
+  K.setFromTriplets(k_triplets.begin(), k_triplets.end());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt(K);
+  if (ldlt.info() != Eigen::Success) return std::numeric_limits<double>::quiet_NaN();
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(size);
+  rhs.head(m) = r;
+  Eigen::VectorXd solution = ldlt.solve(rhs);
+  Eigen::SparseMatrix<double> K_exact = Eigen::SparseMatrix<double>(K.selfadjointView<Eigen::Lower>());
+  for (int i = 0; i < n_free; ++i) K_exact.coeffRef(m + i, m + i) = 0.0;
+  for (int refine = 0; refine < 3 && solution.allFinite(); ++refine) solution += ldlt.solve(rhs - K_exact * solution);
+  if (!solution.allFinite()) return std::numeric_limits<double>::quiet_NaN();
+  return (solution.head(m) - r).norm() / r_norm;
 }
 
 // The components of a bounded block that a bound holds: on the bound, with the gradient of
