@@ -204,24 +204,17 @@ Problem MakeCartpoleClosedLoopWindowTask(const TaskOptions& options) {
   return LeastSquaresForm(MakeCartpoleClosedLoopWindow(options.horizon, options.integrator)).ShootingProblem();
 }
 
-Problem MakeAlphaPineneTask(const TaskOptions& options) {
+namespace {
+// A COPS data fit as a task: the horizon is a total stage count (0: the fit's own grid).
+Problem DataFitTask(EstimationWindow (*make)(const std::string&, int, Integrator), const TaskOptions& options) {
   if (options.horizon < 0) throw InvalidProblemError("horizon", "must be >= 0 (0: the task's default)");
-  return LeastSquaresForm(MakeAlphaPineneWindow("", options.horizon, options.integrator)).ShootingProblem();
+  return LeastSquaresForm(make("", options.horizon, options.integrator)).ShootingProblem();
 }
+}  // namespace
 
-Problem MakeGasOilTask(const TaskOptions& options) {
-  if (options.horizon < 0) throw InvalidProblemError("horizon", "must be >= 0 (0: the task's default)");
-  return LeastSquaresForm(MakeGasOilWindow("", options.horizon, options.integrator)).ShootingProblem();
-}
-
-Problem MakeMethanolTask(const TaskOptions& options) {
-  if (options.horizon < 0) throw InvalidProblemError("horizon", "must be >= 0 (0: the task's default)");
-  return LeastSquaresForm(MakeMethanolWindow("", options.horizon, options.integrator)).ShootingProblem();
-}
-
-Problem MakeMarineTask(const TaskOptions& options) {
-  if (options.horizon < 0) throw InvalidProblemError("horizon", "must be >= 0 (0: the task's default)");
-  return LeastSquaresForm(MakeMarineWindow("", options.horizon, options.integrator)).ShootingProblem();
-}
+Problem MakeAlphaPineneTask(const TaskOptions& options) { return DataFitTask(MakeAlphaPineneWindow, options); }
+Problem MakeGasOilTask(const TaskOptions& options) { return DataFitTask(MakeGasOilWindow, options); }
+Problem MakeMethanolTask(const TaskOptions& options) { return DataFitTask(MakeMethanolWindow, options); }
+Problem MakeMarineTask(const TaskOptions& options) { return DataFitTask(MakeMarineWindow, options); }
 
 }  // namespace ocp::tasks
