@@ -6,7 +6,7 @@
 # has derivatives everywhere. Without second derivatives ddp and ilqr take the same iterates
 # (both Gauss-Newton), so ant_smooth runs ddp only; Ipopt runs there with its limited-memory
 # Hessian (exact_hessian=false), which measured better than the constrained Gauss-Newton one.
-# One timed run each: a run takes seconds to two minutes. bash scripts/run.sh runs it when the
+# One timed run each: a run takes seconds to four minutes. bash scripts/run.sh runs it when the
 # build has MuJoCo.
 name: ant
 repeats: 1
@@ -24,9 +24,15 @@ runs:
   - task: ant_soft
     solvers: [ddp, ipopt]
     set: [ipopt.max_iterations=200]
+  # PDDP (the torso mass free) converges here given the iterations: 1118 of them, about four
+  # minutes, KKT 2e-9 (measured at 65eb821); DDP (mass held at 2 kg) is still at KKT 2e-4 after
+  # 1500 (another four minutes, so its row keeps the shorter budget).
   - task: ant_smooth
-    solvers: [ddp, pddp]
-    set: [ddp.max_iterations=200, pddp.max_iterations=200]
+    solvers: [ddp]
+    set: [ddp.max_iterations=200]
+  - task: ant_smooth
+    solvers: [pddp]
+    set: [pddp.max_iterations=1500]
   - task: ant_smooth
     solvers: [ipopt]
     set: [ipopt.max_iterations=300, ipopt.exact_hessian=false]
