@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -52,6 +53,10 @@ class FilterLineSearch {
       if (h >= (1.0 - kGammaH) * he && f >= fe - kGammaF * he) return false;
     return true;
   }
+
+  // Room for this many entries (one per accepted h-type step at most), so that Add does not
+  // allocate inside a solver's iterations.
+  void Reserve(std::size_t entries) { entries_.reserve(entries); }
 
   // After an accepted h-type step from (f, h): that point, with its margins, joins the filter.
   void Add(double f, double h) { entries_.emplace_back(f - kGammaF * h, (1.0 - kGammaH) * h); }

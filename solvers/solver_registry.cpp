@@ -75,6 +75,7 @@ void AddPddpSetters(Setters<Options>& s, const std::string& prefix, PddpOptions&
   d("divergence_threshold", &PddpOptions::divergence_threshold);
   i("max_line_search_steps", &PddpOptions::max_line_search_steps);
   i("threads", &PddpOptions::threads);
+  i("active_set_sweeps", &PddpOptions::active_set_sweeps);
   s[prefix + "verbose"] = [get](Options& o, const std::string& k, const std::string& v) { get(o).verbose = ParseBool(k, v); };
   s[prefix + "linear_update"] = [get](Options& o, const std::string& k, const std::string& v) {
     get(o).linear_update = ParseBool(k, v);

@@ -74,6 +74,7 @@ struct AllocationCase {
   bool optimize_parameters;
   PddpOptions::SecondOrder order;
   bool takes_gauss_newton_steps;  // full second order here compares with Gauss-Newton steps early on
+  bool multiple_linear = false;   // multiple shooting with the linear update: the bounded LQ step's extra passes
 };
 void PrintTo(const AllocationCase& c, std::ostream* os) { *os << c.task << (c.optimize_parameters ? "/pddp" : "/ddp"); }
 
@@ -86,6 +87,7 @@ TEST_P(PddpAllocations, IterationsDoNotAllocate) {
   PddpOptions options;
   options.optimize_parameters = c.optimize_parameters;
   options.second_order = c.order;
+  options.multiple_shooting = options.linear_update = c.multiple_linear;
   // Per-thread buffers (the derivative tape, default-method scratch) grow on a thread's first
   // evaluations and are reused afterwards: one solve first, so they are in place.
   AllocationTrace warm_up, trace;
@@ -98,6 +100,9 @@ TEST_P(PddpAllocations, IterationsDoNotAllocate) {
   if (c.takes_gauss_newton_steps) {
     EXPECT_GT(r.fallback_iterations, 0) << "the comparison path was not exercised";
   }
+  if (c.multiple_linear) {
+    EXPECT_NE(r.reason.find("corrected active set"), std::string::npos) << "the active-set passes were not exercised";
+  }
   EXPECT_EQ(trace.count[trace.size - 1], trace.count[0])
       << "allocations between accepted iterations " << trace.iteration[0] << " and " << trace.iteration[trace.size - 1];
 }
@@ -107,10 +112,11 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(AllocationCase{"pendulum", false, PddpOptions::SecondOrder::kFull, false},
                       AllocationCase{"cartpole", true, PddpOptions::SecondOrder::kFull, true},
                       AllocationCase{"quadrotor", false, PddpOptions::SecondOrder::kGaussNewton, false},
-                      AllocationCase{"quadrotor", true, PddpOptions::SecondOrder::kFull, false}),
+                      AllocationCase{"quadrotor", true, PddpOptions::SecondOrder::kFull, false},
+                      AllocationCase{"cartpole", false, PddpOptions::SecondOrder::kGaussNewton, false, true}),
     [](const auto& info) {
       return info.param.task + (info.param.optimize_parameters ? "_pddp" : "_ddp") +
-             (info.param.order == PddpOptions::SecondOrder::kFull ? "" : "_gn");
+             (info.param.order == PddpOptions::SecondOrder::kFull ? "" : "_gn") + (info.param.multiple_linear ? "_ms" : "");
     });
 
 }  // namespace

@@ -3,6 +3,7 @@
 // the Riccati solution in pddp_test); from the rollout it is single shooting's iteration.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "ddp/pddp_solver.h"
@@ -10,6 +11,7 @@
 #include "problems/lqr.h"
 #include "problems/pendulum.h"
 #include "problems/registry.h"
+#include "sqp/sqp_solver.h"
 
 namespace ocp {
 namespace {
@@ -63,6 +65,72 @@ TEST(MultipleShooting, LinearQuadraticClosesEveryGapInOneStep) {
   }
 }
 
+TEST(MultipleShooting, BoundedLinearQuadraticLandsOnTheQpOptimumInOneStep) {
+  // Linear dynamics, a quadratic cost and control bounds that bind over part of the horizon: a
+  // convex QP, which is its own LQ subproblem. With the active set corrected against the step
+  // (active_set_sweeps; automatic with the linear update) the first full step is the QP's
+  // solution, the SQP's (an interior-point QP on the transcription) the independent answer.
+  // Box DDP fixes each stage's active set at δx = 0, which this QP's solution does not satisfy.
+  ProblemDefinition def = tasks::MakeLqr().definition();
+  PddpOptions single;
+  single.optimize_parameters = false;
+  const SolveReport unbounded = PddpSolver(Problem(def), single).Solve();
+  ASSERT_EQ(unbounded.status, SolveStatus::kConverged) << unbounded.reason;
+  const double limit = 0.4 * unbounded.controls.cwiseAbs().maxCoeff();
+  def.control_bounds = Bounds::Box(Vector::Constant(2, -limit), Vector::Constant(2, limit));
+  def.stage_control_bounds.clear();
+  const Problem p(def);
+  SqpOptions so;
+  so.optimize_parameters = false;
+  const SolveReport sqp = SqpSolver(p, so).Solve();
+  ASSERT_EQ(sqp.status, SolveStatus::kConverged) << sqp.reason;
+  const int held = static_cast<int>((sqp.controls.array().abs() >= limit * (1.0 - 1e-6)).count());
+  ASSERT_GT(held, 2) << "the bounds must bind for the test to mean anything";
+  for (auto order : {PddpOptions::SecondOrder::kFull, PddpOptions::SecondOrder::kGaussNewton}) {
+    PddpOptions o = MultipleShooting(order, false);
+    o.linear_update = true;
+    const SolveReport r = PddpSolver(p, o).Solve();
+    ASSERT_EQ(r.status, SolveStatus::kConverged) << r.reason;
+    EXPECT_LE(r.iterations, 2) << r.reason;
+    EXPECT_NEAR(r.cost, sqp.cost, 1e-8 * sqp.cost);
+    EXPECT_LT((r.controls - sqp.controls).cwiseAbs().maxCoeff(), 1e-5 * limit);
+    // The same correction asked for in single shooting: the rollout of a linear model is the
+    // linearised one, so its first step lands there too.
+    PddpOptions s = single;
+    s.second_order = order;
+    s.active_set_sweeps = 20;
+    const SolveReport rs = PddpSolver(p, s).Solve();
+    ASSERT_EQ(rs.status, SolveStatus::kConverged) << rs.reason;
+    EXPECT_LE(rs.iterations, 2) << rs.reason;
+    EXPECT_NEAR(rs.cost, sqp.cost, 1e-8 * sqp.cost);
+    // Box DDP's steps, for contrast: right in the end, but not in one step.
+    o.active_set_sweeps = 0;
+    const SolveReport box = PddpSolver(p, o).Solve();
+    ASSERT_EQ(box.status, SolveStatus::kConverged) << box.reason;
+    EXPECT_GT(box.iterations, r.iterations);
+    EXPECT_NEAR(box.cost, sqp.cost, 1e-7 * sqp.cost);
+  }
+}
+
+TEST(MultipleShooting, CartpoleWithItsParametersFreeReachesIpoptsOptimum) {
+  // PDDP's showcase: the cart-pole swing-up with the masses and the pole length co-optimised
+  // (they end at their lower bounds). From the task's guess, box DDP's steps (active_set_sweeps
+  // = 0) stopped at max_iterations = 500 with J ≈ 8–16 in single and multiple shooting; with the
+  // bounded LQ step and the linear update both orders converge to Ipopt's optimum (J = 1.943).
+  const Problem p = tasks::FindTask("cartpole").make({100});
+  const SolveReport ipopt = IpoptSolver(p).Solve();
+  ASSERT_EQ(ipopt.status, SolveStatus::kConverged) << ipopt.reason;
+  for (auto order : {PddpOptions::SecondOrder::kFull, PddpOptions::SecondOrder::kGaussNewton}) {
+    PddpOptions o = MultipleShooting(order, true);
+    o.linear_update = true;
+    const SolveReport r = PddpSolver(p, o).Solve();
+    ASSERT_EQ(r.status, SolveStatus::kConverged) << r.reason;
+    EXPECT_NEAR(r.cost, ipopt.cost, 1e-6 * ipopt.cost);
+    EXPECT_LT((r.theta - ipopt.theta).cwiseAbs().maxCoeff(), 1e-6);
+    EXPECT_LE(r.max_defect, o.feasibility_tolerance * std::max(1.0, r.states.cwiseAbs().maxCoeff()));
+  }
+}
+
 TEST(MultipleShooting, ParametersTooFromAnInfeasibleStart) {
   const Problem p = tasks::MakeLqr();
   const SolveReport reference = PddpSolver(p).Solve();
@@ -110,7 +178,8 @@ TEST(MultipleShooting, SwingUpFromAStateGuessAgreesWithIpopt) {
     const SolveReport r = PddpSolver(p, o).Solve(p.initial_controls(), p.nominal_theta(), X);
     ASSERT_EQ(r.status, SolveStatus::kConverged) << r.reason;
     EXPECT_NEAR(r.cost, ipopt.cost, 1e-6 * ipopt.cost);
-    EXPECT_LE(r.max_defect, 1e-9);
+    // Closed to the solver's own test: feasibility_tolerance relative to the largest state (π here).
+    EXPECT_LE(r.max_defect, o.feasibility_tolerance * std::max(1.0, r.states.cwiseAbs().maxCoeff()));
   }
 }
 

@@ -358,6 +358,11 @@ TEST(Pddp, InvalidOptionsAndGuessesBecomeStatuses) {
   r = PddpSolver(p, infinite).Solve();
   EXPECT_EQ(r.status, SolveStatus::kInvalidOptions);
   EXPECT_NE(r.reason.find("gradient_tolerance"), std::string::npos) << r.reason;
+  PddpOptions sweeps;
+  sweeps.active_set_sweeps = -2;
+  r = PddpSolver(p, sweeps).Solve();
+  EXPECT_EQ(r.status, SolveStatus::kInvalidOptions);
+  EXPECT_NE(r.reason.find("active_set_sweeps"), std::string::npos) << r.reason;
   r = PddpSolver(p).Solve(Matrix::Constant(1, 20, NAN), p.nominal_theta());
   EXPECT_EQ(r.status, SolveStatus::kInvalidProblem);
   r = PddpSolver(p).Solve(Matrix::Zero(2, 20), p.nominal_theta());

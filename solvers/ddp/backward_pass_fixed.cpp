@@ -58,6 +58,13 @@ bool Run(const Problem& p, double mu, Workspace& w) {
 
     // Gains: the unconstrained minimiser of ½ δuᵀ(Q_uu + μI)δu + Q_uᵀδu if it is inside the
     // bounds (the box QP's own first answer), else the dynamic box QP.
+    if (w.store_q) {  // (through maps: GCC 12 misreads a 1 × 1 fixed-to-dynamic copy as out of bounds)
+      Eigen::Map<VecU>(w.stage_Qu[t].data()) = Qu;
+      Eigen::Map<MatUU>(w.stage_Quu[t].data()) = Quu;
+      Eigen::Map<MatUY>(w.stage_Quy[t].data()) = Quy;
+    }
+    // Under an active set (RefineActiveSet) the held rows sit on their bounds, the others are free.
+    const bool holds = w.use_active_set && (w.active.col(t).array() != 0.0).any();
     MatUU Quu_reg = Quu;
     Quu_reg.diagonal().array() += mu;
     const Eigen::LLT<MatUU> llt(Quu_reg);
@@ -68,7 +75,8 @@ bool Run(const Problem& p, double mu, Workspace& w) {
       k = -llt.solve(Qu);
       const Bounds& b = p.control_bounds(t);
       const auto u = w.U.col(t);
-      inside = ((u + k).array() >= b.lower.array()).all() && ((u + k).array() <= b.upper.array()).all();
+      inside = w.use_active_set ? !holds
+                                : ((u + k).array() >= b.lower.array()).all() && ((u + k).array() <= b.upper.array()).all();
     }
     if (inside) {
       Ky = -llt.solve(Quy);
@@ -77,7 +85,8 @@ bool Run(const Problem& p, double mu, Workspace& w) {
       w.expected_quadratic += 0.5 * k.dot(Quu * k);
     } else {  // a bound binds (or Q_uu + μI is indefinite): the box QP, warm-started at the last k
       const Bounds& b = p.control_bounds(t);
-      const VecU lower = b.lower - w.U.col(t), upper = b.upper - w.U.col(t);
+      VecU lower = b.lower - w.U.col(t), upper = b.upper - w.U.col(t);
+      if (w.use_active_set) HoldActiveRows(w.active.col(t), lower, upper);
       FixedBoxQp<NU> qp;
       k = w.k[t];
       if (!qp.Solve(Quu_reg, Qu, lower, upper, k)) return false;

@@ -22,6 +22,14 @@ std::string Num(double v) {
   return buf;
 }
 
+// PddpOptions::active_set_sweeps, with −1 resolved: sweeps where the step taken is the LQ step
+// itself (multiple shooting's linear update), none where a rollout follows it.
+int ActiveSetSweeps(const PddpOptions& o, bool multiple, bool linear_update) {
+  constexpr int kAutomatic = 20;
+  if (o.active_set_sweeps >= 0) return o.active_set_sweeps;
+  return multiple && linear_update ? kAutomatic : 0;
+}
+
 }  // namespace
 
 bool PddpOptions::IsValid(std::string* why) const {
@@ -40,6 +48,7 @@ bool PddpOptions::IsValid(std::string* why) const {
   if (!(min_regularization > 0.0 && std::isfinite(min_regularization))) return fail("min_regularization must be finite and > 0");
   if (!(max_regularization > min_regularization)) return fail("max_regularization must exceed min_regularization");
   if (!(regularization_factor > 1.0)) return fail("regularization_factor must be > 1");
+  if (active_set_sweeps < -1) return fail("active_set_sweeps must be >= 0, or -1 (automatic)");
   if (!(gauss_newton_regularization >= 0.0)) return fail("gauss_newton_regularization must be >= 0");
   if (!(armijo > 0.0 && armijo < 1.0)) return fail("armijo must lie in (0, 1)");
   if (!(divergence_threshold > 0.0)) return fail("divergence_threshold must be > 0");
@@ -118,6 +127,27 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
   const int T = p.horizon();
   const ShootingForm shooting(p);
   pddp::Workspace w(p, npo, use_dynamics_hessian);
+  w.store_q = options_.active_set_sweeps != 0 && (options_.active_set_sweeps > 0 || multiple);
+  int active_set_passes = 0;     // backward passes repeated under a corrected active set
+  int active_set_unsettled = 0;  // ... of which the set did not settle: box DDP's step taken
+  // The bounded LQ step (active_set_sweeps): after a backward pass that passed at μ, correct its
+  // active set against the step and repeat the pass until the set is consistent with its own
+  // step. Where it is not within the sweeps (the primal-dual update can cycle) or a pass fails
+  // under a corrected set, the box QP's gains are restored: the step is the exact bounded LQ
+  // step or box DDP's, never one of an arbitrary active set.
+  auto refine_bounded_step = [&](double mu_passed, int sweeps) {
+    for (int sweep = 0;; ++sweep) {
+      if (!pddp::RefineActiveSet(p, mu_passed, sweep == 0, w)) return;
+      if (sweep == sweeps) break;
+      w.use_active_set = true;
+      const bool passed = pddp::BackwardPass(p, mu_passed, w);
+      w.use_active_set = false;
+      ++active_set_passes;
+      if (!passed) break;
+    }
+    ++active_set_unsettled;
+    pddp::BackwardPass(p, mu_passed, w);
+  };
   w.multiple_shooting = multiple;
   pddp::StagePool pool(options_.threads);
   report.history.reserve(options_.max_iterations + 2);
@@ -143,6 +173,9 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
       report.reason += " (" + std::to_string(gauss_newton_iterations) +
                        " iterations took Gauss-Newton steps: full terms indefinite, or regularised beyond "
                        "gauss_newton_regularization and beaten)";
+    if (active_set_passes > 0)
+      report.reason += " (" + std::to_string(active_set_passes) + " backward passes repeated under a corrected active set; " +
+                       std::to_string(active_set_unsettled) + " iterations took box DDP's step, the set unsettled)";
     if (switched_update_at >= 0)
       report.reason += " (from iteration " + std::to_string(switched_update_at) +
                        " the feasibility-driven update: the linear update's line search had failed with gaps open)";
@@ -198,6 +231,7 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
 
   double mu = options_.initial_regularization;
   FilterLineSearch filter;  // multiple shooting's line search over (J, Σ‖d_t‖₁) while gaps are open
+  if (multiple) filter.Reserve(static_cast<std::size_t>(options_.max_iterations) + 1);
   bool filter_started = false;
   int roundoff_steps = 0;  // consecutive full steps accepted at the round-off level
   // A round-off stop found with μ > 0 is re-examined once at μ = 0: if the exact (unregularised)
@@ -259,6 +293,8 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
                       "Q_uu or W_theta_theta not positive definite even with regularization " + Num(mu));
       }
     }
+    const int sweeps = ActiveSetSweeps(options_, multiple, linear_update);
+    if (sweeps > 0) refine_bounded_step(mu, sweeps);
     report.timing.backward_s += SecondsSince(phase);
 
     // The Newton decrement: with μ = μ_θ = 0 the predicted decrease -ΔJ(1) = ½ Σ Q_uᵀQ_uu⁻¹Q_u
@@ -351,6 +387,7 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
         for (int t = 0; t < T; ++t) w.k[t].setZero();
         mu_gn = std::max(mu_gn * options_.regularization_factor, options_.min_regularization);
       }
+      if (passed && sweeps > 0) refine_bounded_step(mu_gn, sweeps);
       w.contract_dynamics_hessians = true;
       comparison_backward_s = SecondsSince(gn_phase);
       report.timing.backward_s += comparison_backward_s;

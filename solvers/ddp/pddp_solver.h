@@ -104,6 +104,18 @@ struct PddpOptions {
   // without the dynamics' curvature; neither is better everywhere, so past this μ both are tried.
   // ∞: never compare (the full terms alone, regularised up to max_regularization).
   double gauss_newton_regularization = 1e-4;
+  // Control bounds: the backward pass's box QP fixes each stage's active set at δx = 0 (box DDP).
+  // With sweeps > 0 the set is then corrected against the step itself, primal-dual active-set
+  // style, in up to this many more backward passes (no new derivatives): a free control that
+  // the linearised dynamics drive past a bound is held there, a held one whose multiplier points
+  // into the box is released. A set that settles gives the exact bounded LQ step (an SQP's QP
+  // step); one that does not within the sweeps gives box DDP's step back. −1 (default):
+  // 20 where the step taken is that LQ step (multiple shooting with linear_update), 0 where a
+  // rollout follows it (single shooting, the feasibility-driven update). Measured: the cart-pole
+  // swing-up with linear_update from 204 to 68 iterations (ddp-ms, T = 100), the cart-pole with
+  // θ free converged (pddp-ms, pddp-gn-ms); in single shooting, where the nonlinear rollout
+  // re-clamps the controls, the corrected set made several tasks slower (cartpole_sto 381 → 2879).
+  int active_set_sweeps = -1;
   double armijo = 1e-4;                  // accept ε if actual/expected decrease ≥ this (in (0, 1))
   // Diverged (the step not taken) when an accepted step would take a state beyond this in
   // magnitude — Ipopt's diverging_iterates_tol; e.g. an augmented-Lagrangian subproblem that is

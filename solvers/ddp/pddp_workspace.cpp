@@ -64,6 +64,10 @@ Workspace::Workspace(const Problem& p, int parameters_optimised, bool second_ord
   x0_hess.resize(np, np);
   rhs.resize(nu, ny);
   Quu_k.resize(nu);
+  active = Matrix::Zero(nu, T);
+  stage_Qu.assign(T, Vector::Zero(nu));
+  stage_Quu.assign(T, Matrix::Zero(nu, nu));
+  stage_Quy.assign(T, Matrix::Zero(nu, ny));
 }
 
 namespace {
@@ -185,6 +189,12 @@ bool ComputeGains(const Problem& p, int t, double mu, Workspace& w) {
   const Bounds& b = p.control_bounds(t);
   w.u_lower = b.lower - w.U.col(t);
   w.u_upper = b.upper - w.U.col(t);
+  if (w.use_active_set) HoldActiveRows(w.active.col(t), w.u_lower, w.u_upper);
+  if (w.store_q) {
+    w.stage_Qu[t] = Qu;
+    w.stage_Quu[t] = Quu;
+    w.stage_Quy[t] = w.Quy;
+  }
   if (!w.control_qp.Solve(w.Quu_reg, w.Qz.segment(nx, nu), w.u_lower, w.u_upper, w.k[t])) return false;
   const auto& free = w.control_qp.free_indices();
   // Column by column: Eigen's triangular solve with a matrix right-hand side allocates its
@@ -355,6 +365,64 @@ double LinearStep(const Problem& p, Workspace& w) {
   derivative += w.terminal_grad.head(nx).dot(w.dX.col(T));
   if (npo > 0) derivative += w.terminal_grad.tail(npo).dot(w.dtheta);
   return derivative;
+}
+
+bool RefineActiveSet(const Problem& p, double mu, bool from_gains, Workspace& w) {
+  const int nx = w.nx, nu = w.nu, npo = w.npo, T = w.T;
+  w.dtheta = w.theta.head(npo) + w.m;
+  w.dtheta = w.dtheta.cwiseMax(p.theta_bounds().lower.head(npo)).cwiseMin(p.theta_bounds().upper.head(npo)) -
+             w.theta.head(npo);
+  w.dX.col(0).setZero();
+  if (npo > 0 && p.has_parametric_initial_state()) {
+    p.initial_state_model().Jacobian(w.theta, w.f, w.x0_jac);
+    w.dX.col(0).noalias() = w.x0_jac.leftCols(npo) * w.dtheta;
+  }
+  bool changed = false;
+  for (int t = 0; t < T; ++t) {
+    const Bounds& b = p.control_bounds(t);
+    const auto u = w.U.col(t);
+    auto active = w.active.col(t);
+    if (from_gains) {  // the box QP's clamped rows: its step sits on their bounds
+      for (int i = 0; i < nu; ++i) {
+        const double ui = u[i] + w.k[t][i];
+        active[i] = ui <= b.lower[i] ? -1.0 : ui >= b.upper[i] ? 1.0 : 0.0;
+      }
+    }
+    auto du = w.dU.col(t);
+    du = w.k[t];
+    du.noalias() += w.K[t] * w.dX.col(t);
+    du.noalias() += w.M[t] * w.dtheta;
+    // The multipliers of the held rows at the projected step: g = Q_u + (Q_uu + μI) δu + Q_uy δy.
+    w.u_lower = (u + du).cwiseMax(b.lower).cwiseMin(b.upper) - u;  // (scratch: the projected δu)
+    w.Quu_k = w.stage_Qu[t];
+    w.Quu_k.noalias() += w.stage_Quu[t] * w.u_lower;
+    w.Quu_k += mu * w.u_lower;
+    w.Quu_k.noalias() += w.stage_Quy[t].leftCols(nx) * w.dX.col(t);
+    if (npo > 0) w.Quu_k.noalias() += w.stage_Quy[t].rightCols(npo) * w.dtheta;
+    for (int i = 0; i < nu; ++i) {
+      const double ui = u[i] + du[i], tolerance = 1e-12 * (1.0 + std::abs(u[i]));
+      double next = active[i];
+      if (active[i] == 0.0) {
+        next = ui < b.lower[i] - tolerance ? -1.0 : ui > b.upper[i] + tolerance ? 1.0 : 0.0;
+      } else if ((active[i] < 0.0 && w.Quu_k[i] < 0.0) || (active[i] > 0.0 && w.Quu_k[i] > 0.0)) {
+        next = 0.0;  // the cost falls into the box: release the bound
+      }
+      changed = changed || next != active[i];
+      active[i] = next;
+    }
+    du = w.u_lower;
+    auto next_state = w.dX.col(t + 1);
+    const Matrix& Fz = w.jac[t];
+    if (w.multiple_shooting) {
+      next_state = w.gaps.col(t);
+    } else {
+      next_state.setZero();
+    }
+    next_state.noalias() += Fz.leftCols(nx) * w.dX.col(t);
+    next_state.noalias() += Fz.middleCols(nx, nu) * du;
+    if (npo > 0) next_state.noalias() += Fz.rightCols(npo) * w.dtheta;
+  }
+  return changed;
 }
 
 double TrialPoint(const Problem& p, double step, Workspace& w, double* gap_l1) {

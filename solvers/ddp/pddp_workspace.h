@@ -3,6 +3,7 @@
 // step alone (e.g. a backward pass against a bare Riccati recursion).
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include "box_qp.h"
@@ -56,12 +57,40 @@ struct Workspace {
   double expected_quadratic = 0.0;
   double theta_regularization = 0.0;      // μ_θ used for the last parameter step
 
+  // The bounded LQ step's control active set (PddpOptions::active_set_sweeps): per control and
+  // stage −1 / +1 held at its lower / upper bound, 0 free. While use_active_set, the backward pass
+  // holds exactly these rows (the free ones unbounded) instead of its box QP at δy = 0; with
+  // store_q it keeps each stage's Q_u, Q_uu, Q_uy for the multipliers' test.
+  bool store_q = false;
+  bool use_active_set = false;
+  Matrix active;                   // nu × T
+  std::vector<Vector> stage_Qu;    // nu
+  std::vector<Matrix> stage_Quu;   // nu × nu (unregularised)
+  std::vector<Matrix> stage_Quy;   // nu × (nx + npo)
+
   // Scratch of the backward pass.
   Vector f, Vy, Qz, Qy, Quu_k, u_lower, u_upper, theta_lower, theta_upper, dx, dtheta, W_theta;
   Matrix Vyy, Vyy_sym, Qzz, P, Quu_reg, Qyy, Quy, Ky, QuuKy, W_thetatheta, theta_reg, x0_jac, x0_hess,
       rhs;
   BoxQp control_qp, theta_qp;
 };
+
+// One stage's box-QP bounds (lower, upper: the step's) under an active set: a held row's
+// lower = upper = its bound, a free row unbounded.
+template <class Active, class Vec>
+void HoldActiveRows(const Active& active, Vec& lower, Vec& upper) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  for (Eigen::Index i = 0; i < lower.size(); ++i) {
+    if (active[i] < 0) {
+      upper[i] = lower[i];
+    } else if (active[i] > 0) {
+      lower[i] = upper[i];
+    } else {
+      lower[i] = -kInf;
+      upper[i] = kInf;
+    }
+  }
+}
 
 // Jacobians of F and gradients/Hessians of ℓ and Φ along (X, U, θ); constant cost Hessians
 // only at the first call. With a pool, the stages are split across its threads.
@@ -82,6 +111,13 @@ bool BackwardPass(const Problem& problem, double mu, Workspace& w);
 bool ComputeGains(const Problem& problem, int t, double mu, Workspace& w);
 // m = argmin ½ δθᵀ(W_θθ + μ_θ I)δθ + W_θᵀ δθ within the θ bounds, W(θ) = V_0(x_0(θ), θ), from w.Vy, w.Vyy at t = 0.
 bool ParameterStep(const Problem& problem, double mu, Workspace& w);
+// One primal-dual active-set update of the bounded LQ step (needs w.store_q during the backward
+// pass): simulates δu_t = k_t + K_t δx_t + M_t δθ on the linearised dynamics (with the gaps in
+// multiple shooting); a free control that leaves its bound joins the active set, a held one whose
+// multiplier (Q_u + (Q_uu + μI) δu + Q_uy δy) has the wrong sign leaves it. from_gains: the
+// active set is first read off the gains (the box QP's clamped rows). True if it changed: the
+// caller repeats the backward pass with use_active_set.
+bool RefineActiveSet(const Problem& problem, double mu, bool from_gains, Workspace& w);
 // Rolls out θ⁺ = θ + εm, u⁺ = clamp(ū + εk + Kδx + Mδθ) into the trial buffers and returns the
 // trial cost (+∞ if the rollout is not finite).
 double ForwardPass(const Problem& problem, double step, Workspace& w);
