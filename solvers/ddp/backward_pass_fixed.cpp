@@ -40,7 +40,9 @@ bool Run(const Problem& p, double mu, Workspace& w) {
       Qzz.template bottomRows<NPO>() += FVxt.transpose();
       Qzz.template bottomRightCorner<NPO, NPO>() += Vyy.template bottomRightCorner<NPO, NPO>();
     }
-    if (w.second_order && w.contract_dynamics_hessians) {
+    if (w.second_order && w.contract_dynamics_hessians && w.reuse_dynamics_hessians) {
+      Qzz += Eigen::Map<const MatZZ>(w.stage_dyn_hess[t].data());  // the first pass's (Workspace::stage_dyn_hess)
+    } else if (w.second_order && w.contract_dynamics_hessians) {
       const auto x = w.X.col(t), u = w.U.col(t);
       const auto lambda = Vy.template head<NX>();
       if constexpr (NPO > 0) {
@@ -48,6 +50,7 @@ bool Run(const Problem& p, double mu, Workspace& w) {
       } else {
         p.dynamics(t).WeightedHessianWrtStateControl(x, u, w.theta, lambda, w.dyn_hess);
       }
+      if (w.store_q && !w.use_active_set) Eigen::Map<MatZZ>(w.stage_dyn_hess[t].data()) = Eigen::Map<const MatZZ>(w.dyn_hess.data());
       Qzz += Eigen::Map<const MatZZ>(w.dyn_hess.data());
     }
     const MatUU Quu = Qzz.template block<NU, NU>(NX, NX);

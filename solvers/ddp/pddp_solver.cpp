@@ -25,7 +25,7 @@ std::string Num(double v) {
 // PddpOptions::active_set_sweeps, with −1 resolved: sweeps where the step taken is the LQ step
 // itself (multiple shooting's linear update), none where a rollout follows it.
 int ActiveSetSweeps(const PddpOptions& o, bool multiple, bool linear_update) {
-  constexpr int kAutomatic = 20;
+  constexpr int kAutomatic = 50;
   if (o.active_set_sweeps >= 0) return o.active_set_sweeps;
   return multiple && linear_update ? kAutomatic : 0;
 }
@@ -136,8 +136,12 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
   // under a corrected set, the box QP's gains are restored: the step is the exact bounded LQ
   // step or box DDP's, never one of an arbitrary active set.
   auto refine_bounded_step = [&](double mu_passed, int sweeps) {
+    bool settled = false;
     for (int sweep = 0;; ++sweep) {
-      if (!pddp::RefineActiveSet(p, mu_passed, sweep == 0, w)) return;
+      if (!pddp::RefineActiveSet(p, mu_passed, sweep == 0, w)) {
+        settled = true;
+        break;
+      }
       if (sweep == sweeps) break;
       w.use_active_set = true;
       const bool passed = pddp::BackwardPass(p, mu_passed, w);
@@ -145,8 +149,12 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
       ++active_set_passes;
       if (!passed) break;
     }
-    ++active_set_unsettled;
-    pddp::BackwardPass(p, mu_passed, w);
+    if (!settled) {  // box DDP's gains again: its pass repeated, its Hessians reused
+      ++active_set_unsettled;
+      w.reuse_dynamics_hessians = true;
+      pddp::BackwardPass(p, mu_passed, w);
+      w.reuse_dynamics_hessians = false;
+    }
   };
   w.multiple_shooting = multiple;
   pddp::StagePool pool(options_.threads);

@@ -110,7 +110,7 @@ struct PddpOptions {
   // the linearised dynamics drive past a bound is held there, a held one whose multiplier points
   // into the box is released. A set that settles gives the exact bounded LQ step (an SQP's QP
   // step); one that does not within the sweeps gives box DDP's step back. −1 (default):
-  // 20 where the step taken is that LQ step (multiple shooting with linear_update), 0 where a
+  // 50 where the step taken is that LQ step (multiple shooting with linear_update), 0 where a
   // rollout follows it (single shooting, the feasibility-driven update). Measured: the cart-pole
   // swing-up with linear_update from 204 to 68 iterations (ddp-ms, T = 100), the cart-pole with
   // θ free converged (pddp-ms, pddp-gn-ms); in single shooting, where the nonlinear rollout

@@ -68,6 +68,7 @@ Workspace::Workspace(const Problem& p, int parameters_optimised, bool second_ord
   stage_Qu.assign(T, Vector::Zero(nu));
   stage_Quu.assign(T, Matrix::Zero(nu, nu));
   stage_Quy.assign(T, Matrix::Zero(nu, ny));
+  if (second_order) stage_dyn_hess.assign(T, Matrix::Zero(nd, nd));
 }
 
 namespace {
@@ -158,7 +159,9 @@ void ExpandQ(const Problem& p, int t, Workspace& w) {
     w.Qzz.bottomRows(npo).noalias() += w.Vyy.bottomLeftCorner(npo, nx) * Fz;
     w.Qzz.bottomRightCorner(npo, npo) += w.Vyy.bottomRightCorner(npo, npo);
   }
-  if (w.second_order && w.contract_dynamics_hessians) {  // V'_x·F_zz = Σ_i V'_x,i ∇²F_i, now that V'_x is known
+  if (w.second_order && w.contract_dynamics_hessians && w.reuse_dynamics_hessians) {
+    w.Qzz += w.stage_dyn_hess[t];  // the first pass's (see Workspace::stage_dyn_hess)
+  } else if (w.second_order && w.contract_dynamics_hessians) {  // V'_x·F_zz = Σ_i V'_x,i ∇²F_i, now that V'_x is known
     const auto x = w.X.col(t), u = w.U.col(t);
     const auto lambda = w.Vy.head(nx);
     if (npo > 0) {
@@ -166,6 +169,7 @@ void ExpandQ(const Problem& p, int t, Workspace& w) {
     } else {
       p.dynamics(t).WeightedHessianWrtStateControl(x, u, w.theta, lambda, w.dyn_hess);
     }
+    if (w.store_q && !w.use_active_set) w.stage_dyn_hess[t] = w.dyn_hess;
     w.Qzz += w.dyn_hess;
   }
   w.Qy.head(nx) = w.Qz.head(nx);

@@ -67,6 +67,13 @@ struct Workspace {
   std::vector<Vector> stage_Qu;    // nu
   std::vector<Matrix> stage_Quu;   // nu × nu (unregularised)
   std::vector<Matrix> stage_Quy;   // nu × (nx + npo)
+  // V'_x·F_zz of the box QP's pass (full second order, stored with store_q), reused while
+  // reuse_dynamics_hessians: restoring box DDP's gains after an unsettled active set repeats
+  // that pass exactly without its second-order work. (The corrected passes recompute it: their
+  // V'_x, the multipliers of the corrected set, differ; measured, a Hessian frozen at the box
+  // QP's multipliers left the cart-pole with θ free at max_iterations, J = 9.9.)
+  bool reuse_dynamics_hessians = false;
+  std::vector<Matrix> stage_dyn_hess;  // nd × nd
 
   // Scratch of the backward pass.
   Vector f, Vy, Qz, Qy, Quu_k, u_lower, u_upper, theta_lower, theta_upper, dx, dtheta, W_theta;
