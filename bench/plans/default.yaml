@@ -18,6 +18,8 @@ runs:
     solvers: [ddp, ilqr, ipopt-fixed-theta, sqp-fixed-theta]
   # Multiple shooting with the linear update (direct multiple shooting's step) from the same
   # guess; the default feasibility-driven update repeats single shooting's iterates from a rollout.
+  # With the linear update the control bounds are met by the bounded LQ step (the active set
+  # corrected against the step, PddpOptions::active_set_sweeps), as the SQP's QP meets them.
   - task: pendulum
     solvers: [ddp-ms, ilqr-ms]
     set: [ddp-ms.linear_update=true, ilqr-ms.linear_update=true]
@@ -42,6 +44,10 @@ runs:
   - task: cartpole
     horizons: [50, 100, 200, 400, 800]
     solvers: [ddp, ilqr, ipopt-fixed-theta, sqp-fixed-theta]
+  - task: cartpole
+    horizons: [50, 100, 200, 400, 800]
+    solvers: [ddp-ms, ilqr-ms]
+    set: [ddp-ms.linear_update=true, ilqr-ms.linear_update=true]
   # Grid continuation (initialization.h) at the longest horizon, every solver from the same
   # coarse-to-fine protocol; iterations and times are summed over the grids.
   - task: cartpole
@@ -58,10 +64,11 @@ runs:
   # Parameters as decision variables: PDDP against the one-NLP and the bilevel alternatives.
   # The cart-pole with its masses and length free (the optimum has them at their lower bounds:
   # a tiny, fast pole, whose rollout is badly conditioned for single shooting).
+  # Multiple shooting with the linear update (and so the bounded LQ step) converges there.
   - task: cartpole
     horizon: 100
-    solvers: [pddp, pddp-gn, pddp-gn-ms, ipopt, sqp]
-    set: [pddp-gn-ms.linear_update=true]
+    solvers: [pddp, pddp-gn, pddp-ms, pddp-gn-ms, ipopt, sqp]
+    set: [pddp-ms.linear_update=true, pddp-gn-ms.linear_update=true]
   # The same PDDP given the iterations it needs (1413): DDP with θ held at those bounds needs
   # 1753 from the same guess, so the count is single shooting's on this pole, not the θ step's.
   - task: cartpole
