@@ -22,6 +22,8 @@ if ./build/bench/ocpbench list | grep -q '^  ant '; then ./build/bench/ocpbench 
 # status of every solver family per task.
 /usr/bin/python3 bench/convergence_table.py results/default_summary.csv \
   $([ -f results/ant_summary.csv ] && echo results/ant_summary.csv) --out results/convergence.md --readme README.md
+# The README's main results table (median times of both plans, the fastest in bold).
+/usr/bin/python3 bench/main_table.py results/default_summary.csv results/estimation_summary.csv --readme README.md
 # Discretisation error against published continuous optima: each task at T = 25..400 by Ipopt,
 # the observed order of the cost and its Richardson extrapolation (results/discretisation.md, and
 # results/discretisation_<task>.csv).

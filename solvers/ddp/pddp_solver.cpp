@@ -127,7 +127,7 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
   const int T = p.horizon();
   const ShootingForm shooting(p);
   pddp::Workspace w(p, npo, use_dynamics_hessian);
-  w.store_q = options_.active_set_sweeps != 0 && (options_.active_set_sweeps > 0 || multiple);
+  w.store_q = ActiveSetSweeps(options_, multiple, options_.linear_update) > 0;
   int active_set_passes = 0;     // backward passes repeated under a corrected active set
   int active_set_unsettled = 0;  // ... of which the set did not settle: box DDP's step taken
   // The bounded LQ step (active_set_sweeps): after a backward pass that passed at μ, correct its

@@ -112,9 +112,11 @@ struct PddpOptions {
   // step); one that does not within the sweeps gives box DDP's step back. −1 (default):
   // 50 where the step taken is that LQ step (multiple shooting with linear_update), 0 where a
   // rollout follows it (single shooting, the feasibility-driven update). Measured: the cart-pole
-  // swing-up with linear_update from 204 to 68 iterations (ddp-ms, T = 100), the cart-pole with
-  // θ free converged (pddp-ms, pddp-gn-ms); in single shooting, where the nonlinear rollout
-  // re-clamps the controls, the corrected set made several tasks slower (cartpole_sto 381 → 2879).
+  // swing-up with linear_update from 204 to 54 iterations (ddp-ms, T = 100), the cart-pole with
+  // θ free converged (pddp-ms, pddp-gn-ms; 500 iterations without, unconverged); the acrobot
+  // worse (its first exact step, the SQP's too, leads ddp-ms into another basin); in single
+  // shooting, where the nonlinear rollout re-clamps the controls, the corrected set made several
+  // tasks slower (20 sweeps: cartpole_sto 381 → 2879 iterations, lift_cruise 241 → 2523).
   int active_set_sweeps = -1;
   double armijo = 1e-4;                  // accept ε if actual/expected decrease ≥ this (in (0, 1))
   // Diverged (the step not taken) when an accepted step would take a state beyond this in

@@ -386,10 +386,10 @@ bool RefineActiveSet(const Problem& p, double mu, bool from_gains, Workspace& w)
     const Bounds& b = p.control_bounds(t);
     const auto u = w.U.col(t);
     auto active = w.active.col(t);
-    if (from_gains) {  // the box QP's clamped rows: its step sits on their bounds
+    if (from_gains) {  // the box QP's clamped rows: its step sits on their bounds (to round-off)
       for (int i = 0; i < nu; ++i) {
-        const double ui = u[i] + w.k[t][i];
-        active[i] = ui <= b.lower[i] ? -1.0 : ui >= b.upper[i] ? 1.0 : 0.0;
+        const double ui = u[i] + w.k[t][i], tolerance = 1e-12 * (1.0 + std::abs(u[i]));
+        active[i] = ui <= b.lower[i] + tolerance ? -1.0 : ui >= b.upper[i] - tolerance ? 1.0 : 0.0;
       }
     }
     auto du = w.dU.col(t);
