@@ -336,8 +336,11 @@ double ForwardPass(const Problem& p, double step, Workspace& w) {
   return std::isfinite(cost) ? cost : std::numeric_limits<double>::infinity();
 }
 
-double LinearStep(const Problem& p, Workspace& w) {
-  const int nx = w.nx, nu = w.nu, npo = w.npo, T = w.T;
+namespace {
+// The linear step's start, shared by LinearStep and RefineActiveSet: δθ = m within the bounds and
+// δx_0 = ∂x_0/∂θ δθ.
+void StartLinearStep(const Problem& p, Workspace& w) {
+  const int npo = w.npo;
   w.dtheta = w.theta.head(npo) + w.m;
   w.dtheta = w.dtheta.cwiseMax(p.theta_bounds().lower.head(npo)).cwiseMin(p.theta_bounds().upper.head(npo)) -
              w.theta.head(npo);
@@ -346,6 +349,12 @@ double LinearStep(const Problem& p, Workspace& w) {
     p.initial_state_model().Jacobian(w.theta, w.f, w.x0_jac);
     w.dX.col(0).noalias() = w.x0_jac.leftCols(npo) * w.dtheta;
   }
+}
+}  // namespace
+
+double LinearStep(const Problem& p, Workspace& w) {
+  const int nx = w.nx, nu = w.nu, npo = w.npo, T = w.T;
+  StartLinearStep(p, w);
   double derivative = 0.0;
   for (int t = 0; t < T; ++t) {
     auto du = w.dU.col(t);
@@ -373,14 +382,7 @@ double LinearStep(const Problem& p, Workspace& w) {
 
 bool RefineActiveSet(const Problem& p, double mu, bool from_gains, Workspace& w) {
   const int nx = w.nx, nu = w.nu, npo = w.npo, T = w.T;
-  w.dtheta = w.theta.head(npo) + w.m;
-  w.dtheta = w.dtheta.cwiseMax(p.theta_bounds().lower.head(npo)).cwiseMin(p.theta_bounds().upper.head(npo)) -
-             w.theta.head(npo);
-  w.dX.col(0).setZero();
-  if (npo > 0 && p.has_parametric_initial_state()) {
-    p.initial_state_model().Jacobian(w.theta, w.f, w.x0_jac);
-    w.dX.col(0).noalias() = w.x0_jac.leftCols(npo) * w.dtheta;
-  }
+  StartLinearStep(p, w);
   bool changed = false;
   for (int t = 0; t < T; ++t) {
     const Bounds& b = p.control_bounds(t);
