@@ -130,7 +130,8 @@ struct PddpOptions {
   // It pays where a stage's derivatives are expensive (finite differences of a physics engine:
   // the MuJoCo ant's derivatives 1.4–2× faster on 2 threads); on autodiff models of a few µs per
   // stage the hand-over and the Jacobians' move between caches cost about what it saves
-  // (results/default_summary.md: the cart-pole slower on 2 threads, the quadrotor up to 17 % faster).
+  // (results/default_summary.md: on 2 threads the cart-pole's DDP slower, its iLQR within the runs'
+  // noise either way, the quadrotor 9–22 % faster).
   int threads = 1;
   bool verbose = false;                  // one line per iteration on stderr
   // A trial point of the line search that this returns false for is rejected like one whose
