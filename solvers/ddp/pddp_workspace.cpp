@@ -65,6 +65,8 @@ Workspace::Workspace(const Problem& p, int parameters_optimised, bool second_ord
   rhs.resize(nu, ny);
   Quu_k.resize(nu);
   active = Matrix::Zero(nu, T);
+  du_projected.resize(nu);
+  control_multiplier.resize(nu);
   stage_Qu.assign(T, Vector::Zero(nu));
   stage_Quu.assign(T, Matrix::Zero(nu, nu));
   stage_Quy.assign(T, Matrix::Zero(nu, ny));
@@ -350,6 +352,18 @@ void StartLinearStep(const Problem& p, Workspace& w) {
     w.dX.col(0).noalias() = w.x0_jac.leftCols(npo) * w.dtheta;
   }
 }
+
+// δx_{t+1} = F_z δz_t + d_t on the stored Jacobian, from w.dX.col(t), w.dU.col(t), w.dtheta
+// (d_t = 0 in single shooting).
+void PropagateLinearState(int t, Workspace& w) {
+  const int nx = w.nx, nu = w.nu, npo = w.npo;
+  const Matrix& Fz = w.jac[t];
+  auto next = w.dX.col(t + 1);
+  next = w.gaps.col(t);
+  next.noalias() += Fz.leftCols(nx) * w.dX.col(t);
+  next.noalias() += Fz.middleCols(nx, nu) * w.dU.col(t);
+  if (npo > 0) next.noalias() += Fz.rightCols(npo) * w.dtheta;
+}
 }  // namespace
 
 double LinearStep(const Problem& p, Workspace& w) {
@@ -363,17 +377,10 @@ double LinearStep(const Problem& p, Workspace& w) {
     du.noalias() += w.M[t] * w.dtheta;
     const Bounds& b = p.control_bounds(t);
     du = (w.U.col(t) + du).cwiseMax(b.lower).cwiseMin(b.upper) - w.U.col(t);
-    const Matrix& Fz = w.jac[t];
-    auto next = w.dX.col(t + 1);
-    next = w.gaps.col(t);
-    next.noalias() += Fz.leftCols(nx) * w.dX.col(t);
-    next.noalias() += Fz.middleCols(nx, nu) * du;
+    PropagateLinearState(t, w);
     const Vector& g = w.cost_grad[t];
     derivative += g.head(nx).dot(w.dX.col(t)) + g.segment(nx, nu).dot(du);
-    if (npo > 0) {
-      next.noalias() += Fz.rightCols(npo) * w.dtheta;
-      derivative += g.tail(npo).dot(w.dtheta);
-    }
+    if (npo > 0) derivative += g.tail(npo).dot(w.dtheta);
   }
   derivative += w.terminal_grad.head(nx).dot(w.dX.col(T));
   if (npo > 0) derivative += w.terminal_grad.tail(npo).dot(w.dtheta);
@@ -399,34 +406,26 @@ bool RefineActiveSet(const Problem& p, double mu, bool from_gains, Workspace& w)
     du.noalias() += w.K[t] * w.dX.col(t);
     du.noalias() += w.M[t] * w.dtheta;
     // The multipliers of the held rows at the projected step: g = Q_u + (Q_uu + μI) δu + Q_uy δy.
-    w.u_lower = (u + du).cwiseMax(b.lower).cwiseMin(b.upper) - u;  // (scratch: the projected δu)
-    w.Quu_k = w.stage_Qu[t];
-    w.Quu_k.noalias() += w.stage_Quu[t] * w.u_lower;
-    w.Quu_k += mu * w.u_lower;
-    w.Quu_k.noalias() += w.stage_Quy[t].leftCols(nx) * w.dX.col(t);
-    if (npo > 0) w.Quu_k.noalias() += w.stage_Quy[t].rightCols(npo) * w.dtheta;
+    w.du_projected = (u + du).cwiseMax(b.lower).cwiseMin(b.upper) - u;
+    auto& g = w.control_multiplier;
+    g = w.stage_Qu[t];
+    g.noalias() += w.stage_Quu[t] * w.du_projected;
+    g += mu * w.du_projected;
+    g.noalias() += w.stage_Quy[t].leftCols(nx) * w.dX.col(t);
+    if (npo > 0) g.noalias() += w.stage_Quy[t].rightCols(npo) * w.dtheta;
     for (int i = 0; i < nu; ++i) {
       const double ui = u[i] + du[i], tolerance = 1e-12 * (1.0 + std::abs(u[i]));
       double next = active[i];
       if (active[i] == 0.0) {
         next = ui < b.lower[i] - tolerance ? -1.0 : ui > b.upper[i] + tolerance ? 1.0 : 0.0;
-      } else if ((active[i] < 0.0 && w.Quu_k[i] < 0.0) || (active[i] > 0.0 && w.Quu_k[i] > 0.0)) {
+      } else if ((active[i] < 0.0 && g[i] < 0.0) || (active[i] > 0.0 && g[i] > 0.0)) {
         next = 0.0;  // the cost falls into the box: release the bound
       }
       changed = changed || next != active[i];
       active[i] = next;
     }
-    du = w.u_lower;
-    auto next_state = w.dX.col(t + 1);
-    const Matrix& Fz = w.jac[t];
-    if (w.multiple_shooting) {
-      next_state = w.gaps.col(t);
-    } else {
-      next_state.setZero();
-    }
-    next_state.noalias() += Fz.leftCols(nx) * w.dX.col(t);
-    next_state.noalias() += Fz.middleCols(nx, nu) * du;
-    if (npo > 0) next_state.noalias() += Fz.rightCols(npo) * w.dtheta;
+    du = w.du_projected;
+    PropagateLinearState(t, w);
   }
   return changed;
 }

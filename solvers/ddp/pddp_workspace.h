@@ -67,6 +67,7 @@ struct Workspace {
   std::vector<Vector> stage_Qu;    // nu
   std::vector<Matrix> stage_Quu;   // nu × nu (unregularised)
   std::vector<Matrix> stage_Quy;   // nu × (nx + npo)
+  Vector du_projected, control_multiplier;  // RefineActiveSet's scratch, nu each
   // V'_x·F_zz of the box QP's pass (full second order, stored with store_q), reused while
   // reuse_dynamics_hessians: restoring box DDP's gains after an unsettled active set repeats
   // that pass exactly without its second-order work. (The corrected passes recompute it: their
