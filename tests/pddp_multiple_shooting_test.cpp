@@ -112,6 +112,28 @@ TEST(MultipleShooting, BoundedLinearQuadraticLandsOnTheQpOptimumInOneStep) {
   }
 }
 
+TEST(MultipleShooting, AcrobotWithTheBoundedLqStepReachesSingleShootingsOptimum) {
+  // The acrobot swing-up from rest with the linear update: with the active set tested on the
+  // projected step instead of the set's own, it did not settle in most iterations (498 of 500
+  // took box DDP's step) and both orders stopped at max_iterations = 500 (J = 100.7 and 311.3).
+  // Tested on its own step (block principal pivoting as the safeguard) it settles, and both
+  // reach single-shooting DDP's optimum.
+  const Problem p = tasks::FindTask("acrobot").make({});
+  PddpOptions single;
+  single.optimize_parameters = false;
+  const SolveReport ddp = PddpSolver(p, single).Solve();
+  ASSERT_EQ(ddp.status, SolveStatus::kConverged) << ddp.reason;
+  for (auto order : {PddpOptions::SecondOrder::kFull, PddpOptions::SecondOrder::kGaussNewton}) {
+    PddpOptions o = MultipleShooting(order, false);
+    o.linear_update = true;
+    const SolveReport r = PddpSolver(p, o).Solve();
+    ASSERT_EQ(r.status, SolveStatus::kConverged) << r.reason;
+    EXPECT_NEAR(r.cost, ddp.cost, 1e-6 * ddp.cost);
+    EXPECT_LT((r.controls - ddp.controls).cwiseAbs().maxCoeff(), 1e-4);
+    EXPECT_LE(r.max_defect, o.feasibility_tolerance * std::max(1.0, r.states.cwiseAbs().maxCoeff()));
+  }
+}
+
 TEST(MultipleShooting, CartpoleWithItsParametersFreeReachesIpoptsOptimum) {
   // PDDP's showcase: the cart-pole swing-up with the masses and the pole length co-optimised
   // (they end at their lower bounds). From the task's guess, box DDP's steps (active_set_sweeps
@@ -184,9 +206,11 @@ TEST(MultipleShooting, SwingUpFromAStateGuessAgreesWithIpopt) {
 }
 
 TEST(MultipleShooting, LinearUpdateThatStallsWithGapsOpenGivesWayToTheFeasibilityDrivenOne) {
-  // The cart-pole swing-up at T = 80 with the linear update: the filter accepted h-type steps
-  // while J rose, until the line search failed at μ = 1e11 with gaps open (numerical failure at
-  // J = 17.28). The feasibility-driven rollout closes the gaps and the solve reaches DDP's optimum.
+  // The cart-pole swing-up at T = 80 with the linear update and box DDP's steps: the filter
+  // accepted h-type steps while J rose, until the line search failed at μ = 1e11 with gaps open
+  // (numerical failure at J = 17.28). The feasibility-driven rollout closes the gaps and the
+  // solve reaches DDP's optimum. (With the bounded LQ step, the default, the linear update
+  // converges here on its own, in 55 iterations.)
   const Problem p = tasks::FindTask("cartpole").make({80});
   PddpOptions single;
   single.optimize_parameters = false;
@@ -194,6 +218,7 @@ TEST(MultipleShooting, LinearUpdateThatStallsWithGapsOpenGivesWayToTheFeasibilit
   ASSERT_EQ(ddp.status, SolveStatus::kConverged) << ddp.reason;
   PddpOptions o = MultipleShooting(PddpOptions::SecondOrder::kFull, false);
   o.linear_update = true;
+  o.active_set_sweeps = 0;
   const SolveReport r = PddpSolver(p, o).Solve();
   ASSERT_EQ(r.status, SolveStatus::kConverged) << r.reason;
   EXPECT_NE(r.reason.find("the feasibility-driven update"), std::string::npos) << r.reason;

@@ -129,28 +129,53 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
   pddp::Workspace w(p, npo, use_dynamics_hessian);
   w.store_q = ActiveSetSweeps(options_, multiple, options_.linear_update) > 0;
   int active_set_passes = 0;     // backward passes repeated under a corrected active set
-  int active_set_unsettled = 0;  // ... of which the set did not settle: box DDP's step taken
-  // The bounded LQ step (active_set_sweeps): after a backward pass that passed at μ, correct its
-  // active set against the step and repeat the pass until the set is consistent with its own
-  // step. Where it is not within the sweeps (the primal-dual update can cycle) or a pass fails
-  // under a corrected set, the box QP's gains are restored: the step is the exact bounded LQ
-  // step or box DDP's, never one of an arbitrary active set.
+  int active_set_single = 0;     // ... of which after a single pivot
+  int active_set_unsettled = 0;  // iterations whose set did not settle: box DDP's step taken
+  int active_set_indefinite = 0;  // ... of which because a pass failed under a corrected set
+  // The bounded LQ step (active_set_sweeps): after a backward pass that passed at μ, test its
+  // active set against the set's own step and change it, repeating the pass, until the set is
+  // consistent with its step. Where it is not within the sweeps or a pass fails under a
+  // corrected set (Q_uu + μI indefinite on the new free rows), the box QP's gains are restored:
+  // the step is the exact bounded LQ step or box DDP's, never one of an arbitrary active set.
+  // The set is changed by block principal pivoting: every infeasible row at once while their
+  // count falls (and for kBlockTries passes after its fewest), then one row at a time, which
+  // cannot cycle on a strictly convex QP. (Measured: the sets that did not settle before came
+  // from testing a projected step instead of the set's own — 100 of 189 iterations unsettled,
+  // cart-pole T = 80, ddp-ms; with the set's own step that is 4 of 55. Single pivots are taken
+  // with the full second order, in iterations that then end unsettled either way, most with
+  // Q_uu indefinite under a corrected set: no iterate of the default plan changed by them.)
   auto refine_bounded_step = [&](double mu_passed, int sweeps) {
-    bool settled = false;
+    constexpr int kBlockTries = 3;
+    bool settled = false, indefinite = false;
+    int fewest = std::numeric_limits<int>::max(), block_tries = kBlockTries;
     for (int sweep = 0;; ++sweep) {
-      if (!pddp::RefineActiveSet(p, mu_passed, sweep == 0, w)) {
+      const int infeasible = pddp::RefineActiveSet(p, mu_passed, sweep == 0, w);
+      if (infeasible == 0) {
         settled = true;
         break;
       }
       if (sweep == sweeps) break;
+      bool block = true;
+      if (infeasible < fewest) {
+        fewest = infeasible;
+        block_tries = kBlockTries;
+      } else {
+        block = block_tries-- > 0;
+      }
+      pddp::ChangeActiveSet(block, w);
+      active_set_single += !block;
       w.use_active_set = true;
       const bool passed = pddp::BackwardPass(p, mu_passed, w);
       w.use_active_set = false;
       ++active_set_passes;
-      if (!passed) break;
+      if (!passed) {
+        indefinite = true;
+        break;
+      }
     }
     if (!settled) {  // box DDP's gains again: its pass repeated, its Hessians reused
       ++active_set_unsettled;
+      active_set_indefinite += indefinite;
       w.reuse_dynamics_hessians = true;
       pddp::BackwardPass(p, mu_passed, w);
       w.reuse_dynamics_hessians = false;
@@ -182,8 +207,10 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
                        " iterations took Gauss-Newton steps: full terms indefinite, or regularised beyond "
                        "gauss_newton_regularization and beaten)";
     if (active_set_passes > 0)
-      report.reason += " (" + std::to_string(active_set_passes) + " backward passes repeated under a corrected active set; " +
-                       std::to_string(active_set_unsettled) + " iterations took box DDP's step, the set unsettled)";
+      report.reason += " (" + std::to_string(active_set_passes) + " backward passes repeated under a corrected active set, " +
+                       std::to_string(active_set_single) + " after a single pivot; " +
+                       std::to_string(active_set_unsettled) + " iterations took box DDP's step, the set unsettled, " +
+                       std::to_string(active_set_indefinite) + " of them with Q_uu indefinite under a corrected set)";
     if (switched_update_at >= 0)
       report.reason += " (from iteration " + std::to_string(switched_update_at) +
                        " the feasibility-driven update: the linear update's line search had failed with gaps open)";

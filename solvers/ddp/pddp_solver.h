@@ -105,18 +105,23 @@ struct PddpOptions {
   // ∞: never compare (the full terms alone, regularised up to max_regularization).
   double gauss_newton_regularization = 1e-4;
   // Control bounds: the backward pass's box QP fixes each stage's active set at δx = 0 (box DDP).
-  // With sweeps > 0 the set is then corrected against the step itself, primal-dual active-set
-  // style, in up to this many more backward passes (no new derivatives): a free control that
-  // the linearised dynamics drive past a bound is held there, a held one whose multiplier points
-  // into the box is released. A set that settles gives the exact bounded LQ step (an SQP's QP
-  // step); one that does not within the sweeps gives box DDP's step back. −1 (default):
-  // 50 where the step taken is that LQ step (multiple shooting with linear_update), 0 where a
-  // rollout follows it (single shooting, the feasibility-driven update). Measured: the cart-pole
-  // swing-up with linear_update from 204 to 54 iterations (ddp-ms, T = 100), the cart-pole with
-  // θ free converged (pddp-ms, pddp-gn-ms; 500 iterations without, unconverged); the acrobot
-  // worse (its first exact step, the SQP's too, leads ddp-ms into another basin); in single
-  // shooting, where the nonlinear rollout re-clamps the controls, the corrected set made several
-  // tasks slower (20 sweeps: cartpole_sto 381 → 2879 iterations, lift_cruise 241 → 2523).
+  // With sweeps > 0 the set is then corrected against the step itself in up to this many more
+  // backward passes (no new derivatives): the set's own step is simulated on the linearised
+  // dynamics, a free control it drives past a bound is held there, a held one whose multiplier
+  // points into the box is released — by block principal pivoting (all such rows at once while
+  // their number falls, then one at a time). A set that settles gives the exact bounded LQ step
+  // (an SQP's QP step); one that does not within the sweeps, or under which Q_uu + μI is
+  // indefinite, gives box DDP's step back. −1 (default): 50 where the step taken is that LQ
+  // step (multiple shooting with linear_update), 0 where a rollout follows it (single shooting,
+  // the feasibility-driven update). Measured with the linear update: the cart-pole swing-up
+  // from 204 to 54 iterations (ddp-ms, T = 100) and 48–52 at T = 200…800, the acrobot
+  // converged (ddp-ms 106, ilqr-ms 292; 500 iterations without, unconverged), the cart-pole
+  // with θ free converged (pddp-ms 195, pddp-gn-ms 154). In single shooting, where the
+  // nonlinear rollout re-clamps the controls, 50 sweeps were mixed: fewer iterations on the
+  // quadrotor and switching-time tasks (quadrotor pddp 144 → 46, cartpole_sto pddp-al
+  // 381 → 166, lift_cruise pddp-al 241 → 100), more on others (pendulum pddp 33 → 46,
+  // quadrotor_sto pddp-gn-al 573 → 2493), the cart-pole's DDP in another minimum (J = 14.73),
+  // and the passes' time often more than the iterations saved.
   int active_set_sweeps = -1;
   double armijo = 1e-4;                  // accept ε if actual/expected decrease ≥ this (in (0, 1))
   // Diverged (the step not taken) when an accepted step would take a state beyond this in

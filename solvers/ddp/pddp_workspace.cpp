@@ -65,7 +65,7 @@ Workspace::Workspace(const Problem& p, int parameters_optimised, bool second_ord
   rhs.resize(nu, ny);
   Quu_k.resize(nu);
   active = Matrix::Zero(nu, T);
-  du_projected.resize(nu);
+  active_proposed = Matrix::Zero(nu, T);
   control_multiplier.resize(nu);
   stage_Qu.assign(T, Vector::Zero(nu));
   stage_Quu.assign(T, Matrix::Zero(nu, nu));
@@ -387,10 +387,10 @@ double LinearStep(const Problem& p, Workspace& w) {
   return derivative;
 }
 
-bool RefineActiveSet(const Problem& p, double mu, bool from_gains, Workspace& w) {
+int RefineActiveSet(const Problem& p, double mu, bool from_gains, Workspace& w) {
   const int nx = w.nx, nu = w.nu, npo = w.npo, T = w.T;
   StartLinearStep(p, w);
-  bool changed = false;
+  int infeasible = 0;
   for (int t = 0; t < T; ++t) {
     const Bounds& b = p.control_bounds(t);
     const auto u = w.U.col(t);
@@ -401,18 +401,20 @@ bool RefineActiveSet(const Problem& p, double mu, bool from_gains, Workspace& w)
         active[i] = ui <= b.lower[i] + tolerance ? -1.0 : ui >= b.upper[i] - tolerance ? 1.0 : 0.0;
       }
     }
+    // The step of this set itself (not projected: the complementary solution the pivoting
+    // rule is about; held rows sit on their bounds, free ones may leave them).
     auto du = w.dU.col(t);
     du = w.k[t];
     du.noalias() += w.K[t] * w.dX.col(t);
     du.noalias() += w.M[t] * w.dtheta;
-    // The multipliers of the held rows at the projected step: g = Q_u + (Q_uu + μI) δu + Q_uy δy.
-    w.du_projected = (u + du).cwiseMax(b.lower).cwiseMin(b.upper) - u;
+    // The multipliers of the held rows: g = Q_u + (Q_uu + μI) δu + Q_uy δy.
     auto& g = w.control_multiplier;
     g = w.stage_Qu[t];
-    g.noalias() += w.stage_Quu[t] * w.du_projected;
-    g += mu * w.du_projected;
+    g.noalias() += w.stage_Quu[t] * du;
+    g += mu * du;
     g.noalias() += w.stage_Quy[t].leftCols(nx) * w.dX.col(t);
     if (npo > 0) g.noalias() += w.stage_Quy[t].rightCols(npo) * w.dtheta;
+    auto proposed = w.active_proposed.col(t);
     for (int i = 0; i < nu; ++i) {
       const double ui = u[i] + du[i], tolerance = 1e-12 * (1.0 + std::abs(u[i]));
       double next = active[i];
@@ -421,13 +423,26 @@ bool RefineActiveSet(const Problem& p, double mu, bool from_gains, Workspace& w)
       } else if ((active[i] < 0.0 && g[i] < 0.0) || (active[i] > 0.0 && g[i] > 0.0)) {
         next = 0.0;  // the cost falls into the box: release the bound
       }
-      changed = changed || next != active[i];
-      active[i] = next;
+      infeasible += next != active[i];
+      proposed[i] = next;
     }
-    du = w.du_projected;
     PropagateLinearState(t, w);
   }
-  return changed;
+  return infeasible;
+}
+
+void ChangeActiveSet(bool block, Workspace& w) {
+  if (block) {
+    w.active = w.active_proposed;
+    return;
+  }
+  // Murty's single pivot: the last infeasible row in a fixed order (stage-major).
+  for (Eigen::Index j = w.active.size() - 1; j >= 0; --j) {
+    if (w.active_proposed.data()[j] != w.active.data()[j]) {
+      w.active.data()[j] = w.active_proposed.data()[j];
+      return;
+    }
+  }
 }
 
 double TrialPoint(const Problem& p, double step, Workspace& w, double* gap_l1) {

@@ -64,10 +64,11 @@ struct Workspace {
   bool store_q = false;
   bool use_active_set = false;
   Matrix active;                   // nu × T
+  Matrix active_proposed;          // nu × T: RefineActiveSet's proposal
   std::vector<Vector> stage_Qu;    // nu
   std::vector<Matrix> stage_Quu;   // nu × nu (unregularised)
   std::vector<Matrix> stage_Quy;   // nu × (nx + npo)
-  Vector du_projected, control_multiplier;  // RefineActiveSet's scratch, nu each
+  Vector control_multiplier;       // RefineActiveSet's scratch, nu
   // V'_x·F_zz of the box QP's pass (full second order, stored with store_q), reused while
   // reuse_dynamics_hessians: restoring box DDP's gains after an unsettled active set repeats
   // that pass exactly without its second-order work. (The corrected passes recompute it: their
@@ -119,13 +120,19 @@ bool BackwardPass(const Problem& problem, double mu, Workspace& w);
 bool ComputeGains(const Problem& problem, int t, double mu, Workspace& w);
 // m = argmin ½ δθᵀ(W_θθ + μ_θ I)δθ + W_θᵀ δθ within the θ bounds, W(θ) = V_0(x_0(θ), θ), from w.Vy, w.Vyy at t = 0.
 bool ParameterStep(const Problem& problem, double mu, Workspace& w);
-// One primal-dual active-set update of the bounded LQ step (needs w.store_q during the backward
-// pass): simulates δu_t = k_t + K_t δx_t + M_t δθ on the linearised dynamics (with the gaps in
-// multiple shooting); a free control that leaves its bound joins the active set, a held one whose
-// multiplier (Q_u + (Q_uu + μI) δu + Q_uy δy) has the wrong sign leaves it. from_gains: the
-// active set is first read off the gains (the box QP's clamped rows). True if it changed: the
-// caller repeats the backward pass with use_active_set.
-bool RefineActiveSet(const Problem& problem, double mu, bool from_gains, Workspace& w);
+// The bounded LQ step's active-set test (needs w.store_q during the backward pass): simulates
+// the set's own step δu_t = k_t + K_t δx_t + M_t δθ on the linearised dynamics (with the gaps in
+// multiple shooting) and proposes, in w.active_proposed, each infeasible row's change: a free
+// control beyond its bound is held there, a held one whose multiplier
+// (Q_u + (Q_uu + μI) δu + Q_uy δy) has the wrong sign is released. from_gains: the active set is
+// first read off the gains (the box QP's clamped rows). Returns the number of infeasible rows
+// (0: the set is the bounded LQ step's); ChangeActiveSet applies the proposal and the caller
+// repeats the backward pass with use_active_set.
+int RefineActiveSet(const Problem& problem, double mu, bool from_gains, Workspace& w);
+// Block principal pivoting (Júdice & Pires): block = every proposed change (the primal-dual
+// active-set step), otherwise only the last infeasible row in stage-major order (Murty's single
+// pivot, which cannot cycle on a strictly convex QP).
+void ChangeActiveSet(bool block, Workspace& w);
 // Rolls out θ⁺ = θ + εm, u⁺ = clamp(ū + εk + Kδx + Mδθ) into the trial buffers and returns the
 // trial cost (+∞ if the rollout is not finite).
 double ForwardPass(const Problem& problem, double step, Workspace& w);
