@@ -115,7 +115,8 @@ struct PddpOptions {
   // step (multiple shooting with linear_update), 0 where a rollout follows it (single shooting,
   // the feasibility-driven update). Measured with the linear update: the cart-pole swing-up
   // from 204 to 54 iterations (ddp-ms, T = 100) and 48–52 at T = 200…800, the acrobot
-  // converged (ddp-ms 106, ilqr-ms 292; 500 iterations without, unconverged), the cart-pole
+  // converged (ddp-ms 106, ilqr-ms 292; box DDP's steps 159 and 299; with the set tested on the
+  // projected step instead of its own, 500 iterations, unconverged), the cart-pole
   // with θ free converged (pddp-ms 195, pddp-gn-ms 154). In single shooting, where the
   // nonlinear rollout re-clamps the controls, 50 sweeps were mixed: fewer iterations on the
   // quadrotor and switching-time tasks (quadrotor pddp 144 → 46, cartpole_sto pddp-al
@@ -135,8 +136,8 @@ struct PddpOptions {
   // It pays where a stage's derivatives are expensive (finite differences of a physics engine:
   // the MuJoCo ant's derivatives 1.4–2× faster on 2 threads); on autodiff models of a few µs per
   // stage the hand-over and the Jacobians' move between caches cost about what it saves
-  // (results/default_summary.md: on 2 threads the cart-pole's DDP slower, its iLQR within the runs'
-  // noise either way, the quadrotor 9–22 % faster).
+  // (results/default_summary.md, rows threads=2: on 2 threads the cart-pole slower in the last run,
+  // DDP by 6 %, iLQR by 54 %; the quadrotor even there, 9–22 % faster in the two runs before).
   int threads = 1;
   bool verbose = false;                  // one line per iteration on stderr
   // A trial point of the line search that this returns false for is rejected like one whose
