@@ -5,9 +5,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "ddp/pddp_solver.h"
 #include "ipopt/ipopt_solver.h"
+#include "ocp/kkt_residual.h"
 #include "problems/lqr.h"
 #include "problems/pendulum.h"
 #include "problems/registry.h"
@@ -112,6 +115,24 @@ TEST(MultipleShooting, BoundedLinearQuadraticLandsOnTheQpOptimumInOneStep) {
   }
 }
 
+// Multiple shooting with the linear update (and so the bounded LQ step) in full second order
+// and Gauss-Newton: each answer must converge, close its gaps to the solver's own feasibility
+// test and reach the reference's cost. Returns both reports for the caller's further checks.
+std::vector<SolveReport> SolveWithTheLinearUpdate(const Problem& p, bool optimize_parameters,
+                                                  const SolveReport& reference) {
+  std::vector<SolveReport> reports;
+  for (auto order : {PddpOptions::SecondOrder::kFull, PddpOptions::SecondOrder::kGaussNewton}) {
+    PddpOptions o = MultipleShooting(order, optimize_parameters);
+    o.linear_update = true;
+    SolveReport r = PddpSolver(p, o).Solve();
+    EXPECT_EQ(r.status, SolveStatus::kConverged) << r.reason;
+    EXPECT_NEAR(r.cost, reference.cost, 1e-6 * std::abs(reference.cost));
+    EXPECT_LE(r.max_defect, o.feasibility_tolerance * std::max(1.0, r.states.cwiseAbs().maxCoeff()));
+    reports.push_back(std::move(r));
+  }
+  return reports;
+}
+
 TEST(MultipleShooting, AcrobotWithTheBoundedLqStepReachesSingleShootingsOptimum) {
   // The acrobot swing-up from rest with the linear update: with the active set tested on the
   // projected step instead of the set's own, it did not settle in most iterations (498 of 500
@@ -123,14 +144,8 @@ TEST(MultipleShooting, AcrobotWithTheBoundedLqStepReachesSingleShootingsOptimum)
   single.optimize_parameters = false;
   const SolveReport ddp = PddpSolver(p, single).Solve();
   ASSERT_EQ(ddp.status, SolveStatus::kConverged) << ddp.reason;
-  for (auto order : {PddpOptions::SecondOrder::kFull, PddpOptions::SecondOrder::kGaussNewton}) {
-    PddpOptions o = MultipleShooting(order, false);
-    o.linear_update = true;
-    const SolveReport r = PddpSolver(p, o).Solve();
-    ASSERT_EQ(r.status, SolveStatus::kConverged) << r.reason;
-    EXPECT_NEAR(r.cost, ddp.cost, 1e-6 * ddp.cost);
+  for (const SolveReport& r : SolveWithTheLinearUpdate(p, false, ddp)) {
     EXPECT_LT((r.controls - ddp.controls).cwiseAbs().maxCoeff(), 1e-4);
-    EXPECT_LE(r.max_defect, o.feasibility_tolerance * std::max(1.0, r.states.cwiseAbs().maxCoeff()));
   }
 }
 
@@ -142,14 +157,28 @@ TEST(MultipleShooting, CartpoleWithItsParametersFreeReachesIpoptsOptimum) {
   const Problem p = tasks::FindTask("cartpole").make({100});
   const SolveReport ipopt = IpoptSolver(p).Solve();
   ASSERT_EQ(ipopt.status, SolveStatus::kConverged) << ipopt.reason;
-  for (auto order : {PddpOptions::SecondOrder::kFull, PddpOptions::SecondOrder::kGaussNewton}) {
-    PddpOptions o = MultipleShooting(order, true);
-    o.linear_update = true;
-    const SolveReport r = PddpSolver(p, o).Solve();
-    ASSERT_EQ(r.status, SolveStatus::kConverged) << r.reason;
-    EXPECT_NEAR(r.cost, ipopt.cost, 1e-6 * ipopt.cost);
+  for (const SolveReport& r : SolveWithTheLinearUpdate(p, true, ipopt)) {
     EXPECT_LT((r.theta - ipopt.theta).cwiseAbs().maxCoeff(), 1e-6);
-    EXPECT_LE(r.max_defect, o.feasibility_tolerance * std::max(1.0, r.states.cwiseAbs().maxCoeff()));
+  }
+}
+
+TEST(MultipleShooting, ARiseOfJWhileTheGapsCloseIsNotConvergence) {
+  // The cart-pole swing-up at T = 50 with the linear update: the last step closed gaps of
+  // 1.8e-9 and raised J by 1.9e-9, and the cost-change stop, one-sided, took that for
+  // convergence — both orders "converged" with the projected gradient at 6.1e-6 and a KKT error
+  // of 1.0e-6 (the independent check, ocp/kkt_residual.h). It now asks |ΔJ| to be small.
+  const Problem p = tasks::FindTask("cartpole").make({50});
+  PddpOptions single;
+  single.optimize_parameters = false;
+  const SolveReport ddp = PddpSolver(p, single).Solve();
+  ASSERT_EQ(ddp.status, SolveStatus::kConverged) << ddp.reason;
+  KktResidualOptions check;
+  check.theta_fixed = true;
+  for (const SolveReport& r : SolveWithTheLinearUpdate(p, false, ddp)) {
+    EXPECT_NEAR(r.cost, ddp.cost, 1e-10 * ddp.cost);
+    const KktResidual kkt = ComputeKktResidual(TranscriptionForm(p), r.states, r.controls, r.theta, check);
+    ASSERT_TRUE(kkt.computed) << kkt.reason;
+    EXPECT_LT(kkt.error, 1e-8) << r.reason;
   }
 }
 

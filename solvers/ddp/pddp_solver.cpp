@@ -482,9 +482,12 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
         std::fprintf(stderr, "%s it %4d cost %.10e gaps %.1e step %.3g reg %.1e\n", report.solver.c_str(), iteration,
                      cost, infeasibility, step, mu);
       }
-      // (Round-off-level steps say nothing about convergence; the gradient test judges them.)
+      // (Round-off-level steps say nothing about convergence; the gradient test judges them.) |ΔJ|:
+      // with gaps open the filter accepts steps that raise J while they close the gaps, and a
+      // one-sided test took any such rise for convergence (the cart-pole at T = 50, linear update:
+      // stopped with J up by 1.9e-9, projected gradient 6.1e-6, KKT error 1.0e-6).
       if (step == 1.0 && !below_roundoff && (!multiple || feasible) &&
-          change < options_.cost_tolerance * std::max(1.0, std::abs(cost))) {
+          std::abs(change) < options_.cost_tolerance * std::max(1.0, std::abs(cost))) {
         return finish(SolveStatus::kConverged, "relative cost change below cost_tolerance after a full step");
       }
     } else {
