@@ -54,6 +54,11 @@ runs:
     horizon: 800
     init: continuation
     solvers: [ddp, ilqr, ilqr-ms, ipopt-fixed-theta, sqp-fixed-theta]
+  - task: cartpole
+    horizon: 800
+    init: continuation
+    solvers: [ddp-ms, ilqr-ms]
+    set: [ddp-ms.linear_update=true, ilqr-ms.linear_update=true]
   - task: acrobot
     horizon: 800
     init: continuation
