@@ -101,7 +101,9 @@ ROWS = [
     ("cartpole (800), θ fixed", "swing-up, long horizon",
      [[item("DDP", "cartpole", 800, "ddp"), item("with continuation", "cartpole", 800, "ddp", CONT),
        item("iLQR-MS (linear update)", "cartpole", 800, "ilqr-ms", LU),
-       item("iLQR with continuation", "cartpole", 800, "ilqr", CONT)],
+       item("iLQR with continuation", "cartpole", 800, "ilqr", CONT),
+       item("iLQR-MS (linear update) with continuation", "cartpole", 800, "ilqr-ms", LU + ";" + CONT),
+       item("DDP-MS (linear update) with continuation", "cartpole", 800, "ddp-ms", LU + ";" + CONT)],
       [item("", "cartpole", 800, "ipopt-fixed-theta"), item("with continuation", "cartpole", 800, "ipopt-fixed-theta", CONT)],
       [item("", "cartpole", 800, "sqp-fixed-theta"), item("with continuation", "cartpole", 800, "sqp-fixed-theta", CONT)], []]),
 ]
