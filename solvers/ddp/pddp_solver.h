@@ -136,8 +136,9 @@ struct PddpOptions {
   // It pays where a stage's derivatives are expensive (finite differences of a physics engine:
   // the MuJoCo ant's derivatives 1.4–2× faster on 2 threads); on autodiff models of a few µs per
   // stage the hand-over and the Jacobians' move between caches cost about what it saves
-  // (results/default_summary.md, rows threads=2: on 2 threads the cart-pole slower in the last run,
-  // DDP by 6 %, iLQR by 54 %; the quadrotor even there, 9–22 % faster in the two runs before).
+  // (results/default_summary.md, rows threads=2, over the last three runs: the cart-pole's DDP
+  // slower on 2 threads each time, by up to 22 %, its iLQR from 13 % faster to 58 % slower; the
+  // quadrotor from 8 % slower to 22 % faster).
   int threads = 1;
   bool verbose = false;                  // one line per iteration on stderr
   // A trial point of the line search that this returns false for is rejected like one whose
