@@ -45,13 +45,18 @@ double MaxGap(const Problem& p, const SolveReport& r) {
   return gap;
 }
 
+// Single-shooting DDP, θ held: the reference most multiple-shooting answers here are held to.
+SolveReport SingleShootingDdp(const Problem& p) {
+  PddpOptions o;
+  o.optimize_parameters = false;
+  return PddpSolver(p, o).Solve();
+}
+
 TEST(MultipleShooting, LinearQuadraticClosesEveryGapInOneStep) {
   // Linear dynamics, quadratic cost: the backward pass with gaps is the exact QP, so one full
   // step lands on the optimum from any state guess, with either update.
   const Problem p = tasks::MakeLqr();
-  PddpOptions single;
-  single.optimize_parameters = false;
-  const SolveReport reference = PddpSolver(p, single).Solve();
+  const SolveReport reference = SingleShootingDdp(p);
   ASSERT_EQ(reference.status, SolveStatus::kConverged);
   for (auto order : {PddpOptions::SecondOrder::kFull, PddpOptions::SecondOrder::kGaussNewton})
   for (bool linear_update : {false, true}) {
@@ -140,9 +145,7 @@ TEST(MultipleShooting, AcrobotWithTheBoundedLqStepReachesSingleShootingsOptimum)
   // Tested on its own step (block principal pivoting as the safeguard) it settles, and both
   // reach single-shooting DDP's optimum.
   const Problem p = tasks::FindTask("acrobot").make({});
-  PddpOptions single;
-  single.optimize_parameters = false;
-  const SolveReport ddp = PddpSolver(p, single).Solve();
+  const SolveReport ddp = SingleShootingDdp(p);
   ASSERT_EQ(ddp.status, SolveStatus::kConverged) << ddp.reason;
   for (const SolveReport& r : SolveWithTheLinearUpdate(p, false, ddp)) {
     EXPECT_LT((r.controls - ddp.controls).cwiseAbs().maxCoeff(), 1e-4);
@@ -168,9 +171,7 @@ TEST(MultipleShooting, ARiseOfJWhileTheGapsCloseIsNotConvergence) {
   // convergence — both orders "converged" with the projected gradient at 6.1e-6 and a KKT error
   // of 1.0e-6 (the independent check, ocp/kkt_residual.h). It now asks |ΔJ| to be small.
   const Problem p = tasks::FindTask("cartpole").make({50});
-  PddpOptions single;
-  single.optimize_parameters = false;
-  const SolveReport ddp = PddpSolver(p, single).Solve();
+  const SolveReport ddp = SingleShootingDdp(p);
   ASSERT_EQ(ddp.status, SolveStatus::kConverged) << ddp.reason;
   KktResidualOptions check;
   check.theta_fixed = true;
@@ -198,9 +199,7 @@ TEST(MultipleShooting, ParametersTooFromAnInfeasibleStart) {
 TEST(MultipleShooting, FromTheRolloutItIsSingleShooting) {
   // No gap to close: the same iterates as single shooting, up to the round-off of the gaps.
   const Problem p = tasks::MakePendulum();
-  PddpOptions single;
-  single.optimize_parameters = false;
-  const SolveReport ss = PddpSolver(p, single).Solve();
+  const SolveReport ss = SingleShootingDdp(p);
   const SolveReport ms = PddpSolver(p, MultipleShooting(PddpOptions::SecondOrder::kFull, false)).Solve();
   ASSERT_EQ(ss.status, SolveStatus::kConverged);
   ASSERT_EQ(ms.status, SolveStatus::kConverged) << ms.reason;
@@ -241,9 +240,7 @@ TEST(MultipleShooting, LinearUpdateThatStallsWithGapsOpenGivesWayToTheFeasibilit
   // solve reaches DDP's optimum. (With the bounded LQ step, the default, the linear update
   // converges here on its own, in 55 iterations.)
   const Problem p = tasks::FindTask("cartpole").make({80});
-  PddpOptions single;
-  single.optimize_parameters = false;
-  const SolveReport ddp = PddpSolver(p, single).Solve();
+  const SolveReport ddp = SingleShootingDdp(p);
   ASSERT_EQ(ddp.status, SolveStatus::kConverged) << ddp.reason;
   PddpOptions o = MultipleShooting(PddpOptions::SecondOrder::kFull, false);
   o.linear_update = true;
