@@ -66,9 +66,11 @@ KktResidual ComputeKktResidual(const TranscriptionForm& form, const Matrix& X, c
   // dual residual; active at its lower bound if r_i ≥ 0 (ν = r_i), adding ν · (z_i − lo_i) to
   // the complementarity; at its upper bound likewise if r_i ≤ 0. Any choice gives a valid
   // (λ, ν), so each variable takes the cheapest (Ipopt's NLP error weighs both by 1 / s_d).
-  // While λ is fitted only variables near a bound (`near`) may be active: one far from its
-  // bound taken out of the fit would leave its residual to λ's other rows, and be cheap as
-  // "active" only because its distance is below 1. The error is evaluated with `choose`.
+  // While λ is fitted, a variable near a bound (`near`) is active at no price; one farther away
+  // is not active at all (first fit) or at the price of its complementarity (second fit, see
+  // below): taken out of the fit for free it would leave its residual to λ's other rows, and
+  // be cheap as "active" only because its distance is below 1 (measured: with active_tolerance
+  // 1e-1 every goddard answer reads 2.4e-4). The error is evaluated with `choose`.
   // Held variables (equal bounds, or θ under theta_fixed) are fixed: no residual.
   auto distance = [&](int i, Activity role) {
     return std::max(0.0, role == Activity::kLower ? z[i] - lower[i] : upper[i] - z[i]);
@@ -92,12 +94,8 @@ KktResidual ComputeKktResidual(const TranscriptionForm& form, const Matrix& X, c
     }
     return best;
   };
-  // Starting roles: near a bound is active there; the fit below revises them.
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < n; ++i)
     if (lower[i] == upper[i]) activity[i] = Activity::kFixed;
-    else if (near(i, Activity::kLower)) activity[i] = Activity::kLower;
-    else if (near(i, Activity::kUpper)) activity[i] = Activity::kUpper;
-  }
   if (options.theta_fixed) {
     for (int i = 0; i < p.np(); ++i) activity[form.theta_offset() + i] = Activity::kFixed;
   }
@@ -147,93 +145,120 @@ KktResidual ComputeKktResidual(const TranscriptionForm& form, const Matrix& X, c
   };
 
   // λ is fitted by minimising the convex, piecewise quadratic
-  //   φ(λ) = Σ_i h_i(r_i),  r = ∇f + ∂cᵀλ,
-  // h_i(r) = r² for a free variable, and for one near a bound min(0, r)² (lower) or max(0, r)²
-  // (upper): ν ≥ 0 takes the part of r its sign allows. Each pass minimises the current piece,
-  // the least squares over the variables whose residual ν does not take (F), and a backtracking
-  // line search on φ makes the step descend (a semi-smooth Newton method on a convex piecewise
-  // quadratic; without it the roles can alternate on a weakly active bound). The least squares
-  //   [ I    J_Fᵀ ] [ r_F ]   [ ∇f_F ]
-  //   [ J_F  −δI  ] [ −λ  ] = [  0   ]
-  // is solved as this augmented system (the normal equations J_F J_Fᵀ would be dense: θ's
-  // columns touch every row). δ > 0 makes it quasi-definite, so LDLᵀ exists in any ordering; it
-  // is raised if the factorisation fails. Every pass's (λ, ν(λ)) is a valid estimate, and the one
-  // with the least error is kept.
-  auto absorbed = [&](int i, double r_i) {  // ν takes r_i: h_i = 0
-    if (activity[i] == Activity::kFixed) return true;
-    return (r_i >= 0.0 && near(i, Activity::kLower)) || (r_i <= 0.0 && near(i, Activity::kUpper));
-  };
-  auto objective = [&](const Vector& residual) {
-    double phi = 0.0;
-    for (int i = 0; i < n; ++i)
-      if (!absorbed(i, residual[i])) phi += residual[i] * residual[i];
-    return phi;
-  };
-  Vector lambda = Vector::Zero(m), residual(n);
-  std::vector<int> free_index(n);
-  Estimate best;
-  double phi = INFINITY;
-  for (int pass = 0; pass <= options.max_active_set_passes; ++pass) {
-    int n_free = 0;
-    for (int i = 0; i < n; ++i) free_index[i] = activity[i] == Activity::kFree ? n_free++ : -1;
-    const int size = n_free + m;
-    Vector rhs = Vector::Zero(size);
-    for (int i = 0; i < n; ++i)
-      if (free_index[i] >= 0) rhs[free_index[i]] = gradient[i];
-    Eigen::SimplicialLDLT<Sparse, Eigen::Lower> ldlt;
-    Vector solution;
-    for (double shift = 1e-12 * row_scale;; shift *= 100.0) {
-      std::vector<Triplet> k_triplets;
-      k_triplets.reserve(n_free + m + triplets.size());
-      for (int i = 0; i < n_free; ++i) k_triplets.emplace_back(i, i, 1.0);
-      for (int i = 0; i < m; ++i) k_triplets.emplace_back(n_free + i, n_free + i, -shift);
-      for (const Triplet& t : triplets)
-        if (free_index[t.col()] >= 0) k_triplets.emplace_back(n_free + t.row(), free_index[t.col()], t.value());
-      Sparse K(size, size);
-      K.setFromTriplets(k_triplets.begin(), k_triplets.end());
-      ldlt.compute(K);
-      if (ldlt.info() == Eigen::Success) {
-        solution = ldlt.solve(rhs);
-        // Refinement towards the unshifted system (δ = 0), with the shifted factors (as OSQP's
-        // solution polishing does): each step takes δ's bias down by δ / σ_min(J_F J_Fᵀ).
-        Sparse K_exact = Sparse(K.selfadjointView<Eigen::Lower>());
-        for (int i = 0; i < m; ++i) K_exact.coeffRef(n_free + i, n_free + i) = 0.0;
-        for (int refine = 0; refine < 5 && solution.allFinite(); ++refine) solution += ldlt.solve(rhs - K_exact * solution);
-        if (solution.allFinite()) break;
-      }
-      if (shift > 1e-2 * row_scale) return NotComputed("the augmented least-squares system could not be factorised");
-    }
-    const Vector target = -solution.tail(m);
-    // The first pass starts the iteration (its roles are the starting guess's); later ones
-    // backtrack until φ does not increase.
-    Vector trial_residual = gradient + J.transpose() * target;
-    double trial_phi = objective(trial_residual);
-    double step = 1.0;
-    const Vector direction = target - lambda;
-    while (pass > 0 && !(trial_phi <= phi) && step > 1e-10) {
-      step *= 0.5;
-      trial_residual = gradient + J.transpose() * (lambda + step * direction);
-      trial_phi = objective(trial_residual);
-    }
-    if (pass > 0 && !(trial_phi <= phi)) break;  // no descent along the step: λ is φ's minimiser to round-off
-    lambda += step * direction;
-    residual = std::move(trial_residual);
-    const bool stalled = pass > 0 && phi - trial_phi <= 1e-14 * phi;
-    phi = trial_phi;
-    Estimate estimate = evaluate(lambda, residual);
-    if (estimate.error < best.error) best = std::move(estimate);
-    // The next piece: the variables whose residual ν does not take at this λ.
-    bool changed = false;
+  //   φ(λ) = Σ_i w_i(r_i) r_i²,  r = ∇f + ∂cᵀλ,
+  // where w_i = 1 for a free variable or a residual of the wrong sign for ν ≥ 0, and for one
+  // whose residual ν may take (r_i ≥ 0 at a lower bound, ≤ 0 at an upper one) the price of
+  // ν = |r_i| in the error: 0 near the bound; elsewhere 1 (the first fit: only near variables
+  // may be active) or min(1, distance²) (the second: (ν · distance)² is its complementarity's
+  // share, so a weakly active bound a little beyond active_tolerance can carry a small ν — the
+  // goddard rocket's SQP answer read 3.3e-6 by the first fit alone against its own 2.1e-9).
+  // Each pass minimises the current piece, a weighted least squares over the variables with
+  // w_i > 0, and a backtracking line search on φ makes the step descend (a semi-smooth Newton
+  // method on a convex piecewise quadratic; without it the roles can alternate on a weakly
+  // active bound). With y = W r the least squares is the augmented system
+  //   [ W⁻¹  J_Fᵀ ] [ y  ]   [ ∇f_F ]
+  //   [ J_F  −δI  ] [ −λ ] = [  0   ]
+  // (the normal equations J_F W J_Fᵀ would be dense: θ's columns touch every row). δ > 0 makes
+  // it quasi-definite, so LDLᵀ exists in any ordering; it is raised if the factorisation fails.
+  // Every pass's (λ, ν(λ)) of either fit is a valid estimate, and the one with the least error
+  // is kept.
+  auto fit = [&](bool weighted, Estimate& best) -> bool {
+    // The weight of role `role` for variable i (the role's sign is the caller's to check).
+    auto weight = [&](int i, Activity role) {
+      if (role == Activity::kFixed) return 0.0;
+      if (role == Activity::kFree) return 1.0;
+      if (near(i, role)) return 0.0;
+      if (!weighted) return 1.0;
+      const double d = distance(i, role);
+      return std::min(1.0, d * d);
+    };
+    // The role φ charges r_i to: the sign-compatible bound if its weight is below 1.
+    auto role_at = [&](int i, double r_i) {
+      if (activity[i] == Activity::kFixed) return Activity::kFixed;
+      const Activity bound = r_i >= 0.0 ? Activity::kLower : Activity::kUpper;
+      const bool bounded = std::isfinite(bound == Activity::kLower ? lower[i] : upper[i]);
+      return bounded && weight(i, bound) < 1.0 ? bound : Activity::kFree;
+    };
+    auto objective = [&](const Vector& residual) {
+      double phi = 0.0;
+      for (int i = 0; i < n; ++i) phi += weight(i, role_at(i, residual[i])) * residual[i] * residual[i];
+      return phi;
+    };
+    // Starting roles: near a bound is active there; the passes revise them.
     for (int i = 0; i < n; ++i) {
       if (activity[i] == Activity::kFixed) continue;
-      const Activity role = !absorbed(i, residual[i]) ? Activity::kFree
-                            : residual[i] >= 0.0 && near(i, Activity::kLower) ? Activity::kLower
-                                                                                : Activity::kUpper;
-      changed = changed || role != activity[i];
-      activity[i] = role;
+      activity[i] = near(i, Activity::kLower) ? Activity::kLower : near(i, Activity::kUpper) ? Activity::kUpper : Activity::kFree;
     }
-    if ((!changed && step == 1.0) || stalled) break;  // at the minimiser of an unchanged piece, or no progress
-  }
+    Vector lambda = Vector::Zero(m), residual(n);
+    std::vector<int> row_index(n);
+    double phi = INFINITY;
+    for (int pass = 0; pass <= options.max_active_set_passes; ++pass) {
+      int n_rows = 0;
+      for (int i = 0; i < n; ++i) row_index[i] = weight(i, activity[i]) > 0.0 ? n_rows++ : -1;
+      const int size = n_rows + m;
+      Vector rhs = Vector::Zero(size);
+      for (int i = 0; i < n; ++i)
+        if (row_index[i] >= 0) rhs[row_index[i]] = gradient[i];
+      Eigen::SimplicialLDLT<Sparse, Eigen::Lower> ldlt;
+      Vector solution;
+      for (double shift = 1e-12 * row_scale;; shift *= 100.0) {
+        std::vector<Triplet> k_triplets;
+        k_triplets.reserve(n_rows + m + triplets.size());
+        for (int i = 0; i < n; ++i)
+          if (row_index[i] >= 0) k_triplets.emplace_back(row_index[i], row_index[i], 1.0 / weight(i, activity[i]));
+        for (int i = 0; i < m; ++i) k_triplets.emplace_back(n_rows + i, n_rows + i, -shift);
+        for (const Triplet& t : triplets)
+          if (row_index[t.col()] >= 0) k_triplets.emplace_back(n_rows + t.row(), row_index[t.col()], t.value());
+        Sparse K(size, size);
+        K.setFromTriplets(k_triplets.begin(), k_triplets.end());
+        ldlt.compute(K);
+        if (ldlt.info() == Eigen::Success) {
+          solution = ldlt.solve(rhs);
+          // Refinement towards the unshifted system (δ = 0), with the shifted factors (as OSQP's
+          // solution polishing does): each step takes δ's bias down by δ / σ_min(J_F W J_Fᵀ).
+          Sparse K_exact = Sparse(K.selfadjointView<Eigen::Lower>());
+          for (int i = 0; i < m; ++i) K_exact.coeffRef(n_rows + i, n_rows + i) = 0.0;
+          for (int refine = 0; refine < 5 && solution.allFinite(); ++refine) solution += ldlt.solve(rhs - K_exact * solution);
+          if (solution.allFinite()) break;
+        }
+        if (shift > 1e-2 * row_scale) return false;
+      }
+      const Vector target = -solution.tail(m);
+      // The first pass starts the iteration (its roles are the starting guess's); later ones
+      // backtrack until φ does not increase.
+      Vector trial_residual = gradient + J.transpose() * target;
+      double trial_phi = objective(trial_residual);
+      double step = 1.0;
+      const Vector direction = target - lambda;
+      while (pass > 0 && !(trial_phi <= phi) && step > 1e-10) {
+        step *= 0.5;
+        trial_residual = gradient + J.transpose() * (lambda + step * direction);
+        trial_phi = objective(trial_residual);
+      }
+      if (pass > 0 && !(trial_phi <= phi)) break;  // no descent along the step: λ is φ's minimiser to round-off
+      lambda += step * direction;
+      residual = std::move(trial_residual);
+      const bool stalled = pass > 0 && phi - trial_phi <= 1e-14 * phi;
+      phi = trial_phi;
+      Estimate estimate = evaluate(lambda, residual);
+      if (estimate.error < best.error) best = std::move(estimate);
+      // The next piece: each variable in the role φ charges its residual to at this λ.
+      bool changed = false;
+      for (int i = 0; i < n; ++i) {
+        const Activity role = role_at(i, residual[i]);
+        changed = changed || role != activity[i];
+        activity[i] = role;
+      }
+      if ((!changed && step == 1.0) || stalled) break;  // at the minimiser of an unchanged piece, or no progress
+    }
+    return true;
+  };
+  Estimate best;
+  if (!fit(false, best)) return NotComputed("the augmented least-squares system could not be factorised");
+  // The second fit only where the first leaves an error above round-off (it cannot raise the
+  // least error: the better estimate is kept).
+  if (best.error > 1e-12 && !fit(true, best) && !std::isfinite(best.error))
+    return NotComputed("the augmented least-squares system could not be factorised");
 
   r.dual = best.dual;
   r.complementarity = best.complementarity;

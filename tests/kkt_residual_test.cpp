@@ -7,11 +7,13 @@
 
 #include <cmath>
 
+#include "ddp/augmented_lagrangian.h"
 #include "ddp/pddp_solver.h"
 #include "ipopt/ipopt_solver.h"
 #include "ocp/shooting_form.h"
 #include "problems/lqr.h"
 #include "problems/registry.h"
+#include "sqp/sqp_solver.h"
 
 namespace ocp {
 namespace {
@@ -132,6 +134,33 @@ TEST(KktResidual, WeaklyActiveBoundsAtTheRobotArmOptimumAreVerified) {
   SolveReport shorter = ipopt;
   shorter.theta *= 0.99;
   EXPECT_GT(Check(p, shorter, false).error, 1e-4);
+}
+
+TEST(KktResidual, AWeaklyActiveBoundJustBeyondTheToleranceMayCarryASmallMultiplier) {
+  // The Goddard rocket's thrust switches off after its singular arc. In the SQP's and PDDP-AL's
+  // answers (the same optimum as Ipopt's to 2e-9 in J) a bound a little farther than
+  // active_tolerance from the iterate carries a small multiplier, which Ipopt's error prices as
+  // ν · distance. A fit that lets only near variables be active read 3.3e-6 and 1.3e-5 ("not
+  // verified"), against the SQP's own 2.1e-9; the second fit, pricing such a ν by its
+  // complementarity, reads 2.6e-8 and 7e-13.
+  const Problem p = tasks::FindTask("goddard_rocket").make({100});
+  const SolveReport sqp = SqpSolver(p).Solve();
+  ASSERT_EQ(sqp.status, SolveStatus::kConverged) << sqp.reason;
+  const SolveReport al = AugmentedLagrangianSolver(p).Solve();
+  ASSERT_EQ(al.status, SolveStatus::kConverged) << al.reason;
+  for (const SolveReport* r : {&sqp, &al}) {
+    const KktResidual k = Check(p, *r, false);
+    ASSERT_TRUE(k.computed) << k.reason;
+    EXPECT_LT(k.error, 1e-7) << "dual " << k.dual << ", primal " << k.primal << ", compl " << k.complementarity;
+  }
+  // Still not fooled: the SQP's answer with the thrust off one stage too early is not stationary.
+  SolveReport early = sqp;
+  int last_on = 0;
+  for (int t = 0; t < p.horizon(); ++t)
+    if (early.controls(0, t) > 1e-3) last_on = t;  // the SQP leaves ~1e-7 on the bound, like Ipopt
+  early.controls(0, last_on) = 0.0;
+  ASSERT_TRUE(ShootingForm(p).Rollout(early.controls, early.theta, early.states));
+  EXPECT_GT(Check(p, early, false).error, 1e-4);  // 5.3e-3
 }
 
 TEST(KktResidual, BadInputIsNamed) {

@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "ocp/autodiff.h"
+#include "ocp/kkt_residual.h"
 #include "estimation_fixtures.h"
 #include "ocp/shooting_form.h"
 #include "problems/brachistochrone.h"
@@ -344,6 +345,28 @@ TEST(Pddp, RoundOffStopIsJudgedByTheUnregularisedModel) {
     EXPECT_LE(kkt.iterations, 20) << c.name;
     EXPECT_NEAR(kkt.cost, r.cost, 1e-7 * r.cost) << c.name;
   }
+}
+
+TEST(Pddp, TheDecrementStopOnTheParameterFreeAcrobotIsALocalOptimum) {
+  // The acrobot with its masses and lengths free: PDDP stops by the Newton decrement (2.8e-22)
+  // at J = 9.6958 with a projected gradient of 24.7, θ = (10, 0.1, 0.103, 2.04), where the
+  // rollout amplifies a control perturbation so much that a central difference of J does not
+  // settle between h = 1e-4 and 1e-8. Ipopt from the task's guess ends elsewhere (J = 5.819,
+  // another minimum), so the stop was suspected of being a false "converged". It is not: the SQP
+  // started at PDDP's point confirms it in a few iterations, and the independent check reads it
+  // as a KKT point.
+  const Problem p = tasks::FindTask("acrobot").make({100});
+  const SolveReport r = PddpSolver(p).Solve();
+  ASSERT_EQ(r.status, SolveStatus::kConverged) << r.reason;
+  EXPECT_GT(r.stationarity, 1.0) << "the case this test is about (gradient not small)";
+  const SolveReport sqp = SqpSolver(p).Solve(r.controls, r.theta, r.states);
+  ASSERT_EQ(sqp.status, SolveStatus::kConverged) << sqp.reason;
+  EXPECT_LE(sqp.iterations, 20);
+  EXPECT_NEAR(sqp.cost, r.cost, 1e-8 * r.cost);
+  EXPECT_LT((sqp.theta - r.theta).cwiseAbs().maxCoeff(), 1e-6);
+  const KktResidual kkt = ComputeKktResidual(TranscriptionForm(p), r.states, r.controls, r.theta);
+  ASSERT_TRUE(kkt.computed) << kkt.reason;
+  EXPECT_LT(kkt.error, 1e-8);
 }
 
 TEST(Pddp, InvalidOptionsAndGuessesBecomeStatuses) {
