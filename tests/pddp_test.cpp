@@ -321,6 +321,35 @@ TEST(Pddp, HeavilyRegularisedFullStepsAreComparedWithGaussNewtonSteps) {
   }
 }
 
+TEST(Pddp, RegularisationIsTheLeastRungOfTheLadderThatPasses) {
+  // One stage, no terminal cost, a concave control cost: Q_uu = Δt r = q_uu I, so the backward
+  // pass passes at μ exactly when q_uu + μ > 0. The search for μ (galloping and bisection over
+  // the ladder μ_1 = min_regularization, μ_{k+1} = 10 μ_k) must land on the rung a one-by-one
+  // ramp finds, and report a failure past max_regularization.
+  for (const double q_uu : {-5e-3, -5e-7, -0.5, -3e4, -5e10}) {
+    ProblemDefinition def = tasks::MakeLqr({1}).definition();
+    tasks::DiagonalQuadraticStageCost<4, 2, 1> stage;
+    stage.dt = def.time_step;
+    stage.r = {q_uu / stage.dt, q_uu / stage.dt};
+    stage.u_ref = {0.1, 0.1};  // u = 0 is not stationary
+    def.stages[0].cost = MakeAutoDiffStageCost(stage);
+    def.terminal_cost = MakeAutoDiffTerminalCost(tasks::DiagonalQuadraticTerminalCost<4, 1>{});
+    def.control_bounds = Bounds::Box(Vector::Constant(2, -1.0), Vector::Constant(2, 1.0));
+    const Problem p(def);
+    const PddpOptions o = Ddp();
+    const SolveReport r = PddpSolver(p, o).Solve();
+    double expected = o.min_regularization;  // the one-by-one ramp
+    while (!(q_uu + expected > 0.0) && expected <= o.max_regularization) expected *= o.regularization_factor;
+    if (expected > o.max_regularization) {
+      EXPECT_EQ(r.status, SolveStatus::kNumericalFailure) << q_uu << ": " << r.reason;
+      continue;
+    }
+    ASSERT_GE(r.history.size(), 2u) << q_uu << ": " << r.reason;
+    EXPECT_EQ(r.history[1].regularization, expected) << q_uu;
+    EXPECT_EQ(r.controls.cwiseAbs().minCoeff(), 1.0) << q_uu << ": a concave cost drives u to its bounds";
+  }
+}
+
 TEST(Pddp, RoundOffStopIsJudgedByTheUnregularisedModel) {
   // The cart-pole with θ free drives θ to its lower bounds (a 5 cm pole), where single-shooting
   // sensitivities grow like e^30 over the horizon: the projected gradient stays at 10-20 at the

@@ -181,6 +181,68 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
       w.reuse_dynamics_hessians = false;
     }
   };
+  // The backward pass at μ or, where it fails, at the least μ of the ladder μ_1 = max(f μ,
+  // min_regularization), μ_{k+1} = f μ_k (f = regularization_factor) up to max_regularization
+  // at which it passes. Passing is monotone in μ in practice, so the rung is found by galloping
+  // on k (1, 2, 4, ...) and bisection: the rung a one-by-one ramp finds, in O(log) passes
+  // instead of one per rung. (Measured: on the θ-free cart-pole, pddp-ms, the full terms were
+  // indefinite up to max_regularization in 130 of 195 iterations, 23 failed passes each before
+  // the Gauss-Newton fallback, 96 % of the solve's time.) Where the same terms failed at every
+  // rung in the last search, the top rung is tried first. False: even max_regularization's rung
+  // fails (μ is then above it); w then holds a failed pass.
+  bool failed_at_top_last[2] = {false, false};  // Gauss-Newton terms, full terms
+  auto regularised_backward_pass = [&](double& mu_io) {
+    bool& failed_at_top = failed_at_top_last[w.contract_dynamics_hessians ? 1 : 0];
+    if (pddp::BackwardPass(p, mu_io, w)) {
+      failed_at_top = false;
+      return true;
+    }
+    const double f = options_.regularization_factor;
+    const double first = std::max(mu_io * f, options_.min_regularization);
+    auto rung = [&](long k) {  // μ_k by repeated multiplication, as the one-by-one ramp computes it
+      double value = first;
+      for (long i = 1; i < k; ++i) value *= f;
+      return value;
+    };
+    long top = 1;  // the last rung ≤ max_regularization (0 if none)
+    if (first > options_.max_regularization) {
+      top = 0;
+    } else {
+      for (double value = first; value * f <= options_.max_regularization; value *= f) ++top;
+    }
+    auto passes_at = [&](long k) {
+      for (int t = 0; t < T; ++t) w.k[t].setZero();
+      return pddp::BackwardPass(p, rung(k), w);
+    };
+    long failed = 0, passed = -1, last = -1;  // rungs known to fail / to pass; the last one run
+    if (failed_at_top && top > 0) {  // the same terms failed at every rung last time
+      last = top;
+      if (passes_at(top)) passed = top;
+      else failed = top;
+    }
+    for (long k = 1; top > 0 && passed < 0 && failed < top; k = std::min(2 * k, top)) {
+      last = k;
+      if (passes_at(k)) {
+        passed = k;
+        break;
+      }
+      failed = k;
+      if (k == top) break;
+    }
+    failed_at_top = passed < 0;
+    if (passed < 0) {
+      mu_io = top > 0 ? rung(top) * f : first;
+      return false;
+    }
+    while (passed - failed > 1) {
+      const long mid = failed + (passed - failed) / 2;
+      last = mid;
+      if (passes_at(mid)) passed = mid;
+      else failed = mid;
+    }
+    mu_io = rung(passed);
+    return last == passed || passes_at(passed);  // w must hold the pass at the chosen μ
+  };
   w.multiple_shooting = multiple;
   pddp::StagePool pool(options_.threads);
   report.history.reserve(options_.max_iterations + 2);
@@ -312,21 +374,17 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
     // second order, past max_regularization, once more from μ = 0 with Gauss-Newton terms.
     phase = Clock::now();
     w.contract_dynamics_hessians = true;
-    while (!pddp::BackwardPass(p, mu, w)) {
-      mu = std::max(mu * options_.regularization_factor, options_.min_regularization);
-      for (int t = 0; t < T; ++t) w.k[t].setZero();
-      if (mu > options_.max_regularization) {
-        if (use_dynamics_hessian && options_.gauss_newton_fallback && w.contract_dynamics_hessians) {
-          w.contract_dynamics_hessians = false;
-          mu = 0.0;
-          ++gauss_newton_iterations;
-          continue;
-        }
-        report.timing.backward_s += SecondsSince(phase);
-        if (gradient_small) return finish(SolveStatus::kConverged, gradient_reason() + " (no decrement: Q_uu indefinite)");
-        return finish(SolveStatus::kNumericalFailure,
-                      "Q_uu or W_theta_theta not positive definite even with regularization " + Num(mu));
+    while (!regularised_backward_pass(mu)) {
+      if (use_dynamics_hessian && options_.gauss_newton_fallback && w.contract_dynamics_hessians) {
+        w.contract_dynamics_hessians = false;
+        mu = 0.0;
+        ++gauss_newton_iterations;
+        continue;
       }
+      report.timing.backward_s += SecondsSince(phase);
+      if (gradient_small) return finish(SolveStatus::kConverged, gradient_reason() + " (no decrement: Q_uu indefinite)");
+      return finish(SolveStatus::kNumericalFailure,
+                    "Q_uu or W_theta_theta not positive definite even with regularization " + Num(mu));
     }
     const int sweeps = ActiveSetSweeps(options_, multiple, linear_update);
     if (sweeps > 0) refine_bounded_step(mu, sweeps);
@@ -470,13 +528,14 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
                        options_.max_regularization);
         }
       };
+      const double mu_used = won_comparison ? mu_gauss_newton : mu;  // the record's μ: the step's
       if (won_comparison) {
         update(mu_gauss_newton);
         if (step > 0.5) update(mu);
       } else {
         update(mu);
       }
-      report.history.push_back({iteration, SecondsSince(start), cost, 0.0, 0.0, step, mu});
+      report.history.push_back({iteration, SecondsSince(start), cost, 0.0, 0.0, step, mu_used});
       if (options_.iteration_callback) options_.iteration_callback(iteration, cost, w.theta);
       if (options_.verbose) {
         std::fprintf(stderr, "%s it %4d cost %.10e gaps %.1e step %.3g reg %.1e\n", report.solver.c_str(), iteration,
