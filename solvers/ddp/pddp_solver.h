@@ -133,12 +133,13 @@ struct PddpOptions {
   // Threads, the calling one included, for the per-stage derivative evaluation (Jacobians and
   // cost derivatives; the backward pass, which is sequential, and rollouts stay on the caller).
   // 1: none started. The results do not depend on it; benchmarks quote 1 as the headline.
-  // It pays where a stage's derivatives are expensive (finite differences of a physics engine:
-  // the MuJoCo ant's derivatives 1.4–2× faster on 2 threads); on autodiff models of a few µs per
-  // stage the hand-over and the Jacobians' move between caches cost about what it saves
-  // (results/default_summary.md, rows threads=2, over the last three runs: the cart-pole's DDP
-  // slower on 2 threads each time, by up to 22 %, its iLQR from 13 % faster to 58 % slower; the
-  // quadrotor from 8 % slower to 22 % faster).
+  // It pays most where a stage's derivatives are expensive (finite differences of a physics
+  // engine: the MuJoCo ant's derivatives 1.4–2× faster on 2 threads). On autodiff models of a
+  // few µs per stage the threads claim small chunks of stages (stage_pool.h), so a late worker
+  // cannot delay the sweep; measured on this 2-core machine (5 runs, medians), the derivative
+  // sweep on 2 threads took 0.67× (cart-pole DDP) to 0.55× (quadrotor iLQR) of one thread's time,
+  // where the pool before, one fixed half per thread woken by a condition variable, took 1.42×
+  // on the cart-pole's DDP (slower than one thread) and 0.67× on the quadrotor's iLQR.
   int threads = 1;
   bool verbose = false;                  // one line per iteration on stderr
   // A trial point of the line search that this returns false for is rejected like one whose
