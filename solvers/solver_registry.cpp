@@ -70,6 +70,8 @@ void AddPddpSetters(Setters<Options>& s, const std::string& prefix, PddpOptions&
   d("min_regularization", &PddpOptions::min_regularization);
   d("max_regularization", &PddpOptions::max_regularization);
   d("regularization_factor", &PddpOptions::regularization_factor);
+  d("regularization_decrease_step", &PddpOptions::regularization_decrease_step);
+  d("regularization_increase_step", &PddpOptions::regularization_increase_step);
   d("gauss_newton_regularization", &PddpOptions::gauss_newton_regularization);
   d("armijo", &PddpOptions::armijo);
   d("divergence_threshold", &PddpOptions::divergence_threshold);

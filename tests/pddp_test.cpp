@@ -415,6 +415,11 @@ TEST(Pddp, InvalidOptionsAndGuessesBecomeStatuses) {
   r = PddpSolver(p, sweeps).Solve();
   EXPECT_EQ(r.status, SolveStatus::kInvalidOptions);
   EXPECT_NE(r.reason.find("active_set_sweeps"), std::string::npos) << r.reason;
+  PddpOptions steps;
+  steps.regularization_increase_step = 0.6;  // above regularization_decrease_step
+  r = PddpSolver(p, steps).Solve();
+  EXPECT_EQ(r.status, SolveStatus::kInvalidOptions);
+  EXPECT_NE(r.reason.find("regularization_increase_step"), std::string::npos) << r.reason;
   r = PddpSolver(p).Solve(Matrix::Constant(1, 20, NAN), p.nominal_theta());
   EXPECT_EQ(r.status, SolveStatus::kInvalidProblem);
   r = PddpSolver(p).Solve(Matrix::Zero(2, 20), p.nominal_theta());

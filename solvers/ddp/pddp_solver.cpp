@@ -48,6 +48,9 @@ bool PddpOptions::IsValid(std::string* why) const {
   if (!(min_regularization > 0.0 && std::isfinite(min_regularization))) return fail("min_regularization must be finite and > 0");
   if (!(max_regularization > min_regularization)) return fail("max_regularization must exceed min_regularization");
   if (!(regularization_factor > 1.0)) return fail("regularization_factor must be > 1");
+  if (!(regularization_increase_step >= 0.0 && regularization_increase_step < regularization_decrease_step &&
+        regularization_decrease_step <= 1.0))
+    return fail("regularization steps must satisfy 0 <= regularization_increase_step < regularization_decrease_step <= 1");
   if (active_set_sweeps < -1) return fail("active_set_sweeps must be >= 0, or -1 (automatic)");
   if (!(gauss_newton_regularization >= 0.0)) return fail("gauss_newton_regularization must be >= 0");
   if (!(armijo > 0.0 && armijo < 1.0)) return fail("armijo must lie in (0, 1)");
@@ -520,10 +523,10 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
       // many controls into their bounds). A Gauss-Newton step that won the comparison updates
       // its own μ, and a long one lets the full terms try less μ too.
       auto update = [&](double& m) {
-        if (step > 0.5) {
+        if (step > options_.regularization_decrease_step) {
           m /= options_.regularization_factor;
           if (m < options_.min_regularization) m = 0.0;
-        } else if (step <= 0.01) {
+        } else if (step <= options_.regularization_increase_step) {
           m = std::min(std::max(m * options_.regularization_factor, options_.min_regularization),
                        options_.max_regularization);
         }
@@ -531,7 +534,7 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
       const double mu_used = won_comparison ? mu_gauss_newton : mu;  // the record's μ: the step's
       if (won_comparison) {
         update(mu_gauss_newton);
-        if (step > 0.5) update(mu);
+        if (step > options_.regularization_decrease_step) update(mu);
       } else {
         update(mu);
       }

@@ -95,6 +95,14 @@ struct PddpOptions {
   double min_regularization = 1e-12;     // μ below this becomes 0
   double max_regularization = 1e10;      // μ above this: numerical failure
   double regularization_factor = 10.0;   // LM multiplier (> 1)
+  // After an accepted step ε: μ ÷ regularization_factor if ε > regularization_decrease_step,
+  // μ × regularization_factor if ε ≤ regularization_increase_step, else unchanged (Crocoddyl's
+  // th_stepdec and th_stepinc). 0 ≤ increase < decrease ≤ 1. (Measured on the Gauss-Newton AL
+  // rows with t_f free, which crawl at ε = 1/64 and μ = 100: an increase step of 0.02–0.13 moved
+  // their iterations erratically, 3311–15076 on the hang glider against 24925, 4999–23970 on the
+  // Goddard rocket, the quadrotor_sto from 573 to 766–1467; the defaults stay.)
+  double regularization_decrease_step = 0.5;
+  double regularization_increase_step = 0.01;
   // Full second order: an iteration whose Q_uu stays indefinite up to max_regularization uses
   // Gauss-Newton terms instead of failing (see above); and where the full terms need μ above
   // gauss_newton_regularization, the Gauss-Newton step (with its own μ, at most the full one's)
