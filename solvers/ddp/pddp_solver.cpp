@@ -542,7 +542,7 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
       if (options_.iteration_callback) options_.iteration_callback(iteration, cost, w.theta);
       if (options_.verbose) {
         std::fprintf(stderr, "%s it %4d cost %.10e gaps %.1e step %.3g reg %.1e\n", report.solver.c_str(), iteration,
-                     cost, infeasibility, step, mu);
+                     cost, infeasibility, step, mu_used);
       }
       // (Round-off-level steps say nothing about convergence; the gradient test judges them.) |ΔJ|:
       // with gaps open the filter accepts steps that raise J while they close the gaps, and a
