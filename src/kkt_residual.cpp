@@ -255,10 +255,10 @@ KktResidual ComputeKktResidual(const TranscriptionForm& form, const Matrix& X, c
   };
   Estimate best;
   if (!fit(false, best)) return NotComputed("the augmented least-squares system could not be factorised");
-  // The second fit only where the first leaves an error above round-off (it cannot raise the
-  // least error: the better estimate is kept).
-  if (best.error > 1e-12 && !fit(true, best) && !std::isfinite(best.error))
-    return NotComputed("the augmented least-squares system could not be factorised");
+  // The second fit only where the first leaves an error above round-off. It cannot raise the
+  // least error (the better estimate is kept), and if its system cannot be factorised the first
+  // fit's estimate stands.
+  if (best.error > 1e-12) fit(true, best);
 
   r.dual = best.dual;
   r.complementarity = best.complementarity;

@@ -229,8 +229,7 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
         passed = k;
         break;
       }
-      failed = k;
-      if (k == top) break;
+      failed = k;  // the loop ends once the top rung has failed
     }
     failed_at_top = passed < 0;
     if (passed < 0) {
