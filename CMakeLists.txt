@@ -157,7 +157,7 @@ find_package(Threads REQUIRED)
 target_link_libraries(ocp_solvers PUBLIC ocp Threads::Threads PRIVATE PkgConfig::IPOPT NLopt::nlopt SuiteSparse::ldl SuiteSparse::amd ocp_warnings)
 
 # ---- closed-loop adaptive MPC (needs the solvers and the built-in tasks) ------------------------
-add_library(ocp_mpc solvers/mpc/adaptive_mpc.cpp solvers/mpc/ant_scenario.cpp solvers/mpc/cartpole_scenario.cpp
+add_library(ocp_mpc solvers/mpc/adaptive_mpc.cpp solvers/mpc/joint_problem_models.cpp solvers/mpc/ant_scenario.cpp solvers/mpc/cartpole_scenario.cpp
                     solvers/mpc/moving_horizon_estimator.cpp solvers/mpc/theta_arrival.cpp
                     solvers/mpc/quadrotor_scenario.cpp)
 add_library(ocpbench::mpc ALIAS ocp_mpc)

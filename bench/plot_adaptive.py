@@ -6,8 +6,9 @@ Writes adaptive_<run>.png: for cartpole runs the cart position, pole angle (wrap
 the pole mass and half-length estimates; for the quadrotor the altitude, the distance to the
 goal, the total thrust and the mass estimate; for the ant the torso's x, y and height, the
 distance to the goal and the torso-mass estimate — the four controllers against time (dotted:
-the plant's parameter); and adaptive_<run>_times.png, the distribution of the solve time per
-control step for each controller (log-spaced bins; the estimation part of the adaptive ones
+the plant's parameter; dashed: the fixed-model controllers' open-loop plans, run without
+feedback); and adaptive_<run>_times.png, the distribution of the solve time per control step for
+each controller in closed loop (log-spaced bins; the estimation part of the adaptive ones
 hatched).
 Uses Debian's python3-matplotlib.
 """
@@ -63,7 +64,7 @@ def main():
         for name, rows in controllers.items():
             t = [float(r["time"]) for r in rows]
             for ax, (label, value, _) in zip(axes, spec):
-                ax.plot(t, [value(r) for r in rows], label=name)
+                ax.plot(t, [value(r) for r in rows], label=name, linestyle="--" if name.endswith("open loop") else "-")
         for ax, (label, _, plant) in zip(axes, spec):
             if plant is not None:
                 ax.axhline(plant, color="k", linestyle=":")
@@ -85,7 +86,8 @@ def save(fig, path):
 
 def plot_times(run, controllers, target):
     """Histogram of the per-step solve times of each controller of one run."""
-    steps = {name: [r for r in rows if float(r["solve_ms"]) > 0.0] for name, rows in controllers.items()}
+    steps = {name: [r for r in rows if float(r["solve_ms"]) > 0.0] for name, rows in controllers.items()
+             if not name.endswith("open loop")}  # an open-loop run has one solve, not one per step
     everything = [float(r["solve_ms"]) for rows in steps.values() for r in rows]
     everything += [float(r.get("estimation_ms") or 0.0) for rows in steps.values() for r in rows]
     everything = [v for v in everything if v > 0.0]

@@ -1,7 +1,8 @@
 // Closed-loop adaptive MPC on the cartpole scenario (fixed seed): DDP-MPC on the wrong model
 // fails; PDDP joint estimation-and-planning and the oracle succeed; the estimators recover θ_true,
 // hold it under measurement noise (arrival cost) and follow a payload drop; one PDDP iteration per
-// step suffices; the quadrotor's payload is found. Lost measurements keep the loop running; bad
+// step suffices; the quadrotor's payload is found; the joint PDDP may plan from the measured
+// state; an open-loop plan on the wrong model fails where the oracle's succeeds. Lost measurements keep the loop running; bad
 // scenarios name the field. Asserts on success flags and parameter errors, never on time.
 #include "mpc/adaptive_mpc.h"
 
@@ -44,6 +45,52 @@ TEST(AdaptiveMpc, LostMeasurementsKeepTheLoopRunning) {
     EXPECT_LT(r.final_theta_error, 1e-3) << r.controller;
     for (const ClosedLoopStep& step : r.trace) EXPECT_TRUE(step.u.allFinite()) << r.controller << " step " << step.step;
   }
+}
+
+// The joint PDDP planning from the measured state (a reset stage after its window; where a
+// measurement is lost, from the window's prediction as before): on the cart-pole, whose window
+// reproduces the measurements, it swings up and finds θ as the seed's formulation does.
+TEST(AdaptiveMpc, JointPddpPlansFromTheMeasuredState) {
+  AdaptiveMpcScenario s = MakeCartpoleAdaptiveScenario();
+  s.joint_plan_from_measurement = true;
+  s.measurement_dropouts = {30, 31, 60};
+  const ClosedLoopResult r = RunClosedLoop(s, AdaptiveController::kJoint);
+  std::printf("joint PDDP from the measurement: success %d, cost %.4f, final theta error %.3g\n", r.success, r.cost,
+              r.final_theta_error);
+  EXPECT_TRUE(r.success);
+  EXPECT_LT(r.final_theta_error, 1e-3);
+  EXPECT_EQ(r.estimator_failures, 0);
+  EXPECT_EQ(r.trace.size(), static_cast<size_t>(s.steps + 1));
+}
+
+// The seed's "executing plan on true model": a plan made once on the wrong model and run without
+// feedback fails the cart-pole's swing-up; the same on θ_true succeeds, the plant then following
+// the plan exactly (no noise in this scenario). Adaptive controllers have no open-loop form.
+TEST(AdaptiveMpc, AnOpenLoopPlanOnTheWrongModelFailsOnTheTrueOne) {
+  const AdaptiveMpcScenario s = MakeCartpoleAdaptiveScenario();
+  const ClosedLoopResult wrong = RunOpenLoop(s, AdaptiveController::kFixedWrong, 500);
+  const ClosedLoopResult oracle = RunOpenLoop(s, AdaptiveController::kOracle, 500);
+  std::printf("open loop: wrong model success %d cost %.3f (%s), oracle success %d cost %.4f (%s)\n", wrong.success,
+              wrong.cost, wrong.trace.front().status.c_str(), oracle.success, oracle.cost,
+              oracle.trace.front().status.c_str());
+  EXPECT_FALSE(wrong.success);
+  EXPECT_TRUE(oracle.success);
+  EXPECT_GT(wrong.cost, 10.0 * oracle.cost);
+  EXPECT_EQ(oracle.trace.front().status, "converged");
+  EXPECT_DOUBLE_EQ(oracle.final_theta_error, 0.0);
+  EXPECT_NEAR(wrong.final_theta_error, 0.3, 1e-12);  // pole mass 0.1 against 0.4, half-length 0.5 against 0.8
+  EXPECT_EQ(oracle.trace.size(), static_cast<size_t>(s.steps + 1));
+  auto field_of = [&](AdaptiveController controller, int iterations) {
+    try {
+      RunOpenLoop(s, controller, iterations);
+    } catch (const InvalidProblemError& e) {
+      return e.field();
+    }
+    return std::string("(none)");
+  };
+  EXPECT_EQ(field_of(AdaptiveController::kJoint, 500), "controller");
+  EXPECT_EQ(field_of(AdaptiveController::kTwoStage, 500), "controller");
+  EXPECT_EQ(field_of(AdaptiveController::kOracle, 0), "iterations");
 }
 
 // The largest relative θ error over steps [from, steps], against the plant's θ at each step.

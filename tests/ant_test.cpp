@@ -371,5 +371,24 @@ TEST(Ant, ClosedLoopMheFindsThePayloadOnTheGround) {
   }
 }
 
+// The seed's ant picture in its open-loop form (adaptive_mpc.h: RunOpenLoop): DDP plans the walk
+// once over the whole run on the believed 2 kg torso, and the 5 kg plant running that plan ends
+// short of the goal; the plan made on the true mass succeeds, the success test passing the
+// oracle. (Neither plan converges: MuJoCo's contacts end both in a line-search failure, about 40
+// iterations in, and the last accepted plan is run; measured: 0.36 m against 0.50 m.)
+TEST(Ant, AnOpenLoopPlanOnTheBelievedMassFallsShort) {
+  SKIP_WITHOUT_MUJOCO();
+  const AdaptiveMpcScenario s = MakeAntAdaptiveScenario();
+  const ClosedLoopResult wrong = RunOpenLoop(s, AdaptiveController::kFixedWrong, 60);
+  const ClosedLoopResult oracle = RunOpenLoop(s, AdaptiveController::kOracle, 60);
+  const double p_ref_x = tasks::MakeAntTask().q_ref[0];
+  std::printf("ant open loop: believed mass ends at x = %.3f m (%s), true mass at x = %.3f m (%s)\n",
+              p_ref_x + wrong.trace.back().x[0], wrong.trace.front().status.c_str(), p_ref_x + oracle.trace.back().x[0],
+              oracle.trace.front().status.c_str());
+  EXPECT_FALSE(wrong.success);
+  EXPECT_TRUE(oracle.success);
+  EXPECT_GT(wrong.cost, 2.0 * oracle.cost);  // measured: 26.1 against 6.59
+}
+
 }  // namespace
 }  // namespace ocp

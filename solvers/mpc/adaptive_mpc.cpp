@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 
+#include "mpc/joint_problem_models.h"
 #include "mpc/moving_horizon_estimator.h"
 #include "mpc/theta_arrival.h"
 #include "ocp/least_squares_form.h"
@@ -11,94 +12,6 @@
 
 namespace ocp {
 namespace {
-
-// A model of θ (np entries) seen as a model of θ' = (θ, extra entries it ignores).
-class PaddedDynamics final : public DynamicsModel {
- public:
-  PaddedDynamics(std::shared_ptr<const DynamicsModel> base, int extra)
-      : DynamicsModel(base->nx(), base->nu(), base->np() + extra), base_(std::move(base)) {}
-  void Evaluate(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p, VectorRef out) const override {
-    base_->Evaluate(x, u, p.head(base_->np()), out);
-  }
-  void Jacobian(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p, VectorRef out,
-                MatrixRef J) const override {
-    J.setZero();
-    base_->Jacobian(x, u, p.head(base_->np()), out, J.leftCols(base_->nz()));
-  }
-  void WeightedHessian(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
-                       const ConstVectorRef& lambda, MatrixRef H) const override {
-    H.setZero();
-    base_->WeightedHessian(x, u, p.head(base_->np()), lambda, H.topLeftCorner(base_->nz(), base_->nz()));
-  }
-  bool HasSecondDerivatives() const override { return base_->HasSecondDerivatives(); }
-  DerivativeSource derivative_source() const override { return base_->derivative_source(); }
-
- private:
-  std::shared_ptr<const DynamicsModel> base_;
-};
-
-// base(x, u; θ'.head(np_base)) (or 0) + ½‖W_x (x − x̄)‖² + ½ dᵀΠ d, d = θ'.head(np_base) − θ̄,
-// Π = diag(W_θ²) + the optional information (an arrival cost's).
-class AugmentedCost final : public CostModel {
- public:
-  AugmentedCost(std::shared_ptr<const CostModel> base, int nx, int nu, int np_base, int np_total, Vector x_target,
-                Vector x_weight, Vector theta_target, Vector theta_weight, const Matrix& theta_information = Matrix())
-      : CostModel(nx, nu, np_total), base_(std::move(base)), q_(np_base), xt_(std::move(x_target)),
-        wx_(std::move(x_weight)), tt_(std::move(theta_target)) {
-    if (theta_weight.size()) {
-      pi_ = Matrix::Zero(q_, q_);
-      pi_.diagonal() = theta_weight.array().square().matrix();
-      if (theta_information.size()) pi_ += theta_information;
-    }
-  }
-  double Evaluate(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p) const override {
-    double v = base_ ? base_->Evaluate(x, u, p.head(q_)) : 0.0;
-    if (wx_.size()) v += 0.5 * (wx_.array() * (x - xt_).array()).square().sum();
-    for (int i = 0; i < pi_.rows(); ++i)  // without temporaries: evaluated in every iteration
-      for (int j = 0; j < pi_.cols(); ++j) v += 0.5 * (p[i] - tt_[i]) * pi_(i, j) * (p[j] - tt_[j]);
-    return v;
-  }
-  double Gradient(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p, VectorRef g) const override {
-    g.setZero();
-    if (base_) {
-      Vector& gb = Scratch(base_->nz());
-      base_->Gradient(x, u, p.head(q_), gb);
-      g.head(base_->nz()) = gb;
-    }
-    if (wx_.size()) g.head(nx()) += (wx_.array().square() * (x - xt_).array()).matrix();
-    for (int i = 0; i < pi_.rows(); ++i)
-      for (int j = 0; j < pi_.cols(); ++j) g[nx() + nu() + i] += pi_(i, j) * (p[j] - tt_[j]);
-    return Evaluate(x, u, p);
-  }
-  double GradientAndHessian(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p, VectorRef g,
-                            MatrixRef H) const override {
-    H.setZero();
-    if (base_) {
-      thread_local Matrix hb;
-      hb.resize(base_->nz(), base_->nz());
-      Vector& gb = Scratch(base_->nz());
-      base_->GradientAndHessian(x, u, p.head(q_), gb, hb);
-      H.topLeftCorner(base_->nz(), base_->nz()) = hb;
-    }
-    for (int i = 0; i < wx_.size(); ++i) H(i, i) += wx_[i] * wx_[i];
-    if (pi_.size()) H.block(nx() + nu(), nx() + nu(), q_, q_) += pi_;
-    return Gradient(x, u, p, g);
-  }
-  DerivativeSource derivative_source() const override {
-    return base_ ? base_->derivative_source() : DerivativeSource::kAnalytic;
-  }
-
- private:
-  static Vector& Scratch(int n) {
-    thread_local Vector v;
-    v.resize(n);
-    return v;
-  }
-  std::shared_ptr<const CostModel> base_;
-  int q_;
-  Vector xt_, wx_, tt_;
-  Matrix pi_;  // Π (empty: no θ prior)
-};
 
 // The q-quantile (nearest rank) of v; 0 for an empty v.
 double Quantile(std::vector<double> v, double q) {
@@ -230,28 +143,35 @@ ClosedLoopResult RunClosedLoop(const AdaptiveMpcScenario& s, AdaptiveController 
       mhe_iterations.push_back(window.iterations);
     }
     if (estimate && controller == AdaptiveController::kJoint) {
-      // Window stages (controls fixed by equal bounds, measurement residuals), then the plan.
+      // Window stages (controls fixed by equal bounds, measurement residuals), then the plan;
+      // with joint_plan_from_measurement stage h is the reset onto y_k and the plan begins at h + 1.
       const int np_prime = np + nx;
+      const bool reset = s.joint_plan_from_measurement && Y.col(k).allFinite();
+      const int plan_start = reset ? h + 1 : h;
       const auto padded = std::make_shared<const PaddedDynamics>(s.model, nx);
+      // the cost of a stage (base: a planning stage's) with the measurement residual of Y's column
+      // `measured` (none for -1 or a lost measurement)
+      auto stage_cost = [&](std::shared_ptr<const CostModel> base, int measured) {
+        const bool seen = measured >= 0 && Y.col(measured).allFinite();
+        return std::make_shared<const AugmentedCost>(std::move(base), nx, nu, np, np_prime,
+                                                     seen ? Vector(Y.col(measured)) : Vector(),
+                                                     seen ? s.measurement_weight : Vector(), Vector(), Vector());
+      };
       ProblemDefinition def;
       def.name = s.name + "_joint";
-      for (int j = 0; j < h + N; ++j) {
-        std::shared_ptr<const CostModel> cost;
+      for (int j = 0; j < plan_start + N; ++j) {
         if (j < h) {
-          const bool seen = Y.col(k - h + j).allFinite();  // a lost measurement carries no residual
-          cost = std::make_shared<const AugmentedCost>(nullptr, nx, nu, np, np_prime,
-                                                       seen ? Vector(Y.col(k - h + j)) : Vector(),
-                                                       seen ? s.measurement_weight : Vector(), Vector(), Vector());
           const Vector fixed = U_applied.col(k - h + j);
           def.stage_control_bounds.push_back(Bounds::Box(fixed, fixed));
+          def.stages.push_back({padded, stage_cost(nullptr, k - h + j)});
+        } else if (reset && j == h) {  // the prediction's residual against y_k, then x⁺ = y_k (control held at 0)
+          def.stage_control_bounds.push_back(Bounds::Box(Vector::Zero(nu), Vector::Zero(nu)));
+          def.stages.push_back({std::make_shared<const ResetDynamics>(Vector(Y.col(k)), nu, np_prime),
+                                stage_cost(nullptr, k)});
         } else {
-          cost = std::make_shared<const AugmentedCost>(s.stage_cost, nx, nu, np, np_prime,
-                                                       j == h && Y.col(k).allFinite() ? Vector(Y.col(k)) : Vector(),
-                                                       j == h && Y.col(k).allFinite() ? s.measurement_weight : Vector(),
-                                                       Vector(), Vector());
           def.stage_control_bounds.push_back(s.control_bounds.size() ? s.control_bounds : Bounds::Unbounded(nu));
+          def.stages.push_back({padded, stage_cost(s.stage_cost, !reset && j == h ? k : -1)});
         }
-        def.stages.push_back({padded, cost});
       }
       def.terminal_cost = std::make_shared<const AugmentedCost>(s.terminal_cost, nx, 0, np, np_prime, Vector(), Vector(),
                                                                 theta_hat, s.theta_prior_weight,
@@ -266,15 +186,16 @@ ClosedLoopResult RunClosedLoop(const AdaptiveMpcScenario& s, AdaptiveController 
         upper.head(np) = s.theta_bounds.upper;
       }
       def.theta_bounds = Bounds::Box(lower, upper);
-      Matrix guess(nu, h + N);
-      guess << U_applied.middleCols(k - h, h), plan;
+      Matrix guess = Matrix::Zero(nu, plan_start + N);  // the reset stage's control: 0
+      guess.leftCols(h) = U_applied.middleCols(k - h, h);
+      guess.rightCols(N) = plan;
       def.initial_controls = guess;
       PddpOptions joint = s.planner;
       joint.optimize_parameters = true;
       const SolveReport r = PddpSolver(Problem(std::move(def)), joint).Solve();
       if (r.usable() && r.theta.allFinite()) {
         theta_hat = r.theta.head(np);
-        u = r.controls.col(h);
+        u = r.controls.col(plan_start);
         plan = r.controls.rightCols(N);
         status += SolveStatusName(r.status);
         // The next window starts one stage later once it is full (else at the same state).
@@ -369,6 +290,73 @@ ClosedLoopResult RunClosedLoop(const AdaptiveMpcScenario& s, AdaptiveController 
   for (size_t i = 0; i < solve_ms.size(); ++i) planning_ms[i] = solve_ms[i] - estimation_ms[i];
   result.planning_ms_median = Quantile(planning_ms, 0.5);
   result.estimator_iterations_median = Quantile(mhe_iterations, 0.5);
+  return result;
+}
+
+ClosedLoopResult RunOpenLoop(const AdaptiveMpcScenario& s, AdaptiveController controller, int iterations) {
+  Check(s);
+  if (controller != AdaptiveController::kFixedWrong && controller != AdaptiveController::kOracle) {
+    throw InvalidProblemError("controller", "an open-loop plan is for the fixed-model controllers (" +
+                                                ControllerName(AdaptiveController::kFixedWrong) + ", " +
+                                                ControllerName(AdaptiveController::kOracle) + ")");
+  }
+  if (iterations < 1) throw InvalidProblemError("iterations", "must be >= 1, got " + std::to_string(iterations));
+  const int nx = s.model->nx(), nu = s.model->nu();
+  std::mt19937 rng(s.seed);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  const Vector theta = controller == AdaptiveController::kOracle ? s.theta_true : s.theta_initial;
+  ClosedLoopResult result;
+  result.scenario = s.name;
+  result.controller = ControllerName(controller);
+
+  Vector guess = s.initial_control.size() == nu ? s.initial_control : Vector(Vector::Zero(nu));
+  if (s.control_bounds.size()) guess = guess.cwiseMax(s.control_bounds.lower).cwiseMin(s.control_bounds.upper);
+  ProblemDefinition def;
+  def.name = s.name + "_open_loop_plan";
+  def.stages.assign(s.steps, {s.model, s.stage_cost});
+  def.terminal_cost = s.terminal_cost;
+  def.x0 = s.x0;  // the plan is made before the first measurement, on the known start
+  def.theta = theta;
+  def.theta_bounds = s.theta_bounds;
+  def.control_bounds = s.control_bounds;
+  def.initial_controls = guess.replicate(1, s.steps);
+  PddpOptions options = s.planner;
+  options.optimize_parameters = false;
+  options.max_iterations = iterations;
+  const auto start = Clock::now();
+  const SolveReport plan = PddpSolver(Problem(std::move(def)), options).Solve();
+  const double ms = 1e3 * SecondsSince(start);
+  // A solve that stopped in a line-search failure still returns its last accepted iterate: that
+  // is the plan (the status says how it ended); only a non-finite one leaves the guess.
+  const bool have_plan = plan.controls.cols() == s.steps && plan.controls.allFinite();
+  const Matrix U = have_plan ? plan.controls : Matrix(guess.replicate(1, s.steps));
+  const std::string status = (have_plan ? "" : "plan ") + SolveStatusName(plan.status) + (have_plan ? "" : "; the guess");
+
+  Matrix X(nx, s.steps + 1);
+  X.col(0) = s.x0;
+  for (int k = 0; k < s.steps; ++k) {
+    const Vector& theta_plant = k >= s.change_step && s.change_step >= 0 ? s.theta_after : s.theta_true;
+    s.model->Evaluate(X.col(k), U.col(k), theta_plant, X.col(k + 1));
+    X.col(k + 1) += Vector(Vector::NullaryExpr(nx, [&] { return s.process_noise * gauss(rng); }));
+    result.cost += s.stage_cost->Evaluate(X.col(k), U.col(k), theta_plant);
+    result.trace.push_back({k, k * s.time_step, X.col(k), X.col(k), U.col(k), theta, k == 0 ? ms : 0.0, 0.0,
+                            k == 0 ? status : "open loop"});
+  }
+  const Vector& theta_end = s.change_step >= 0 ? s.theta_after : s.theta_true;
+  result.cost += s.terminal_cost->Evaluate(X.col(s.steps), Vector(), theta_end);
+  result.trace.push_back({s.steps, s.steps * s.time_step, X.col(s.steps), X.col(s.steps), Vector::Zero(nu), theta,
+                          0.0, 0.0, ""});
+  result.success = s.success(X);
+  result.final_theta_error =
+      (theta - theta_end).lpNorm<Eigen::Infinity>() / std::max(1e-12, theta_end.lpNorm<Eigen::Infinity>());
+  result.theta_error_second_half = result.final_theta_error;
+  if (s.change_step >= 0) {  // before the change θ_true applied
+    result.theta_error_second_half = std::max(result.theta_error_second_half,
+                                              (theta - s.theta_true).lpNorm<Eigen::Infinity>() /
+                                                  std::max(1e-12, s.theta_true.lpNorm<Eigen::Infinity>()));
+  }
+  // The one plan is the run's only solve.
+  result.solve_ms_median = result.solve_ms_p95 = result.solve_ms_max = result.planning_ms_median = ms;
   return result;
 }
 

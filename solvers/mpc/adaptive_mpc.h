@@ -12,7 +12,8 @@
 //   kJoint       one PDDP problem per step: H estimation stages (past controls fixed by equal
 //                bounds, measurement residuals ½‖W_y (y − x)‖² as their cost) followed by the N
 //                planning stages, parameters θ' = (θ, x_{k−H}) — estimation and planning in one
-//                second-order sweep — with the same arrival cost for θ;
+//                second-order sweep — with the same arrival cost for θ; the plan starts at the
+//                window's prediction of x_k or, with joint_plan_from_measurement, at y_k;
 //   kOracle      DDP-MPC on θ_true.
 // Until H steps of history exist, the window is what there is (at least min_window steps; before
 // that the estimators keep the initial θ). An estimator whose solve fails keeps its last good
@@ -66,6 +67,14 @@ struct AdaptiveMpcScenario {
   std::vector<int> measurement_dropouts;  // steps whose measurement is lost (NaN): a sensor fault
   int change_step = -1;        // optional: θ_true becomes theta_after at this step (payload drop)
   Vector theta_after;
+  // Where the joint PDDP's plan starts. false (the seed's J_combined): at the window's prediction
+  // of the current state, the rollout from the estimated x_{k−H}. true: at the measurement y_k,
+  // as the other controllers' plans do; a reset stage after the window (its measurement residual
+  // on the prediction, then x⁺ = y_k) joins the two, so that estimation and planning share θ but
+  // a window that cannot reproduce the measurements (a rollout through contacts that amplifies
+  // x_{k−H}'s error) does not move the plan's start. The plan is then one stage later in the
+  // joint problem, the same N stages long.
+  bool joint_plan_from_measurement = false;
   PddpOptions planner;         // per-step DDP (θ fixed) and joint PDDP options (iteration budget)
   CeresEstimatorOptions estimator;  // the two-stage MHE's Ceres options (e.g. numeric-diff Jacobians)
   // The two-stage MHE (mpc/moving_horizon_estimator.h): W_0 of its arrival cost on the window's
@@ -106,5 +115,15 @@ struct ClosedLoopResult {
 
 // Throws InvalidProblemError naming the field for an inconsistent scenario.
 ClosedLoopResult RunClosedLoop(const AdaptiveMpcScenario& scenario, AdaptiveController controller);
+
+// The seed's "executing plan on true model": kFixedWrong (θ_initial) or kOracle (θ_true) plans
+// once, at the start, over the whole run (steps stages from x0, at most `iterations` DDP
+// iterations from the scenario's control guess), and the plant runs that plan without feedback
+// (with the scenario's process noise and θ change; measurements play no part). The report is
+// RunClosedLoop's; its step times are the one plan's, and the first step's status is the plan's.
+// A plan that ended in numerical_failure is its last accepted iterate and is run; only a
+// non-finite one is replaced by the guess ("plan <status>; the guess"). Throws
+// InvalidProblemError for an adaptive controller, iterations < 1 or an inconsistent scenario.
+ClosedLoopResult RunOpenLoop(const AdaptiveMpcScenario& scenario, AdaptiveController controller, int iterations);
 
 }  // namespace ocp

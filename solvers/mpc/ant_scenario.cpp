@@ -35,6 +35,11 @@ AdaptiveMpcScenario MakeAntAdaptiveScenario(const AntScenarioOptions& options) {
   s.measurement_weight = Vector::Constant(nx, 100.0);
   s.process_weight = Vector::Constant(nx, 100.0);
   s.theta_prior_weight = Vector::Constant(1, 1.0);
+  // The joint PDDP plans from the measured state: its window (single shooting through contacts)
+  // predicts the current state 4-49 (norm; the torso 5-20 cm) away from the measurement, and
+  // from the prediction its walk fails at every window length and prior weight tried
+  // (README: adaptive MPC; the benchmark keeps a row of each).
+  s.joint_plan_from_measurement = true;
   s.planner.max_iterations = options.planner_iterations;
   s.planner.threads = options.threads;
   s.planner.gradient_tolerance = 1e-6;

@@ -6,7 +6,8 @@
 //   threads (real-time iterations: the rest of a plan's convergence is carried to the next step),
 //   with the ant task's costs but the torso height weighted 100 in ℓ and Φ (with the task's 10
 //   and 0 every controller, the oracle too, lets the 5 kg torso down onto the ground); motors
-//   |u| ≤ 1; estimation window H = 10 steps, W_y = 100, W_w = 100 (MHE), mass prior weight 1.
+//   |u| ≤ 1; estimation window H = 10 steps, W_y = 100, W_w = 100 (MHE), mass prior weight 1;
+//   the joint PDDP plans from the measured state (AdaptiveMpcScenario::joint_plan_from_measurement).
 //   Every Jacobian is the model's (MuJoCo's transition differences, problems/ant.h).
 // Success: the torso ends within 5 cm of the goal (x, y) and at height (z within 5 cm of the
 // standing height: a torso the legs do not carry sags).
