@@ -68,6 +68,17 @@ struct Discretized {
   double dt;              // the step [s]
 };
 
+// The Jet kernels below (first derivatives) inline everything they call: the model, the
+// integrator, every Jet operation. Left to its heuristics the compiler stops inlining in a
+// translation unit that also holds the model's tape instantiation, whose operations are forced
+// inline (hessian_tape.h). Measured (bench/derivatives_benchmark, 31 autodiff tasks): Jacobians
+// at a median 0.57× their time without it.
+#if defined(__GNUC__) || defined(__clang__)
+#define OCP_AUTODIFF_FLATTEN __attribute__((flatten))
+#else
+#define OCP_AUTODIFF_FLATTEN
+#endif
+
 namespace autodiff_internal {
 // The three input blocks (x, u, p) of a kernel as scalars of type S. Seeded: the first ND
 // variables of z = (x, u, p) carry a direction each, the rest are constants.
@@ -130,8 +141,8 @@ constexpr int kMinTapeDirections = 4;
 // The evaluation kernels every adapter below uses, for a function f(x, u, p, out[NO]) or a scalar
 // f(x, u, p) of blocks of sizes NX, NU, NP, differentiated with respect to the first ND variables.
 template <int ND, int NX, int NU, int NP, int NO, class F>
-void VectorJacobian(const F& f, const double* x, const double* u, const double* p, double* value,
-                    MatrixRef jacobian) {
+OCP_AUTODIFF_FLATTEN void VectorJacobian(const F& f, const double* x, const double* u, const double* p,
+                                         double* value, MatrixRef jacobian) {
   using Jet = ceres::Jet<double, ND>;
   std::array<Jet, NO> out;
   SeedJets<Jet, ND, NX, NU, NP>(x, u, p).Call(f, out.data());
@@ -161,7 +172,8 @@ void VectorWeightedHessian(const F& f, const double* x, const double* u, const d
   }
 }
 template <int ND, int NX, int NU, int NP, class F>
-double ScalarGradient(const F& f, const double* x, const double* u, const double* p, VectorRef gradient) {
+OCP_AUTODIFF_FLATTEN double ScalarGradient(const F& f, const double* x, const double* u, const double* p,
+                                           VectorRef gradient) {
   using Jet = ceres::Jet<double, ND>;
   const Jet value = SeedJets<Jet, ND, NX, NU, NP>(x, u, p).Call(f);
   gradient = value.v;

@@ -30,6 +30,15 @@
 #include "ocp/derivative_scalar_support.h"
 #include "ocp/elementary_derivatives.h"
 
+// The recording operations are small and run once per model operation: forced inline, the
+// model's arithmetic and its recording fuse (measured on the cart-pole's RK4 step, 5 directions:
+// recording 0.62 → 0.39 µs; the compiler's heuristics left them as calls).
+#if defined(__GNUC__) || defined(__clang__)
+#define OCP_TAPE_INLINE inline __attribute__((always_inline))
+#else
+#define OCP_TAPE_INLINE inline
+#endif
+
 namespace ocp {
 
 template <int N>
@@ -79,7 +88,9 @@ class HessianTape {
   }
 
   // Forward result of a recorded node: its tangent (scale it by the scalar's scale).
-  ConstTangentMap TangentOf(int index) const { return ConstTangentMap(tangents_.data() + std::size_t(index) * N); }
+  OCP_TAPE_INLINE ConstTangentMap TangentOf(int index) const {
+    return ConstTangentMap(tangents_.data() + std::size_t(index) * N);
+  }
 
   // Reverse sweep for s = Σ_i weights[i] · outputs[i]. Afterwards, for an input node j,
   // Gradient(j) = ∂s/∂z_j and HessianRow(j) = ∂²s/∂z_j∂z (row j of ∇²s over the N directions).
@@ -140,29 +151,30 @@ class HessianTape {
 
   // ---- recording (called by the operators below; operands are recorded scalars) -------------
   // c = α f + β g, as one node on f's and g's nodes.
-  TapedScalar<N> Linear(const TapedScalar<N>& f, double alpha, const TapedScalar<N>& g, double beta, double value) {
+  OCP_TAPE_INLINE TapedScalar<N> Linear(const TapedScalar<N>& f, double alpha, const TapedScalar<N>& g, double beta,
+                                        double value) {
     const double da = alpha * f.scale, db = beta * g.scale;
     TapedScalar<N> c = Push(Node{kLinear, f.index, g.index, da, db, 0}, value);
     WritableTangent(c.index) = da * TangentOf(f.index) + db * TangentOf(g.index);
     return c;
   }
   // c = f g.
-  TapedScalar<N> Mul(const TapedScalar<N>& f, const TapedScalar<N>& g) {
+  OCP_TAPE_INLINE TapedScalar<N> Mul(const TapedScalar<N>& f, const TapedScalar<N>& g) {
     const double da = f.scale * g.a, db = g.scale * f.a;
     TapedScalar<N> c = Push(Node{kMul, f.index, g.index, da, db, f.scale * g.scale}, f.a * g.a);
     WritableTangent(c.index) = da * TangentOf(f.index) + db * TangentOf(g.index);
     return c;
   }
   // c = φ(f) given φ(f), φ'(f), φ''(f).
-  TapedScalar<N> Unary(const TapedScalar<N>& f, double value, double d1, double d2) {
+  OCP_TAPE_INLINE TapedScalar<N> Unary(const TapedScalar<N>& f, double value, double d1, double d2) {
     const double da = d1 * f.scale;
     TapedScalar<N> c = Push(Node{kUnary, f.index, -1, da, d2 * f.scale * f.scale, 0}, value);
     WritableTangent(c.index) = da * TangentOf(f.index);
     return c;
   }
   // c = φ(f, g) given φ and its partials with respect to f and g.
-  TapedScalar<N> Binary(const TapedScalar<N>& f, const TapedScalar<N>& g, double value, double df, double dg,
-                        double dff, double dfg, double dgg) {
+  OCP_TAPE_INLINE TapedScalar<N> Binary(const TapedScalar<N>& f, const TapedScalar<N>& g, double value, double df,
+                                        double dg, double dff, double dfg, double dgg) {
     const double sf = f.scale, sg = g.scale;
     const std::size_t slot = binary_size_;
     if (binary_size_ + 5 > binary_partials_.size()) binary_partials_.resize(std::max<std::size_t>(64, 2 * binary_partials_.size()));
@@ -186,7 +198,7 @@ class HessianTape {
     double d1, d2, d3;   // local partials (kBinary: d1 = its slot in binary_partials_)
   };
 
-  TapedScalar<N> Push(const Node& node, double value) {
+  OCP_TAPE_INLINE TapedScalar<N> Push(const Node& node, double value) {
     if (size_ == static_cast<int>(nodes_.size())) Grow();
     TapedScalar<N> s;
     s.a = value;
@@ -201,8 +213,8 @@ class HessianTape {
     nodes_.resize(capacity);
     tangents_.resize(capacity * N);
   }
-  TangentMap WritableTangent(int index) { return TangentMap(tangents_.data() + std::size_t(index) * N); }
-  TangentMap AdjointTangent(int index) { return TangentMap(adjoint_tangents_.data() + std::size_t(index) * N); }
+  OCP_TAPE_INLINE TangentMap WritableTangent(int index) { return TangentMap(tangents_.data() + std::size_t(index) * N); }
+  OCP_TAPE_INLINE TangentMap AdjointTangent(int index) { return TangentMap(adjoint_tangents_.data() + std::size_t(index) * N); }
 
   int size_ = 0;                                           // nodes recorded (buffers hold more)
   std::size_t binary_size_ = 0;                            // partials used in binary_partials_
@@ -222,12 +234,12 @@ HessianTape<N>& ThreadTape() {
 namespace tape_internal {
 // φ(f) for a scalar with φ(a), φ'(a), φ''(a) given.
 template <int N>
-TapedScalar<N> Chain(const TapedScalar<N>& f, double value, double d1, double d2) {
+OCP_TAPE_INLINE TapedScalar<N> Chain(const TapedScalar<N>& f, double value, double d1, double d2) {
   return f.index < 0 ? TapedScalar<N>(value) : f.tape->Unary(f, value, d1, d2);
 }
 // φ(f, g) with its partials; falls back to the unary form when one side is constant.
 template <int N>
-TapedScalar<N> Chain(const TapedScalar<N>& f, const TapedScalar<N>& g, double value, double df, double dg,
+OCP_TAPE_INLINE TapedScalar<N> Chain(const TapedScalar<N>& f, const TapedScalar<N>& g, double value, double df, double dg,
                      double dff, double dfg, double dgg) {
   if (f.index < 0 && g.index < 0) return TapedScalar<N>(value);
   if (g.index < 0) return f.tape->Unary(f, value, df, dff);
@@ -235,16 +247,16 @@ TapedScalar<N> Chain(const TapedScalar<N>& f, const TapedScalar<N>& g, double va
   return f.tape->Binary(f, g, value, df, dg, dff, dfg, dgg);
 }
 template <int N>
-TapedScalar<N> Chain(const TapedScalar<N>& f, const elementary::Unary& d) {
+OCP_TAPE_INLINE TapedScalar<N> Chain(const TapedScalar<N>& f, const elementary::Unary& d) {
   return Chain(f, d.value, d.d1, d.d2);
 }
 template <int N>
-TapedScalar<N> Chain(const TapedScalar<N>& f, const TapedScalar<N>& g, const elementary::Binary& d) {
+OCP_TAPE_INLINE TapedScalar<N> Chain(const TapedScalar<N>& f, const TapedScalar<N>& g, const elementary::Binary& d) {
   return Chain(f, g, d.value, d.da, d.db, d.daa, d.dab, d.dbb);
 }
 // α f + β g for two recorded scalars (one node, or none if they share one).
 template <int N>
-TapedScalar<N> Combine(const TapedScalar<N>& f, double alpha, const TapedScalar<N>& g, double beta) {
+OCP_TAPE_INLINE TapedScalar<N> Combine(const TapedScalar<N>& f, double alpha, const TapedScalar<N>& g, double beta) {
   const double value = alpha * f.a + beta * g.a;
   if (f.index == g.index) {
     const double scale = alpha * f.scale + beta * g.scale;
@@ -258,7 +270,7 @@ TapedScalar<N> Combine(const TapedScalar<N>& f, double alpha, const TapedScalar<
 }
 // α f + k without a node.
 template <int N>
-TapedScalar<N> Affine(TapedScalar<N> f, double alpha, double k) {
+OCP_TAPE_INLINE TapedScalar<N> Affine(TapedScalar<N> f, double alpha, double k) {
   f.a = alpha * f.a + k;
   f.scale *= alpha;
   if (alpha == 0.0) return TapedScalar<N>(f.a);
@@ -267,41 +279,41 @@ TapedScalar<N> Affine(TapedScalar<N> f, double alpha, double k) {
 }  // namespace tape_internal
 
 // ---- arithmetic -------------------------------------------------------------------------------
-template <int N> TapedScalar<N> operator+(const TapedScalar<N>& f) { return f; }
-template <int N> TapedScalar<N> operator-(const TapedScalar<N>& f) { return tape_internal::Affine(f, -1.0, 0.0); }
-template <int N> TapedScalar<N> operator+(const TapedScalar<N>& f, const TapedScalar<N>& g) {
+template <int N> OCP_TAPE_INLINE TapedScalar<N> operator+(const TapedScalar<N>& f) { return f; }
+template <int N> OCP_TAPE_INLINE TapedScalar<N> operator-(const TapedScalar<N>& f) { return tape_internal::Affine(f, -1.0, 0.0); }
+template <int N> OCP_TAPE_INLINE TapedScalar<N> operator+(const TapedScalar<N>& f, const TapedScalar<N>& g) {
   if (f.index < 0 && g.index < 0) return TapedScalar<N>(f.a + g.a);
   if (g.index < 0) return tape_internal::Affine(f, 1.0, g.a);
   if (f.index < 0) return tape_internal::Affine(g, 1.0, f.a);
   return tape_internal::Combine(f, 1.0, g, 1.0);
 }
-template <int N> TapedScalar<N> operator-(const TapedScalar<N>& f, const TapedScalar<N>& g) {
+template <int N> OCP_TAPE_INLINE TapedScalar<N> operator-(const TapedScalar<N>& f, const TapedScalar<N>& g) {
   if (f.index < 0 && g.index < 0) return TapedScalar<N>(f.a - g.a);
   if (g.index < 0) return tape_internal::Affine(f, 1.0, -g.a);
   if (f.index < 0) return tape_internal::Affine(g, -1.0, f.a);
   return tape_internal::Combine(f, 1.0, g, -1.0);
 }
-template <int N> TapedScalar<N> operator*(const TapedScalar<N>& f, const TapedScalar<N>& g) {
+template <int N> OCP_TAPE_INLINE TapedScalar<N> operator*(const TapedScalar<N>& f, const TapedScalar<N>& g) {
   if (f.index < 0 && g.index < 0) return TapedScalar<N>(f.a * g.a);
   if (g.index < 0) return tape_internal::Affine(f, g.a, 0.0);
   if (f.index < 0) return tape_internal::Affine(g, f.a, 0.0);
   return f.tape->Mul(f, g);
 }
-template <int N> TapedScalar<N> operator/(const TapedScalar<N>& f, const TapedScalar<N>& g) {
+template <int N> OCP_TAPE_INLINE TapedScalar<N> operator/(const TapedScalar<N>& f, const TapedScalar<N>& g) {
   if (g.index < 0) {
     return f.index < 0 ? TapedScalar<N>(f.a / g.a) : tape_internal::Affine(f, 1.0 / g.a, 0.0);
   }
   return tape_internal::Chain(f, g, elementary::Divide(f.a, g.a));
 }
 // Mixed with double (the model writes `2.0 * x`, `x - 1`): through the implicit constant.
-template <int N> TapedScalar<N> operator+(const TapedScalar<N>& f, double s) { return f + TapedScalar<N>(s); }
-template <int N> TapedScalar<N> operator+(double s, const TapedScalar<N>& f) { return TapedScalar<N>(s) + f; }
-template <int N> TapedScalar<N> operator-(const TapedScalar<N>& f, double s) { return f - TapedScalar<N>(s); }
-template <int N> TapedScalar<N> operator-(double s, const TapedScalar<N>& f) { return TapedScalar<N>(s) - f; }
-template <int N> TapedScalar<N> operator*(const TapedScalar<N>& f, double s) { return f * TapedScalar<N>(s); }
-template <int N> TapedScalar<N> operator*(double s, const TapedScalar<N>& f) { return TapedScalar<N>(s) * f; }
-template <int N> TapedScalar<N> operator/(const TapedScalar<N>& f, double s) { return f / TapedScalar<N>(s); }
-template <int N> TapedScalar<N> operator/(double s, const TapedScalar<N>& f) { return TapedScalar<N>(s) / f; }
+template <int N> OCP_TAPE_INLINE TapedScalar<N> operator+(const TapedScalar<N>& f, double s) { return f + TapedScalar<N>(s); }
+template <int N> OCP_TAPE_INLINE TapedScalar<N> operator+(double s, const TapedScalar<N>& f) { return TapedScalar<N>(s) + f; }
+template <int N> OCP_TAPE_INLINE TapedScalar<N> operator-(const TapedScalar<N>& f, double s) { return f - TapedScalar<N>(s); }
+template <int N> OCP_TAPE_INLINE TapedScalar<N> operator-(double s, const TapedScalar<N>& f) { return TapedScalar<N>(s) - f; }
+template <int N> OCP_TAPE_INLINE TapedScalar<N> operator*(const TapedScalar<N>& f, double s) { return f * TapedScalar<N>(s); }
+template <int N> OCP_TAPE_INLINE TapedScalar<N> operator*(double s, const TapedScalar<N>& f) { return TapedScalar<N>(s) * f; }
+template <int N> OCP_TAPE_INLINE TapedScalar<N> operator/(const TapedScalar<N>& f, double s) { return f / TapedScalar<N>(s); }
+template <int N> OCP_TAPE_INLINE TapedScalar<N> operator/(double s, const TapedScalar<N>& f) { return TapedScalar<N>(s) / f; }
 
 // ---- comparisons (by value, as for ceres::Jet) ------------------------------------------------
 OCP_COMPARISONS_BY_VALUE(TapedScalar)
