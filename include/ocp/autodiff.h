@@ -72,8 +72,8 @@ struct Discretized {
 // integrator, every Jet operation. Left to its heuristics the compiler stops inlining in a
 // translation unit that also holds the model's tape instantiation, whose operations are forced
 // inline (hessian_tape.h). Measured (bench/derivatives_benchmark, 31 autodiff tasks): Jacobians
-// at a median 0.57× their time without it.
-#if defined(__GNUC__) || defined(__clang__)
+// at a median 0.57× their time without it. Off under the sanitizers (derivative_scalar_support.h).
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(OCP_NO_FORCED_INLINE)
 #define OCP_AUTODIFF_FLATTEN __attribute__((flatten))
 #else
 #define OCP_AUTODIFF_FLATTEN

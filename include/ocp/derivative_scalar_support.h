@@ -1,10 +1,26 @@
 // What every derivative scalar type S<N> of ocpbench (SecondOrderJet, TapedScalar) needs besides
 // its arithmetic, written once: comparisons by value (as for ceres::Jet, so model code may
-// branch), and the Eigen traits that let model code hold it in fixed-size Eigen types.
+// branch), the Eigen traits that let model code hold it in fixed-size Eigen types, and the
+// switch that turns the kernels' forced inlining off.
 #pragma once
 
 #include <Eigen/Core>
 #include <limits>
+
+// The derivative kernels force inlining for speed (OCP_TAPE_INLINE in hessian_tape.h,
+// OCP_AUTODIFF_FLATTEN in autodiff.h). Not under the sanitizers: their instrumented code is what
+// gets inlined, and a sanitizer build compiles several times slower for no gain (measured,
+// problems/cartpole.cpp under ASan + UBSan at -O1 -g: 128 s against 32 s). Define
+// OCP_NO_FORCED_INLINE to turn it off elsewhere.
+#if !defined(OCP_NO_FORCED_INLINE)
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define OCP_NO_FORCED_INLINE 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
+#define OCP_NO_FORCED_INLINE 1
+#endif
+#endif
+#endif
 
 // Comparisons of S<N> with S<N> and with double, by the value member `a`.
 #define OCP_COMPARISON_BY_VALUE(S, op)                                                   \

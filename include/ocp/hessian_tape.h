@@ -32,8 +32,9 @@
 
 // The recording operations are small and run once per model operation: forced inline, the
 // model's arithmetic and its recording fuse (measured on the cart-pole's RK4 step, 5 directions:
-// recording 0.62 → 0.39 µs; the compiler's heuristics left them as calls).
-#if defined(__GNUC__) || defined(__clang__)
+// recording 0.62 → 0.39 µs; the compiler's heuristics left them as calls). Off under the
+// sanitizers (derivative_scalar_support.h).
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(OCP_NO_FORCED_INLINE)
 #define OCP_TAPE_INLINE inline __attribute__((always_inline))
 #else
 #define OCP_TAPE_INLINE inline
