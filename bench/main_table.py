@@ -106,6 +106,15 @@ ROWS = [
        item("DDP-MS (linear update) with continuation", "cartpole", 800, "ddp-ms", LU + ";" + CONT)],
       [item("", "cartpole", 800, "ipopt-fixed-theta"), item("with continuation", "cartpole", 800, "ipopt-fixed-theta", CONT)],
       [item("", "cartpole", 800, "sqp-fixed-theta"), item("with continuation", "cartpole", 800, "sqp-fixed-theta", CONT)], []]),
+    ("cartpole_long (800), θ fixed", "swing-up, 40 s at a fixed step",
+     [[item("DDP", "cartpole_long", 800, "ddp"), item("with continuation", "cartpole_long", 800, "ddp", CONT),
+       item("iLQR with continuation", "cartpole_long", 800, "ilqr", CONT),
+       item("iLQR-MS (linear update) with continuation", "cartpole_long", 800, "ilqr-ms", LU + ";" + CONT),
+       item("DDP-MS (linear update) with continuation", "cartpole_long", 800, "ddp-ms", LU + ";" + CONT)],
+      [item("", "cartpole_long", 800, "ipopt-fixed-theta"),
+       item("with continuation", "cartpole_long", 800, "ipopt-fixed-theta", CONT)],
+      [item("", "cartpole_long", 800, "sqp-fixed-theta"),
+       item("with continuation", "cartpole_long", 800, "sqp-fixed-theta", CONT)], []]),
 ]
 
 REASONS = {"max_iterations": "iteration limit", "numerical_failure": "numerical failure", "diverged": "diverged"}

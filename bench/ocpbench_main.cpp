@@ -310,7 +310,7 @@ int main(int argc, char** argv) {
   run->add_option("--trajectories", trajectories, "states/controls CSV (optional)");
   run->add_option("--set", sets, "solver.option=value (repeatable)");
   run->add_option("--integrator", integrator, "euler or rk4")->capture_default_str();
-  run->add_option("--init", init, "initialisation strategy: task (the task's guess) or continuation (coarse grids first)")
+  run->add_option("--init", init, "initialisation strategy: task (the task's guess) or continuation (shorter horizons first)")
       ->capture_default_str();
   run->add_option("--shard", shard, "K/N: run the K-th of N slices");
   run->add_flag("--no-warmup", no_warmup, "skip the untimed warm-up solve");

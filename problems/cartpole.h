@@ -45,8 +45,14 @@ struct CartpoleConstants {
   double force_limit = 10.0;                                   // [N]
   double final_time = 4.0;                                     // [s]
   int default_horizon = 80;
+  int long_horizon_default = 400;  // cartpole_long: 20 s at the same Δt
 };
 
 Problem MakeCartpole(const TaskOptions& options = {});
+// cartpole_long: the same swing-up at the fixed step Δt = t_f / 80 = 0.05 s, so the horizon sets
+// the final time (default T = 400: 20 s) — the long-horizon case where a swing-up found at the end
+// of the horizon moves earlier by about a stage per iteration, and horizon continuation (solve a
+// short horizon, extend it with a stabilising tail) is the remedy.
+Problem MakeCartpoleLongHorizon(const TaskOptions& options = {});
 
 }  // namespace ocp::tasks

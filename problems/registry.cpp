@@ -39,18 +39,20 @@ const std::vector<TaskInfo>& AllTasks() {
       {"pendulum", "torque-limited pendulum swing-up; theta = (mass, length, damping)", MakePendulum},
       {"cartpole", "force-limited cart-pole swing-up (seed 001 dynamics); theta = (cart mass, pole mass, half-length)",
        MakeCartpole},
+      {"cartpole_long", "the cartpole swing-up at a fixed step of 0.05 s: the horizon sets the final time (T = 400: 20 s)",
+       MakeCartpoleLongHorizon, {}, true},
       {"cartpole_estimation", "cartpole parameters from noiseless states under a known force; theta = (m_c, m_p, l)",
        [](const TaskOptions& o) { return MakeCartpoleEstimation(o); }},
       {"pendulum_window", "MHE window: pendulum theta = (m, l, b) and x_0 from noisy states (sigma 0.01), H stages of 0.05 s",
-       MakePendulumWindowTask},
+       MakePendulumWindowTask, {}, true},
       {"cartpole_window", "MHE window: cart-pole theta = (m_c, m_p, l) and x_0 from noisy states (sigma 0.01), H stages of 0.02 s",
-       MakeCartpoleWindowTask},
+       MakeCartpoleWindowTask, {}, true},
       {"quadrotor_window", "MHE window: quadrotor theta = (m, l, Ixx, Iyy, Izz) and x_0 from noisy states (sigma 0.01) under "
        "known thrusts, H stages of 0.02 s; a prior on the arm length",
-       MakeQuadrotorWindowTask},
+       MakeQuadrotorWindowTask, {}, true},
       {"cartpole_mpc_window", "MHE window cut from a closed-loop adaptive-MPC run (data/cartpole_closed_loop.csv): cart-pole "
        "theta and x_0 from the last H steps of noisy measurements and applied controls",
-       MakeCartpoleClosedLoopWindowTask},
+       MakeCartpoleClosedLoopWindowTask, {}, true},
       {"alpha_pinene", "COPS alpha-pinene kinetics fit (Box et al. 1973 data): 5 rate constants; published SSQ 19.872",
        MakeAlphaPineneTask,
        {AlphaPineneConstants{}.published_sum_of_squares / 2.0, "COPS 3.0: sum of squares 19.872, the cost is half of it"}},
@@ -107,17 +109,17 @@ const std::vector<TaskInfo>& AllTasks() {
       all.push_back({"ant",
                      "MuJoCo quadruped to x = 0.5 m; tangent-space state (nx = 28), MuJoCo's transition differences; "
                      "theta = (torso mass)",
-                     [](const TaskOptions& o) { return MakeAnt(o); }});
+                     [](const TaskOptions& o) { return MakeAnt(o); }, {}, true});
     if (HaveMujoco())
       all.push_back({"ant_soft",
                      "the ant with softened contacts and joint limits (continuous where they switch on), "
                      "MuJoCo's solver to 1e-14",
-                     [](const TaskOptions& o) { return MakeAnt(o, AntSmoothContacts(), "ant_soft"); }});
+                     [](const TaskOptions& o) { return MakeAnt(o, AntSmoothContacts(), "ant_soft"); }, {}, true});
     if (HaveMujoco())
       all.push_back({"ant_smooth",
                      "the ant with a smooth contact model (softplus ground springs, smoothed Coulomb friction, "
                      "softplus joint limits) in place of MuJoCo's constraints: derivatives everywhere",
-                     [](const TaskOptions& o) { return MakeAnt(o, AntSmoothContactModel(), "ant_smooth"); }});
+                     [](const TaskOptions& o) { return MakeAnt(o, AntSmoothContactModel(), "ant_smooth"); }, {}, true});
     return all;
   }();
   return tasks;

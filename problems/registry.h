@@ -24,6 +24,10 @@ struct TaskInfo {
   std::string description;  // one line
   std::function<Problem(const TaskOptions&)> make;  // builds the problem
   TaskReference reference = {};  // the continuous optimum's cost, if published
+  // False: the final time is the task's and the horizon sets the step (most tasks). True: the
+  // step is the task's and the horizon sets the final time; horizon continuation then extends
+  // the horizon rather than refining the grid (bench/cli/initialization.h).
+  bool fixed_time_step = false;
 };
 
 // All built-in tasks, in a fixed order.

@@ -23,6 +23,8 @@ struct TaskGrid {
 };
 // Throws InvalidProblemError("horizon", ...) for a negative horizon.
 TaskGrid ResolveTimeGrid(const TaskOptions& options, int default_horizon, double final_time);
+// The other kind of task: a fixed step, so a longer horizon means a later final time T·Δt.
+TaskGrid ResolveFixedStepGrid(const TaskOptions& options, int default_horizon, double time_step);
 
 // T copies of one stage (the same shared models): the common time-invariant case.
 std::vector<Stage> RepeatStage(const Stage& stage, int horizon);

@@ -3,6 +3,8 @@
 // equal to the unsharded run.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <atomic>
@@ -12,6 +14,7 @@
 
 #include "cli/atomic_file.h"
 #include "cli/benchmark_plan.h"
+#include "cli/horizon_extension.h"
 #include "cli/initialization.h"
 #include "cli/plan_runner.h"
 #include "cli/results_csv.h"
@@ -178,7 +181,7 @@ TEST(Cli, InitialisationStrategies) {
       SolveWithInitialization("pendulum", {100, Integrator::kRK4}, p, "ilqr", {}, Initialization::kContinuation);
   ASSERT_EQ(plain.status, SolveStatus::kConverged);
   ASSERT_EQ(continued.status, SolveStatus::kConverged) << continued.reason;
-  EXPECT_NE(continued.reason.find("[continuation T=50: converged in "), std::string::npos) << continued.reason;
+  EXPECT_NE(continued.reason.find("[continuation by refinement T=50: converged in "), std::string::npos) << continued.reason;
   EXPECT_EQ(continued.history.back().iteration, continued.iterations);
   EXPECT_NEAR(continued.cost, plain.cost, 1e-8 * plain.cost);
 }
@@ -198,6 +201,71 @@ TEST(Cli, ContinuationKeepsSingleShootingOnTheCoarseGridsSwingUp) {
   EXPECT_NEAR(continued.cost, plain.cost, 1e-6 * plain.cost);
   std::printf("cartpole T=800 ddp: plain %d iterations, continuation %d (J %.10g, %.10g)\n", plain.iterations,
               continued.iterations, plain.cost, continued.cost);
+}
+
+TEST(Cli, ExtensionKeepsTheShortSolutionAndHoldsItsEndWithAnLqTail) {
+  // cartpole_long has a fixed step: a 50-stage swing-up (2.5 s) seeds the 100-stage problem.
+  const tasks::TaskInfo& task = tasks::FindTask("cartpole_long");
+  ASSERT_TRUE(task.fixed_time_step);
+  const Problem shorter = task.make({50, Integrator::kRK4}), longer = task.make({100, Integrator::kRK4});
+  EXPECT_DOUBLE_EQ(shorter.time_step(), longer.time_step());
+  const SolveReport up = RunSolver("ilqr", shorter, {});
+  ASSERT_EQ(up.status, SolveStatus::kConverged) << up.reason;
+  ASSERT_LT(up.states.col(50).norm(), 0.2) << "the short swing-up should end near upright";
+  const Problem seeded = ExtendedStart(longer, up);
+  const Matrix& U = seeded.initial_controls();
+  const Matrix& X = seeded.initial_states();
+  ASSERT_EQ(U.cols(), 100);
+  ASSERT_EQ(X.cols(), 101);
+  EXPECT_EQ(U.leftCols(50), up.controls);
+  EXPECT_EQ(X.leftCols(51), up.states);
+  // The tail is a rollout of its controls ...
+  Vector next(4);
+  for (int t = 50; t < 100; ++t) {
+    longer.dynamics(t).Evaluate(X.col(t), U.col(t), seeded.nominal_theta(), next);
+    EXPECT_LT((next - X.col(t + 1)).norm(), 1e-12) << "stage " << t;
+  }
+  // ... whose feedback keeps the pole up for the new 2.5 s; holding the last control open loop
+  // lets it fall (the upright pole is unstable).
+  double tail_angle = 0.0, open_loop_angle = 0.0;
+  Vector x = up.states.col(50);
+  for (int t = 50; t < 100; ++t) {
+    tail_angle = std::max(tail_angle, std::abs(X(1, t + 1)));
+    longer.dynamics(t).Evaluate(x, up.controls.col(49), seeded.nominal_theta(), next);
+    x = next;
+    open_loop_angle = std::max(open_loop_angle, std::abs(x(1)));
+  }
+  EXPECT_LT(tail_angle, 0.2);
+  EXPECT_GT(open_loop_angle, 1.0);
+  // Seeded this way the longer problem takes a fraction of the iterations it takes from u = 0
+  // (23 against 137), to the same optimum.
+  const SolveReport extended = RunSolver("ilqr", seeded, {}), from_zero = RunSolver("ilqr", longer, {});
+  ASSERT_EQ(extended.status, SolveStatus::kConverged) << extended.reason;
+  ASSERT_EQ(from_zero.status, SolveStatus::kConverged) << from_zero.reason;
+  EXPECT_NEAR(extended.cost, from_zero.cost, 1e-8 * from_zero.cost);
+  EXPECT_LT(3 * extended.iterations, from_zero.iterations);
+  EXPECT_THROW(ExtendedStart(shorter, up), InvalidProblemError);  // not longer
+}
+
+TEST(Cli, ExtensionSolvesTheLongHorizonWhereTheTasksGuessTakesHundreds) {
+  // cartpole_long at T = 400 (20 s): from u = 0 the swing-up appears at the end of the horizon and
+  // moves earlier by about a stage per iteration (DDP stops at its 500 iterations, the SQP needs
+  // 425); by extension from T = 50 DDP converges in about 110, the SQP in about 45, at the optimum
+  // iLQR reaches from u = 0 in 434 (an independent path to the same J).
+  const tasks::TaskInfo& task = tasks::FindTask("cartpole_long");
+  const tasks::TaskOptions options{400, Integrator::kRK4};
+  const Problem p = task.make(options);
+  const SolveReport reference = SolveWithInitialization("cartpole_long", options, p, "ilqr", {}, Initialization::kTask);
+  ASSERT_EQ(reference.status, SolveStatus::kConverged) << reference.reason;
+  for (const std::string solver : {"ddp", "sqp-fixed-theta"}) {
+    const SolveReport extended = SolveWithInitialization("cartpole_long", options, p, solver, {}, Initialization::kContinuation);
+    ASSERT_EQ(extended.status, SolveStatus::kConverged) << solver << ": " << extended.reason;
+    EXPECT_NE(extended.reason.find("[continuation by extension T=50: converged in "), std::string::npos) << extended.reason;
+    EXPECT_NEAR(extended.cost, reference.cost, 1e-6 * reference.cost) << solver;
+    EXPECT_LT(extended.iterations, 200) << solver;
+    std::printf("cartpole_long T=400 %s: by extension %d iterations, J %.10g (iLQR from u = 0: %d, J %.10g)\n",
+                solver.c_str(), extended.iterations, extended.cost, reference.iterations, reference.cost);
+  }
 }
 
 std::string TempPath(const std::string& name) {

@@ -236,15 +236,13 @@ TEST(TaskRegistry, BuildsEveryTaskAndRejectsUnknownNames) {
     EXPECT_GT(p.time_step(), 0.0);
     const Problem longer = task.make({2 * p.horizon(), Integrator::kExplicitEuler});
     EXPECT_EQ(longer.horizon(), 2 * p.horizon());
-    // A longer horizon keeps the final time (finer steps) — except the ant, whose stage is a
-    // fixed number of MuJoCo steps (a physics engine's step is its own), and the estimation
-    // windows, whose horizon is the window's length at a fixed step (alpha_pinene's span is
-    // its data's, as those of the other COPS rate fits).
-    const bool data_span = task.name == "alpha_pinene" || task.name == "gas_oil" || task.name == "methanol" ||
-                           task.name == "marine";
-    if (p.least_squares_window() && !data_span) {
+    // A longer horizon keeps the final time (finer steps; the COPS rate fits span their data), or,
+    // on the tasks that say their step is fixed (cartpole_long, the estimation windows, whose
+    // horizon is the window's length, the ant, whose stage is a fixed number of MuJoCo steps),
+    // the step: continuation relies on which.
+    if (task.fixed_time_step) {
       EXPECT_EQ(longer.time_step(), p.time_step());
-    } else if (task.name.rfind("ant", 0) != 0) {  // ant, ant_soft, ant_smooth
+    } else {
       EXPECT_NEAR(longer.time_step() * longer.horizon(), p.time_step() * p.horizon(), 1e-9 * p.time_step() * p.horizon());
     }
   }

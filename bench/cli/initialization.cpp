@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "benchmark_plan.h"
+#include "horizon_extension.h"
 #include "problems/registry.h"
 
 namespace ocp::bench {
@@ -58,6 +59,7 @@ SolveReport SolveWithInitialization(const std::string& task, const tasks::TaskOp
                                     const std::string& solver, const SolverSettings& settings, Initialization init) {
   if (init == Initialization::kTask) return RunSolver(solver, problem, settings);
   const std::vector<int> grids = ContinuationHorizons(problem.horizon());
+  const bool extend = tasks::FindTask(task).fixed_time_step;  // else refine
   SolveReport total, level;
   int iterations = 0, outer = 0, evaluations = 0, fallbacks = 0;
   double time_offset = 0.0;
@@ -70,7 +72,7 @@ SolveReport SolveWithInitialization(const std::string& task, const tasks::TaskOp
     // A previous grid's answer seeds this one if it is a finite iterate; else the task's guess.
     const bool seeded = g > 0 && level.usable() && level.controls.allFinite() && level.theta.allFinite() &&
                         (level.states.size() == 0 || level.states.allFinite());
-    if (seeded) grid = ResampledStart(grid, level);
+    if (seeded) grid = extend ? ExtendedStart(grid, level) : ResampledStart(grid, level);
     level = RunSolver(solver, grid, settings);
     iterations += level.iterations;
     outer += level.outer_iterations;
@@ -97,7 +99,7 @@ SolveReport SolveWithInitialization(const std::string& task, const tasks::TaskOp
   total.fallback_iterations = fallbacks;
   total.timing = timing;
   total.history = std::move(history);
-  total.reason = level.reason + " [continuation " + path + "]";
+  total.reason = level.reason + " [continuation by " + (extend ? "extension " : "refinement ") + path + "]";
   return total;
 }
 

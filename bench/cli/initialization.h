@@ -1,12 +1,18 @@
 // Initialisation strategies of the benchmark protocol. Each is applied identically to every
 // solver of a run, so that a comparison stays fair, and the result row records it (variant).
 //   task          the task's own guess: its controls and θ, states by their rollout (default).
-//   continuation  grid continuation: solve the task on a coarse grid (the same final time, T/2^k
-//                 stages, the coarsest with at least kMinContinuationHorizon), then each finer
-//                 grid from the previous solution resampled (controls piecewise constant in time,
-//                 states linearly, θ carried), up to T. The report is the last grid's, with the
-//                 iterations, evaluations and times of every grid summed: the cost of the whole
-//                 strategy, not of its last solve.
+//   continuation  horizon continuation: solve the task with T/2^k stages (the fewest with at
+//                 least kMinContinuationHorizon), then with twice as many from that solution, up
+//                 to T. Two kinds, by the task (TaskInfo::fixed_time_step):
+//                 - refinement (a task whose final time is fixed, most of them): the same final
+//                   time on a coarser grid, the solution resampled onto the finer one (controls
+//                   piecewise constant in time, states linearly, θ carried);
+//                 - extension (a task whose step is fixed, e.g. cartpole_long): a shorter final
+//                   time, the solution kept on its stages and the new ones seeded with a
+//                   stabilising LQ tail (horizon_extension.h).
+//                 The report is the last horizon's, with the iterations, evaluations and times of
+//                 every level summed: the cost of the whole strategy, not of its last solve; its
+//                 reason ends with the levels' path ("[continuation by extension T=50: ...]").
 #pragma once
 
 #include <string>
@@ -29,7 +35,8 @@ constexpr int kMinContinuationHorizon = 50;
 // The grids of a continuation to T, coarsest first, T last (just {T} if T/2 < the minimum).
 std::vector<int> ContinuationHorizons(int horizon);
 
-// The problem on a finer grid started from a solution on a coarser one (same final time).
+// The problem on a finer grid started from a solution on a coarser one (same final time);
+// ExtendedStart (horizon_extension.h) is the fixed-step counterpart.
 Problem ResampledStart(const Problem& fine, const SolveReport& coarse);
 
 // Solves `problem` (task `task` built with `options`) with the solver under the strategy.

@@ -48,13 +48,34 @@ runs:
     horizons: [50, 100, 200, 400, 800]
     solvers: [ddp-ms, ilqr-ms]
     set: [ddp-ms.linear_update=true, ilqr-ms.linear_update=true]
-  # Grid continuation (initialization.h) at the longest horizon, every solver from the same
-  # coarse-to-fine protocol; iterations and times are summed over the grids.
+  # Continuation (initialization.h) at the longest horizon, every solver from the same protocol:
+  # the cart-pole's final time is fixed, so its shorter horizons are coarser grids (refinement);
+  # iterations and times are summed over the levels.
   - task: cartpole
     horizon: 800
     init: continuation
     solvers: [ddp, ilqr, ilqr-ms, ipopt-fixed-theta, sqp-fixed-theta]
   - task: cartpole
+    horizon: 800
+    init: continuation
+    solvers: [ddp-ms, ilqr-ms]
+    set: [ddp-ms.linear_update=true, ilqr-ms.linear_update=true]
+  # The long-horizon case: the same swing-up at a fixed step (cartpole_long, 0.05 s), so T sets
+  # the final time (T = 800: 40 s). From u = 0 the swing-up appears at the horizon's end and moves
+  # earlier by about a stage per iteration; continuation here extends the horizon (T = 50, 100, ...,
+  # each seeded with the shorter solution and a stabilising LQ tail, initialization.h).
+  - task: cartpole_long
+    horizons: [100, 400, 800]
+    solvers: [ddp, ilqr, ipopt-fixed-theta, sqp-fixed-theta]
+  - task: cartpole_long
+    horizons: [100, 400, 800]
+    solvers: [ddp-ms, ilqr-ms]
+    set: [ddp-ms.linear_update=true, ilqr-ms.linear_update=true]
+  - task: cartpole_long
+    horizon: 800
+    init: continuation
+    solvers: [ddp, ilqr, ilqr-ms, ipopt-fixed-theta, sqp-fixed-theta]
+  - task: cartpole_long
     horizon: 800
     init: continuation
     solvers: [ddp-ms, ilqr-ms]
