@@ -38,6 +38,26 @@ void Check(const AdaptiveMpcScenario& s) {
   require(static_cast<bool>(s.success), "success", "a success test is required");
 }
 
+// The scenario's control guess within its bounds (zero where it gives none).
+Vector ControlGuess(const AdaptiveMpcScenario& s) {
+  const int nu = s.model->nu();
+  Vector guess = s.initial_control.size() == nu ? s.initial_control : Vector(Vector::Zero(nu));
+  if (s.control_bounds.size()) guess = guess.cwiseMax(s.control_bounds.lower).cwiseMin(s.control_bounds.upper);
+  return guess;
+}
+
+// The run's end, the same in closed and open loop: the terminal cost (on the plant's final θ) and
+// the last trace entry at x_T, the success test, and the final estimate's error.
+void FinishRun(const AdaptiveMpcScenario& s, const Matrix& X, const Matrix& Y, const Vector& theta_estimate,
+               const Vector& theta_plant, ClosedLoopResult& result) {
+  result.cost += s.terminal_cost->Evaluate(X.col(s.steps), Vector(), theta_plant);
+  result.trace.push_back({s.steps, s.steps * s.time_step, X.col(s.steps), Y.col(s.steps),
+                          Vector::Zero(s.model->nu()), theta_estimate, 0.0, 0.0, ""});
+  result.success = s.success(X);
+  result.final_theta_error = (theta_estimate - theta_plant).lpNorm<Eigen::Infinity>() /
+                             std::max(1e-12, theta_plant.lpNorm<Eigen::Infinity>());
+}
+
 }  // namespace
 
 std::string ControllerName(AdaptiveController c) {
@@ -66,9 +86,7 @@ ClosedLoopResult RunClosedLoop(const AdaptiveMpcScenario& s, AdaptiveController 
   X.col(0) = s.x0;
   Y.col(0) = s.x0 + noise(s.measurement_noise);
   // Warm start: the previous plan, shifted; at the start and after a failed plan, the guess.
-  Vector guess = s.initial_control.size() == nu ? s.initial_control : Vector(Vector::Zero(nu));
-  if (s.control_bounds.size()) guess = guess.cwiseMax(s.control_bounds.lower).cwiseMin(s.control_bounds.upper);
-  const Matrix cold_plan = guess.replicate(1, N);
+  const Matrix cold_plan = ControlGuess(s).replicate(1, N);
   Matrix plan = cold_plan;
   std::vector<double> solve_ms, estimation_ms;
   Vector estimated_window_start = s.x0;
@@ -266,12 +284,7 @@ ClosedLoopResult RunClosedLoop(const AdaptiveMpcScenario& s, AdaptiveController 
     result.cost += s.stage_cost->Evaluate(X.col(k), u, theta_plant);
     result.trace.push_back({k, k * s.time_step, X.col(k), Y.col(k), u, theta_hat, ms, 1e3 * estimation_s, status});
   }
-  result.cost += s.terminal_cost->Evaluate(X.col(s.steps), Vector(), theta_plant);
-  result.trace.push_back({s.steps, s.steps * s.time_step, X.col(s.steps), Y.col(s.steps), Vector::Zero(nu), theta_hat,
-                          0.0, 0.0, ""});
-  result.success = s.success(X);
-  result.final_theta_error =
-      (theta_hat - theta_plant).lpNorm<Eigen::Infinity>() / std::max(1e-12, theta_plant.lpNorm<Eigen::Infinity>());
+  FinishRun(s, X, Y, theta_hat, theta_plant, result);
   // From the run's midpoint, or once the window holds only data after a change of θ.
   const int judged_from = std::max(s.steps / 2, s.change_step >= 0 ? s.change_step + s.estimation_window : 0);
   for (const ClosedLoopStep& step : result.trace) {
@@ -301,7 +314,7 @@ ClosedLoopResult RunOpenLoop(const AdaptiveMpcScenario& s, AdaptiveController co
                                                 ControllerName(AdaptiveController::kOracle) + ")");
   }
   if (iterations < 1) throw InvalidProblemError("iterations", "must be >= 1, got " + std::to_string(iterations));
-  const int nx = s.model->nx(), nu = s.model->nu();
+  const int nx = s.model->nx();
   std::mt19937 rng(s.seed);
   std::normal_distribution<double> gauss(0.0, 1.0);
   const Vector theta = controller == AdaptiveController::kOracle ? s.theta_true : s.theta_initial;
@@ -309,8 +322,7 @@ ClosedLoopResult RunOpenLoop(const AdaptiveMpcScenario& s, AdaptiveController co
   result.scenario = s.name;
   result.controller = ControllerName(controller);
 
-  Vector guess = s.initial_control.size() == nu ? s.initial_control : Vector(Vector::Zero(nu));
-  if (s.control_bounds.size()) guess = guess.cwiseMax(s.control_bounds.lower).cwiseMin(s.control_bounds.upper);
+  const Vector guess = ControlGuess(s);
   ProblemDefinition def;
   def.name = s.name + "_open_loop_plan";
   def.stages.assign(s.steps, {s.model, s.stage_cost});
@@ -343,12 +355,7 @@ ClosedLoopResult RunOpenLoop(const AdaptiveMpcScenario& s, AdaptiveController co
                             k == 0 ? status : "open loop"});
   }
   const Vector& theta_end = s.change_step >= 0 ? s.theta_after : s.theta_true;
-  result.cost += s.terminal_cost->Evaluate(X.col(s.steps), Vector(), theta_end);
-  result.trace.push_back({s.steps, s.steps * s.time_step, X.col(s.steps), X.col(s.steps), Vector::Zero(nu), theta,
-                          0.0, 0.0, ""});
-  result.success = s.success(X);
-  result.final_theta_error =
-      (theta - theta_end).lpNorm<Eigen::Infinity>() / std::max(1e-12, theta_end.lpNorm<Eigen::Infinity>());
+  FinishRun(s, X, X, theta, theta_end, result);  // measurements play no part: the states stand in
   result.theta_error_second_half = result.final_theta_error;
   if (s.change_step >= 0) {  // before the change θ_true applied
     result.theta_error_second_half = std::max(result.theta_error_second_half,
