@@ -1,5 +1,6 @@
 #include "ocp/solve_report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -24,7 +25,24 @@ template <class M>
 bool AllFinite(const M& m) { return m.size() == 0 || m.allFinite(); }
 }  // namespace
 
+std::string IterationLimitProgress(const SolveReport& report) {
+  const std::vector<IterationRecord>& h = report.history;
+  if (h.size() < 2) return "";
+  const size_t span = std::min(h.size() - 1, std::max<size_t>(5, (h.size() - 1) / 10));
+  const IterationRecord& from = h[h.size() - 1 - span];
+  const IterationRecord& to = h.back();
+  if (!std::isfinite(from.cost) || !std::isfinite(to.cost)) return "";
+  const double change = (to.cost - from.cost) / std::max(1.0, std::abs(from.cost));
+  char line[200];
+  std::snprintf(line, sizeof line, "; over its last %d iterations the cost went %.8g -> %.8g (%+.2g relative)",
+                to.iteration - from.iteration, from.cost, to.cost, change);
+  return line;
+}
+
 void ApplyStatusRule(SolveReport* report) {
+  if (report->status == SolveStatus::kMaxIterations && report->reason.find(kIterationLimitProgressMark) == std::string::npos) {
+    report->reason += IterationLimitProgress(*report);
+  }
   if (!report->usable()) return;
   std::string broken;
   SolveStatus status = SolveStatus::kDiverged;

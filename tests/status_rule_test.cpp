@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "ocp/autodiff.h"
 #include "problems/lqr.h"
@@ -69,6 +70,39 @@ TEST(StatusRule, NonFiniteResultsAreNeverSolutions) {
   r.max_bound_violation = INFINITY;
   ApplyStatusRule(&r);
   EXPECT_EQ(r.status, SolveStatus::kNumericalFailure);
+}
+
+TEST(StatusRule, AnIterationLimitSaysHowTheCostWasMoving) {
+  SolveReport r = Finite(SolveStatus::kMaxIterations);
+  for (int k = 0; k <= 100; ++k) r.history.push_back({k, 0.0, 100.0 - 0.5 * k, 0.0, 0.0, 1.0, 0.0});
+  ApplyStatusRule(&r);
+  EXPECT_EQ(r.status, SolveStatus::kMaxIterations);
+  // The last tenth: iterations 90 → 100, J 55 → 50, a 9 % fall.
+  EXPECT_EQ(r.reason, "the solver's test held; over its last 10 iterations the cost went 55 -> 50 (-0.091 relative)");
+  ApplyStatusRule(&r);  // a nested solver's report is annotated once
+  EXPECT_EQ(r.reason.find(kIterationLimitProgressMark), r.reason.rfind(kIterationLimitProgressMark));
+  SolveReport converged = Finite(SolveStatus::kConverged);
+  converged.history = r.history;
+  ApplyStatusRule(&converged);
+  EXPECT_EQ(converged.reason, "the solver's test held");
+
+  // Every registered solver that stops at its limit says so with the note (the cart-pole from
+  // u = 0 in 3 iterations: no solver converges that fast).
+  const Problem cartpole = tasks::FindTask("cartpole").make({});
+  const SolverSettings three{{"max_iterations", "3"}};
+  int limited_runs = 0;
+  for (const SolverInfo& info : AllSolvers()) {
+    try {
+      ValidateSolverSettings(info.name, three);
+    } catch (const std::invalid_argument&) {
+      continue;  // a solver without that option
+    }
+    const SolveReport limited = RunSolver(info.name, cartpole, three);
+    if (limited.status != SolveStatus::kMaxIterations) continue;
+    ++limited_runs;
+    EXPECT_NE(limited.reason.find(kIterationLimitProgressMark), std::string::npos) << info.name << ": " << limited.reason;
+  }
+  EXPECT_GE(limited_runs, 8);  // ddp, ilqr, pddp, pddp-gn, their -ms forms, ipopt, sqp at least
 }
 
 // ℓ = √(-1 - x₀²): NaN at every point, with NaN derivatives.

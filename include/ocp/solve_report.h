@@ -73,7 +73,15 @@ struct SolveReport {
 // a finite cost and a finite iterate (states, controls, θ), else it becomes `diverged`; a
 // `converged` one also needs a finite stationarity, defect and bound violation, else it becomes
 // `numerical_failure`. The reason names the rule that failed, then the solver's own words.
-// (Whether the solver's convergence test itself is sound is each solver's job.)
+// (Whether the solver's convergence test itself is sound is each solver's job.) A report stopped
+// by its iteration limit also gets IterationLimitProgress appended to its reason (once: a nested
+// solver's report is not annotated twice), so that a crawl can be told from a stall.
 void ApplyStatusRule(SolveReport* report);
+
+// "; over its last N iterations the cost went A -> B (±r relative)": the cost's change over the
+// last tenth of the recorded history (at least 5 iterations), relative to max(1, |A|); empty with
+// fewer than two records or a non-finite cost.
+std::string IterationLimitProgress(const SolveReport& report);
+inline constexpr const char* kIterationLimitProgressMark = "iterations the cost went";
 
 }  // namespace ocp
