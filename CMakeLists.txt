@@ -65,6 +65,7 @@ add_library(ocp
   src/switching_time.cpp
   src/time_grid.cpp
   src/transcription_form.cpp
+  src/warm_start.cpp
 )
 add_library(ocpbench::ocp ALIAS ocp)
 target_include_directories(ocp PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

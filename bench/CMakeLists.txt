@@ -4,7 +4,7 @@ string(TOUPPER "${CMAKE_BUILD_TYPE}" OCP_BUILD_TYPE_UPPER)
 set(OCPBENCH_FLAGS_TEXT "${CMAKE_BUILD_TYPE} ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${OCP_BUILD_TYPE_UPPER}}")
 string(STRIP "${OCPBENCH_FLAGS_TEXT}" OCPBENCH_FLAGS_TEXT)
 configure_file(cli/build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.h @ONLY)
-add_library(ocpbench_cli STATIC cli/atomic_file.cpp cli/benchmark_plan.cpp cli/convergence_study.cpp cli/horizon_extension.cpp cli/initialization.cpp cli/plan_runner.cpp cli/results_csv.cpp cli/shard_merge.cpp)
+add_library(ocpbench_cli STATIC cli/atomic_file.cpp cli/benchmark_plan.cpp cli/convergence_study.cpp cli/initialization.cpp cli/plan_runner.cpp cli/results_csv.cpp cli/shard_merge.cpp)
 target_include_directories(ocpbench_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(ocpbench_cli PUBLIC ocp_tasks ocp_solvers PRIVATE ocp_warnings)
 

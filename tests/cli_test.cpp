@@ -14,11 +14,11 @@
 
 #include "cli/atomic_file.h"
 #include "cli/benchmark_plan.h"
-#include "cli/horizon_extension.h"
 #include "cli/initialization.h"
 #include "cli/plan_runner.h"
 #include "cli/results_csv.h"
 #include "cli/shard_merge.h"
+#include "ocp/warm_start.h"
 #include "problems/registry.h"
 
 namespace ocp::bench {

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "benchmark_plan.h"
-#include "horizon_extension.h"
+#include "ocp/warm_start.h"
 #include "problems/registry.h"
 
 namespace ocp::bench {
@@ -24,35 +24,6 @@ std::vector<int> ContinuationHorizons(int horizon) {
   while (grids.back() / 2 >= kMinContinuationHorizon) grids.push_back(grids.back() / 2);
   std::reverse(grids.begin(), grids.end());
   return grids;
-}
-
-Problem ResampledStart(const Problem& fine, const SolveReport& coarse) {
-  ProblemDefinition d = fine.definition();
-  const int Tf = fine.horizon(), Tc = static_cast<int>(coarse.controls.cols());
-  // Controls: the coarse stage whose interval holds the fine stage's midpoint.
-  d.initial_controls.resize(fine.nu(), Tf);
-  for (int t = 0; t < Tf; ++t) {
-    const int c = std::min(Tc - 1, static_cast<int>((t + 0.5) * Tc / Tf));
-    d.initial_controls.col(t) = coarse.controls.col(c);
-  }
-  for (int t = 0; t < Tf; ++t) {  // within this grid's bounds (per-stage bounds may differ)
-    const Bounds& b = fine.control_bounds(t);
-    d.initial_controls.col(t) = d.initial_controls.col(t).cwiseMax(b.lower).cwiseMin(b.upper);
-  }
-  // States: linear in time between the coarse nodes.
-  if (coarse.states.cols() == Tc + 1) {
-    d.initial_states.resize(fine.nx(), Tf + 1);
-    for (int t = 0; t <= Tf; ++t) {
-      const double s = static_cast<double>(t) * Tc / Tf;
-      const int i = std::min(Tc - 1, static_cast<int>(std::floor(s)));
-      const double a = s - i;
-      d.initial_states.col(t) = (1.0 - a) * coarse.states.col(i) + a * coarse.states.col(i + 1);
-    }
-  }
-  if (coarse.theta.size() == fine.np()) {
-    d.theta = coarse.theta.cwiseMax(fine.theta_bounds().lower).cwiseMin(fine.theta_bounds().upper);
-  }
-  return Problem(std::move(d));
 }
 
 SolveReport SolveWithInitialization(const std::string& task, const tasks::TaskOptions& options, const Problem& problem,

@@ -9,7 +9,8 @@
 //                   piecewise constant in time, states linearly, θ carried);
 //                 - extension (a task whose step is fixed, e.g. cartpole_long): a shorter final
 //                   time, the solution kept on its stages and the new ones seeded with a
-//                   stabilising LQ tail (horizon_extension.h).
+//                   stabilising LQ tail.
+//                 (The two seeding steps are ResampledStart and ExtendedStart, <ocp/warm_start.h>.)
 //                 The report is the last horizon's, with the iterations, evaluations and times of
 //                 every level summed: the cost of the whole strategy, not of its last solve; its
 //                 reason ends with the levels' path ("[continuation by extension T=50: ...]").
@@ -34,10 +35,6 @@ std::string InitializationName(Initialization init);
 constexpr int kMinContinuationHorizon = 50;
 // The grids of a continuation to T, coarsest first, T last (just {T} if T/2 < the minimum).
 std::vector<int> ContinuationHorizons(int horizon);
-
-// The problem on a finer grid started from a solution on a coarser one (same final time);
-// ExtendedStart (horizon_extension.h) is the fixed-step counterpart.
-Problem ResampledStart(const Problem& fine, const SolveReport& coarse);
 
 // Solves `problem` (task `task` built with `options`) with the solver under the strategy.
 SolveReport SolveWithInitialization(const std::string& task, const tasks::TaskOptions& options, const Problem& problem,

@@ -9,6 +9,7 @@
 #include <ocp/solvers/ipopt_solver.h>
 #include <ocp/solvers/pddp_solver.h>
 #include <ocp/tasks/registry.h>
+#include <ocp/warm_start.h>
 
 struct MassSpring {
   static constexpr int kNx = 2, kNu = 1, kNp = 1;
@@ -49,9 +50,15 @@ int main() {
   // Solve it with PDDP (stiffness free) and with Ipopt on the transcription: same optimum.
   const ocp::SolveReport pddp = ocp::PddpSolver(problem).Solve();
   const ocp::SolveReport ipopt = ocp::IpoptSolver(problem).Solve();
-  std::printf("%s\n%s\n", pddp.BriefReport().c_str(), ipopt.BriefReport().c_str());
+  // Twice the horizon at the same step, seeded with that solution and its LQ tail.
+  ocp::ProblemDefinition longer_def = def;
+  longer_def.stages.assign(40, ocp::Stage{dynamics, cost});
+  const ocp::SolveReport longer = ocp::PddpSolver(ocp::ExtendedStart(ocp::Problem(longer_def), pddp)).Solve();
+  std::printf("%s\n%s\nT=40 from the T=20 solution: %s\n", pddp.BriefReport().c_str(), ipopt.BriefReport().c_str(),
+              longer.BriefReport().c_str());
   const bool ok = check.first_order_error < 1e-6 && check.second_order_error < 1e-4 &&
                   ocp::tasks::AllTasks().size() >= 5 && pddp.status == ocp::SolveStatus::kConverged &&
-                  ipopt.status == ocp::SolveStatus::kConverged && std::abs(pddp.cost - ipopt.cost) < 1e-6 * pddp.cost;
+                  ipopt.status == ocp::SolveStatus::kConverged && std::abs(pddp.cost - ipopt.cost) < 1e-6 * pddp.cost &&
+                  longer.status == ocp::SolveStatus::kConverged;
   return ok ? 0 : 1;
 }

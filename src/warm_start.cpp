@@ -1,11 +1,13 @@
-#include "horizon_extension.h"
+#include "ocp/warm_start.h"
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include <Eigen/Cholesky>
 
-namespace ocp::bench {
+namespace ocp {
 
 namespace {
 
@@ -47,6 +49,35 @@ TailFeedback LqTail(const Matrix& A, const Matrix& B, const Vector& d, const Mat
 Vector Clamp(const Vector& u, const Bounds& b) { return u.cwiseMax(b.lower).cwiseMin(b.upper); }
 
 }  // namespace
+
+Problem ResampledStart(const Problem& fine, const SolveReport& coarse) {
+  ProblemDefinition d = fine.definition();
+  const int Tf = fine.horizon(), Tc = static_cast<int>(coarse.controls.cols());
+  // Controls: the coarse stage whose interval holds the fine stage's midpoint.
+  d.initial_controls.resize(fine.nu(), Tf);
+  for (int t = 0; t < Tf; ++t) {
+    const int c = std::min(Tc - 1, static_cast<int>((t + 0.5) * Tc / Tf));
+    d.initial_controls.col(t) = coarse.controls.col(c);
+  }
+  for (int t = 0; t < Tf; ++t) {  // within this grid's bounds (per-stage bounds may differ)
+    const Bounds& b = fine.control_bounds(t);
+    d.initial_controls.col(t) = d.initial_controls.col(t).cwiseMax(b.lower).cwiseMin(b.upper);
+  }
+  // States: linear in time between the coarse nodes.
+  if (coarse.states.cols() == Tc + 1) {
+    d.initial_states.resize(fine.nx(), Tf + 1);
+    for (int t = 0; t <= Tf; ++t) {
+      const double s = static_cast<double>(t) * Tc / Tf;
+      const int i = std::min(Tc - 1, static_cast<int>(std::floor(s)));
+      const double a = s - i;
+      d.initial_states.col(t) = (1.0 - a) * coarse.states.col(i) + a * coarse.states.col(i + 1);
+    }
+  }
+  if (coarse.theta.size() == fine.np()) {
+    d.theta = coarse.theta.cwiseMax(fine.theta_bounds().lower).cwiseMin(fine.theta_bounds().upper);
+  }
+  return Problem(std::move(d));
+}
 
 Problem ExtendedStart(const Problem& longer, const SolveReport& shorter) {
   const int nx = longer.nx(), nu = longer.nu(), Tl = longer.horizon();
@@ -99,4 +130,4 @@ Problem ExtendedStart(const Problem& longer, const SolveReport& shorter) {
   return Problem(std::move(d));
 }
 
-}  // namespace ocp::bench
+}  // namespace ocp
