@@ -31,7 +31,8 @@ TailFeedback LqTail(const Matrix& A, const Matrix& B, const Vector& d, const Mat
     const Matrix Qxx = H.topLeftCorner(nx, nx) + A.transpose() * P * A;
     Matrix Quu = H.bottomRightCorner(nu, nu) + B.transpose() * P * B;
     const Matrix Qux = H.bottomLeftCorner(nu, nx) + B.transpose() * P * A;
-    // A cost that is not convex in u here gets the least shift that makes Q_uu positive definite.
+    // A cost that is not convex in u here: Q_uu shifted by 1e-8·(1 + ‖Q_uu‖)·10^k, the first k
+    // that makes it positive definite.
     Eigen::LLT<Matrix> llt(Quu);
     for (double mu = 1e-8 * (1.0 + Quu.norm()); llt.info() != Eigen::Success && mu < 1e8; mu *= 10.0) {
       llt.compute(Quu + mu * Matrix::Identity(nu, nu));
@@ -46,12 +47,19 @@ TailFeedback LqTail(const Matrix& A, const Matrix& B, const Vector& d, const Mat
   return tail;
 }
 
-Vector Clamp(const Vector& u, const Bounds& b) { return u.cwiseMax(b.lower).cwiseMin(b.upper); }
+Vector Clamp(const Vector& v, const Bounds& b) { return v.cwiseMax(b.lower).cwiseMin(b.upper); }
+
+// The target's definition with the solution's θ, within the target's bounds (if the sizes agree).
+ProblemDefinition WithCarriedTheta(const Problem& target, const SolveReport& solution) {
+  ProblemDefinition d = target.definition();
+  if (solution.theta.size() == target.np()) d.theta = Clamp(solution.theta, target.theta_bounds());
+  return d;
+}
 
 }  // namespace
 
 Problem ResampledStart(const Problem& fine, const SolveReport& coarse) {
-  ProblemDefinition d = fine.definition();
+  ProblemDefinition d = WithCarriedTheta(fine, coarse);
   const int Tf = fine.horizon(), Tc = static_cast<int>(coarse.controls.cols());
   // Controls: the coarse stage whose interval holds the fine stage's midpoint.
   d.initial_controls.resize(fine.nu(), Tf);
@@ -60,8 +68,7 @@ Problem ResampledStart(const Problem& fine, const SolveReport& coarse) {
     d.initial_controls.col(t) = coarse.controls.col(c);
   }
   for (int t = 0; t < Tf; ++t) {  // within this grid's bounds (per-stage bounds may differ)
-    const Bounds& b = fine.control_bounds(t);
-    d.initial_controls.col(t) = d.initial_controls.col(t).cwiseMax(b.lower).cwiseMin(b.upper);
+    d.initial_controls.col(t) = Clamp(d.initial_controls.col(t), fine.control_bounds(t));
   }
   // States: linear in time between the coarse nodes.
   if (coarse.states.cols() == Tc + 1) {
@@ -72,9 +79,6 @@ Problem ResampledStart(const Problem& fine, const SolveReport& coarse) {
       const double a = s - i;
       d.initial_states.col(t) = (1.0 - a) * coarse.states.col(i) + a * coarse.states.col(i + 1);
     }
-  }
-  if (coarse.theta.size() == fine.np()) {
-    d.theta = coarse.theta.cwiseMax(fine.theta_bounds().lower).cwiseMin(fine.theta_bounds().upper);
   }
   return Problem(std::move(d));
 }
@@ -87,10 +91,7 @@ Problem ExtendedStart(const Problem& longer, const SolveReport& shorter) {
                                              " stages with nu = " + std::to_string(nu) + " controls, got " +
                                              std::to_string(shorter.controls.rows()) + " x " + std::to_string(Ts));
   }
-  ProblemDefinition d = longer.definition();
-  if (shorter.theta.size() == longer.np()) {
-    d.theta = shorter.theta.cwiseMax(longer.theta_bounds().lower).cwiseMin(longer.theta_bounds().upper);
-  }
+  ProblemDefinition d = WithCarriedTheta(longer, shorter);
   const Vector& theta = d.theta;
 
   Matrix U(nu, Tl), X(nx, Tl + 1);

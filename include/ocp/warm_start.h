@@ -16,8 +16,8 @@
 // weight), whose affine feedback u_t = ū + k_t + K_t (x_t - x̄) is rolled out through the nonlinear
 // dynamics and clamped to the control bounds. At an equilibrium (a swing-up's upright end) it
 // holds it; elsewhere it is the LQ model's best continuation. A stage cost not convex in u there
-// gets the least shift of Q_uu that makes it positive definite; a tail whose rollout leaves the
-// finite numbers holds (x̄, ū) from there on.
+// gets the first shift of Q_uu in a ×10 ladder that makes it positive definite; a tail whose
+// rollout leaves the finite numbers holds (x̄, ū) from there on.
 #pragma once
 
 #include "ocp/problem.h"
