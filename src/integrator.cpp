@@ -26,4 +26,8 @@ void ValidateIntegrator(Integrator integrator) {
   }
 }
 
+void ValidateIntegratorSteps(int steps) {
+  if (steps < 1) throw InvalidProblemError("integrator_steps", "must be >= 1, got " + std::to_string(steps));
+}
+
 }  // namespace ocp

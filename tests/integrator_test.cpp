@@ -69,6 +69,40 @@ TEST_F(IntegratorTest, Rk4IsFourthOrderAndEulerFirstOrder) {
   EXPECT_NEAR(euler_ratio, 2.0, 0.2);
 }
 
+// A stage of `steps` steps is those steps chained: the value, and (the chain rule through the
+// automatic derivatives) the Jacobian as the product of the shorter steps' Jacobians.
+TEST_F(IntegratorTest, StepsPerStageAreThatManyShorterStepsChained) {
+  for (Integrator rule : {Integrator::kExplicitEuler, Integrator::kRK4}) {
+    const AutoDiffDynamics<Discretized<PendulumDynamics>> stage({f, rule, dt, 3});
+    const AutoDiffDynamics<Discretized<PendulumDynamics>> step({f, rule, dt / 3});
+    Vector next(2), state = x;
+    Matrix stage_jacobian(2, 6), step_jacobian(2, 6);
+    stage.Jacobian(x, u, p, next, stage_jacobian);
+    // d x_k / d(x_0, u, θ), carried along the three steps.
+    Matrix chained = Matrix::Zero(2, 6);
+    chained.leftCols(2).setIdentity();
+    for (int k = 0; k < 3; ++k) {
+      Vector stepped(2);
+      step.Jacobian(state, u, p, stepped, step_jacobian);
+      Matrix carried = step_jacobian.leftCols(2) * chained;
+      carried.rightCols(4) += step_jacobian.rightCols(4);
+      chained = carried;
+      state = stepped;
+    }
+    EXPECT_LT((next - state).cwiseAbs().maxCoeff(), 1e-15) << IntegratorName(rule);
+    EXPECT_LT((stage_jacobian - chained).cwiseAbs().maxCoeff(), 1e-14) << IntegratorName(rule);
+  }
+  // And it is more accurate than one step of the stage: RK4's error falls by about 3^4.
+  const AutoDiffDynamics<Discretized<PendulumDynamics>> one({f, Integrator::kRK4, 0.1});
+  const AutoDiffDynamics<Discretized<PendulumDynamics>> three({f, Integrator::kRK4, 0.1, 3});
+  const AutoDiffDynamics<Discretized<PendulumDynamics>> fine({f, Integrator::kRK4, 0.1, 600});
+  Vector a(2), b(2), reference(2);
+  one.Evaluate(x, u, p, a);
+  three.Evaluate(x, u, p, b);
+  fine.Evaluate(x, u, p, reference);
+  EXPECT_NEAR((a - reference).norm() / (b - reference).norm(), 81.0, 25.0);
+}
+
 TEST(IntegratorNames, RoundTripAndRejectUnknown) {
   for (Integrator i : {Integrator::kExplicitEuler, Integrator::kRK4}) EXPECT_EQ(ParseIntegrator(IntegratorName(i)), i);
   try {
@@ -83,6 +117,12 @@ TEST(IntegratorNames, RoundTripAndRejectUnknown) {
                InvalidProblemError);
   EXPECT_THROW((Discretized<PendulumDynamics>(PendulumDynamics{}, Integrator::kRK4, 0.0)), InvalidProblemError);
   EXPECT_THROW((Discretized<PendulumDynamics>(PendulumDynamics{}, Integrator::kRK4, NAN)), InvalidProblemError);
+  try {
+    Discretized<PendulumDynamics>(PendulumDynamics{}, Integrator::kRK4, 0.1, 0);
+    FAIL() << "zero steps per stage were accepted";
+  } catch (const InvalidProblemError& e) {
+    EXPECT_EQ(e.field(), "integrator_steps");
+  }
 }
 
 TEST(LqrTask, MapIsExactlyAxPlusBu) {

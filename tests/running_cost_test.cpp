@@ -105,6 +105,30 @@ TEST(RunningCost, DerivativesMatchFiniteDifferences) {
   }
 }
 
+// With several integrator steps per stage the cost is still the rule applied to a cost state,
+// integrated in as many steps; the state is the dynamics' (Discretized with the same steps).
+TEST(RunningCost, StepsPerStageIntegrateTheCostStateInAsManySteps) {
+  const double x[3] = {0.7, -1.3, 0.0}, u[1] = {0.4};
+  for (Integrator integrator : {Integrator::kExplicitEuler, Integrator::kRK4}) {
+    double augmented_next[3], next[2];
+    IntegrateSteps(PendulumWithCostState{}, integrator, 0.3, 4, x, u, kTheta.data(), augmented_next);
+    Discretized<PendulumDynamics>(PendulumDynamics{}, integrator, 0.3, 4)(x, u, kTheta.data(), next);
+    const double integrated =
+        IntegrateRunningCostSteps(PendulumDynamics{}, PendulumEffort{}, integrator, 0.3, 4, x, u, kTheta.data());
+    EXPECT_NEAR(integrated, augmented_next[2], 1e-14 * std::abs(augmented_next[2])) << IntegratorName(integrator);
+    EXPECT_NEAR(next[0], augmented_next[0], 1e-15);
+    EXPECT_NEAR(next[1], augmented_next[1], 1e-15);
+    const auto cost = MakeIntegratedRunningCost(PendulumDynamics{}, PendulumEffort{}, integrator, 0.3, 4);
+    const Vector xv = (Vector(2) << 0.7, -1.3).finished(), uv = Vector::Constant(1, 0.4);
+    EXPECT_NEAR(cost->Evaluate(xv, uv, kTheta), integrated, 1e-15 * std::abs(integrated));
+    const DerivativeCheckResult check = CheckCostDerivatives(*cost, xv, uv, kTheta, ParameterScaledSteps(3, kTheta));
+    EXPECT_LT(check.first_order_error, 1e-7) << check.Summary();
+    EXPECT_LT(check.second_order_error, 1e-6) << check.Summary();
+  }
+  EXPECT_THROW(MakeIntegratedRunningCost(PendulumDynamics{}, PendulumEffort{}, Integrator::kRK4, 0.1, 0),
+               InvalidProblemError);
+}
+
 TEST(RunningCost, RejectsABadStepOrIntegratorByName) {
   try {
     MakeIntegratedRunningCost(PendulumDynamics{}, PendulumEffort{}, Integrator::kRK4, 0.0);

@@ -42,17 +42,20 @@
 
 namespace ocp {
 
-// A continuous model turned into a discrete map by a named integrator with a fixed step.
+// A continuous model turned into a discrete map by a named integrator over a stage of length
+// dt, in `steps` equal steps (1: one step per stage; integrator.h, IntegrateSteps).
 template <class ContinuousModel>
 struct Discretized {
   static constexpr int kNx = ContinuousModel::kNx;
   static constexpr int kNu = ContinuousModel::kNu;
   static constexpr int kNp = ContinuousModel::kNp;
 
-  // Throws InvalidProblemError for an unknown integrator or a step that is not finite and > 0.
-  Discretized(ContinuousModel model_in, Integrator integrator_in, double dt_in)
-      : model(std::move(model_in)), integrator(integrator_in), dt(dt_in) {
+  // Throws InvalidProblemError for an unknown integrator, a stage length that is not finite and
+  // > 0, or steps < 1.
+  Discretized(ContinuousModel model_in, Integrator integrator_in, double dt_in, int steps_in = 1)
+      : model(std::move(model_in)), integrator(integrator_in), dt(dt_in), steps(steps_in) {
     ValidateIntegrator(integrator);
+    ValidateIntegratorSteps(steps);
     if (!(std::isfinite(dt) && dt > 0.0)) {
       throw InvalidProblemError("time_step", "must be finite and > 0, got " + std::to_string(dt));
     }
@@ -60,12 +63,13 @@ struct Discretized {
 
   template <class T>
   void operator()(const T* x, const T* u, const T* p, T* x_next) const {
-    IntegrateStep(model, integrator, dt, x, u, p, x_next);
+    IntegrateSteps(model, integrator, dt, steps, x, u, p, x_next);
   }
 
   ContinuousModel model;  // ẋ = f(x, u; θ)
   Integrator integrator;  // the one-step rule
-  double dt;              // the step [s]
+  double dt;              // the stage's length [s]
+  int steps = 1;          // integrator steps per stage, each dt / steps
 };
 
 // The Jet kernels below (first derivatives) inline everything they call: the model, the
@@ -488,8 +492,8 @@ std::shared_ptr<const DynamicsModel> MakeAutoDiffDynamics(Map map) {
 }
 template <class ContinuousModel>
 std::shared_ptr<const DynamicsModel> MakeDiscretizedDynamics(ContinuousModel model, Integrator integrator,
-                                                             double dt) {
-  return MakeAutoDiffDynamics(Discretized<ContinuousModel>(std::move(model), integrator, dt));
+                                                             double dt, int steps = 1) {
+  return MakeAutoDiffDynamics(Discretized<ContinuousModel>(std::move(model), integrator, dt, steps));
 }
 template <class Cost>
 std::shared_ptr<const CostModel> MakeAutoDiffStageCost(Cost cost) {

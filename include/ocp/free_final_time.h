@@ -107,22 +107,24 @@ inline void CheckHorizon(int horizon) {
 }  // namespace free_final_time_internal
 
 // T stages over τ ∈ [0, 1] of dynamics f (physical time, parameters φ) and running cost ℓ, both
-// scaled by t_f: θ = (t_f, φ). Throws InvalidProblemError for T < 1 or a bad integrator.
+// scaled by t_f: θ = (t_f, φ), each stage integrated in `steps` steps (IntegrateSteps). Throws
+// InvalidProblemError for T < 1, steps < 1 or a bad integrator.
 template <class Dynamics, class Running>
-std::vector<Stage> FreeFinalTimeStages(const Dynamics& f, const Running& running, Integrator integrator, int horizon) {
+std::vector<Stage> FreeFinalTimeStages(const Dynamics& f, const Running& running, Integrator integrator, int horizon,
+                                       int steps = 1) {
   free_final_time_internal::CheckHorizon(horizon);
   const double dtau = 1.0 / horizon;
-  const Stage stage{MakeDiscretizedDynamics(FinalTimeScaled<Dynamics>{f}, integrator, dtau),
+  const Stage stage{MakeDiscretizedDynamics(FinalTimeScaled<Dynamics>{f}, integrator, dtau, steps),
                     MakeIntegratedRunningCost(FinalTimeScaled<Dynamics>{f}, FinalTimeScaledCost<Running>{running},
-                                              integrator, dtau)};
+                                              integrator, dtau, steps)};
   return std::vector<Stage>(horizon, stage);
 }
 // The same with no running cost (a Mayer problem: minimum time, a terminal objective).
 template <class Dynamics>
-std::vector<Stage> FreeFinalTimeStages(const Dynamics& f, Integrator integrator, int horizon) {
+std::vector<Stage> FreeFinalTimeStages(const Dynamics& f, Integrator integrator, int horizon, int steps = 1) {
   free_final_time_internal::CheckHorizon(horizon);
   using NoCost = free_final_time_internal::NoRunningCost<Dynamics::kNx, Dynamics::kNu, 1 + Dynamics::kNp>;
-  const Stage stage{MakeDiscretizedDynamics(FinalTimeScaled<Dynamics>{f}, integrator, 1.0 / horizon),
+  const Stage stage{MakeDiscretizedDynamics(FinalTimeScaled<Dynamics>{f}, integrator, 1.0 / horizon, steps),
                     MakeAutoDiffStageCost(NoCost{})};
   return std::vector<Stage>(horizon, stage);
 }

@@ -20,6 +20,8 @@ Integrator ParseIntegrator(const std::string& name);
 // Throws InvalidProblemError("integrator", ...) if the value is not one of the enumerators
 // (e.g. an integer cast from a configuration file).
 void ValidateIntegrator(Integrator integrator);
+// Throws InvalidProblemError("integrator_steps", ...) unless steps >= 1.
+void ValidateIntegratorSteps(int steps);
 
 // One step of `integrator` from time t0 with step dt on a continuous model that takes the time,
 // rhs(t, x, u, p, xdot) (t a double: times are known per stage), templated on the scalar. The RK4
@@ -104,6 +106,42 @@ T IntegrateRunningCost(const Model& f, const Running& running, Integrator integr
   return IntegrateRunningCostInTime<Model::kNx>(integrator_internal::IgnoringTime<Model>{f},
                                                 integrator_internal::IgnoringTime<Running>{running}, integrator, 0.0,
                                                 dt, x, u, p);
+}
+
+// `steps` steps of `integrator`, each of dt / steps, with u held over all of them: one stage of a
+// shooting grid integrated more finely than its control grid (acados' num_steps per shooting
+// interval). Where the optimiser moves the step itself (t_f as a parameter), a single coarse step
+// can be exploited: it gains "range" from the integration error rather than the physics.
+template <class Model, class T>
+void IntegrateSteps(const Model& f, Integrator integrator, double dt, int steps, const T* x, const T* u,
+                    const T* p, T* x_next) {
+  if (steps == 1) return IntegrateStep(f, integrator, dt, x, u, p, x_next);
+  std::array<T, Model::kNx> current, next;
+  for (int i = 0; i < Model::kNx; ++i) current[i] = x[i];
+  const double h = dt / steps;
+  for (int k = 0; k < steps; ++k) {
+    IntegrateStep(f, integrator, h, current.data(), u, p, next.data());
+    current = next;
+  }
+  for (int i = 0; i < Model::kNx; ++i) x_next[i] = current[i];
+}
+
+// ∫ ℓ over the same `steps` steps as IntegrateSteps: the sum of each step's IntegrateRunningCost,
+// the state advanced between them.
+template <class Model, class Running, class T>
+T IntegrateRunningCostSteps(const Model& f, const Running& running, Integrator integrator, double dt, int steps,
+                            const T* x, const T* u, const T* p) {
+  if (steps == 1) return IntegrateRunningCost(f, running, integrator, dt, x, u, p);
+  std::array<T, Model::kNx> current, next;
+  for (int i = 0; i < Model::kNx; ++i) current[i] = x[i];
+  const double h = dt / steps;
+  T sum = IntegrateRunningCost(f, running, integrator, h, current.data(), u, p);
+  for (int k = 1; k < steps; ++k) {
+    IntegrateStep(f, integrator, h, current.data(), u, p, next.data());
+    current = next;
+    sum += IntegrateRunningCost(f, running, integrator, h, current.data(), u, p);
+  }
+  return sum;
 }
 
 }  // namespace ocp

@@ -29,10 +29,12 @@ struct IntegratedRunningCost {
                 "the running cost and the dynamics it is integrated along take the same x, u and θ");
   static constexpr int kNx = Dynamics::kNx, kNu = Dynamics::kNu, kNp = Dynamics::kNp;
 
-  // Throws InvalidProblemError for an unknown integrator or a step that is not finite and > 0.
-  IntegratedRunningCost(Dynamics f_in, Running running_in, Integrator integrator_in, double dt_in)
-      : f(std::move(f_in)), running(std::move(running_in)), integrator(integrator_in), dt(dt_in) {
+  // Throws InvalidProblemError for an unknown integrator, a stage length that is not finite and
+  // > 0, or steps < 1.
+  IntegratedRunningCost(Dynamics f_in, Running running_in, Integrator integrator_in, double dt_in, int steps_in = 1)
+      : f(std::move(f_in)), running(std::move(running_in)), integrator(integrator_in), dt(dt_in), steps(steps_in) {
     ValidateIntegrator(integrator);
+    ValidateIntegratorSteps(steps);
     if (!(std::isfinite(dt) && dt > 0.0)) {
       throw InvalidProblemError("time_step", "must be finite and > 0, got " + std::to_string(dt));
     }
@@ -40,21 +42,23 @@ struct IntegratedRunningCost {
 
   template <class T>
   T operator()(const T* x, const T* u, const T* p) const {
-    return IntegrateRunningCost(f, running, integrator, dt, x, u, p);
+    return IntegrateRunningCostSteps(f, running, integrator, dt, steps, x, u, p);
   }
 
   Dynamics f;             // ẋ = f(x, u; θ), the model the state is integrated with
   Running running;        // ℓ(x, u; θ) per unit time
   Integrator integrator;  // the same rule as the dynamics'
-  double dt;              // the step [s]
+  double dt;              // the stage's length [s]
+  int steps = 1;          // the same steps per stage as the dynamics'
 };
 
-// The stage cost ∫_t^{t+dt} ℓ ds for a stage of dynamics MakeDiscretizedDynamics(f, integrator, dt).
+// The stage cost ∫_t^{t+dt} ℓ ds for a stage of dynamics MakeDiscretizedDynamics(f, integrator,
+// dt, steps).
 template <class Dynamics, class Running>
 std::shared_ptr<const CostModel> MakeIntegratedRunningCost(Dynamics f, Running running, Integrator integrator,
-                                                           double dt) {
+                                                           double dt, int steps = 1) {
   return MakeAutoDiffStageCost(
-      IntegratedRunningCost<Dynamics, Running>(std::move(f), std::move(running), integrator, dt));
+      IntegratedRunningCost<Dynamics, Running>(std::move(f), std::move(running), integrator, dt, steps));
 }
 
 }  // namespace ocp
