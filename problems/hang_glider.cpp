@@ -8,27 +8,6 @@
 namespace ocp::tasks {
 namespace {
 
-// In physical time (free_final_time.h scales it by t_f).
-struct GliderDynamics {
-  static constexpr int kNx = 4, kNu = 1, kNp = 0;
-  HangGliderConstants c;
-  template <class T>
-  void operator()(const T* x, const T* u, const T*, T* xdot) const {
-    using std::exp;
-    using std::sqrt;
-    const T r = (x[0] / c.thermal_radius - 2.5) * (x[0] / c.thermal_radius - 2.5);
-    const T updraft = c.updraft * (1.0 - r) * exp(-r);
-    const T vx = x[2], w = x[3] - updraft;
-    const T v2 = vx * vx + w * w, v = sqrt(v2);
-    const T dynamic_pressure = 0.5 * c.air_density * c.wing_area * v2;
-    const T lift = u[0] * dynamic_pressure;
-    const T drag = (c.drag_zero_lift + c.drag_induced * u[0] * u[0]) * dynamic_pressure;
-    xdot[0] = vx;
-    xdot[1] = x[3];
-    xdot[2] = (-lift * w - drag * vx) / (c.mass * v);
-    xdot[3] = (lift * vx - drag * w) / (c.mass * v) - c.gravity;
-  }
-};
 struct FinalGlide {
   static constexpr int kNc = 3, kNx = 4, kNp = 0;
   double y, vx, vy;
@@ -50,7 +29,13 @@ Problem MakeHangGlider(const TaskOptions& options) {
   def.state_names = {"range x [m]", "altitude y [m]", "horizontal speed [m/s]", "vertical speed [m/s]"};
   def.control_names = {"lift coefficient c_L [-]"};
   def.parameter_names = {"final time [s]"};
-  def.stages = FreeFinalTimeStages(GliderDynamics{c}, options.integrator, grid.horizon);
+  // The integrator's step is never coarser than the default grid's, t_f / 100: below it the
+  // optimiser, which sets the step through t_f, finds range in the integration error. Measured
+  // at T = 50 with one RK4 step per stage (≈ 2 s): Ipopt ran to a "range" of 4228 m (3000
+  // iterations, the speed 149 m/s in a final dive), PDDP-AL failed at 2695 m and the SQP's QPs
+  // broke down; with two steps per stage all three converge to 1247.24 m (1248.03 continuous).
+  const int steps = (c.default_horizon + grid.horizon - 1) / grid.horizon;
+  def.stages = FreeFinalTimeStages(HangGliderDynamics{c}, options.integrator, grid.horizon, steps);
   def.terminal_cost = MakeAutoDiffTerminalCost(MaximizeTerminalState<4, 1, 0>{});  // Φ = −x(t_f)
   def.terminal_constraint =
       MakeAutoDiffTerminalConstraint(TerminalConstraintOnPhysicalParameters<FinalGlide>{{c.y_final, c.vx, c.vy}});

@@ -7,13 +7,16 @@
 //   t_f free,  max x(t_f);  m = 100, g = 9.81, u_c = 2.5, r_0 = 100, c_0 = 0.034, k = 0.069662,
 //   S = 14, ρ = 1.13 (SI units).
 // Published: x(t_f) = 1248.03 m (Bulirsch et al.; the continuous problem). The RK4 grid here
-// gives 1247.696 (T = 100), 1247.955 (200), 1247.981 (400); at T = 50 it is too coarse for the
-// thermal and every solver fails.
+// gives 1247.696 (T = 100), 1247.955 (200), 1247.981 (400), and 1247.236 at T = 50, whose stages
+// are integrated in two RK4 steps each: below T = 100 every stage takes ceil(100 / T) steps, since
+// one step of t_f / 50 let every solver gain range from the integration error (hang_glider.cpp).
 // x = (x, y, v_x, v_y); θ = (t_f): normalised time τ ∈ [0, 1], the dynamics scaled by t_f, RK4,
 // T = 100 (chosen); Φ = −x(t_f), the final conditions a terminal equality. Initial guess: c_L = 1
 // and t_f = 100 s, a glide whose rollout every solver can start from (COPS starts from t_f = 1
 // with a state guess, a guess for the solvers whose states are variables only).
 #pragma once
+
+#include <cmath>
 
 #include "ocp/problem.h"
 #include "problems/task_options.h"
@@ -27,6 +30,28 @@ struct HangGliderConstants {
   double y0 = 1000.0, y_final = 900.0, vx = 13.23, vy = -1.288;  // v_x, v_y at both ends
   int default_horizon = 100;
   double published_range = 1248.03;  // [m], Bulirsch, Nerz, Pesch & von Stryk 1993
+};
+
+// ẋ = f(x, c_L) in physical time (free_final_time.h scales it by t_f).
+struct HangGliderDynamics {
+  static constexpr int kNx = 4, kNu = 1, kNp = 0;
+  HangGliderConstants c;
+  template <class T>
+  void operator()(const T* x, const T* u, const T*, T* xdot) const {
+    using std::exp;
+    using std::sqrt;
+    const T r = (x[0] / c.thermal_radius - 2.5) * (x[0] / c.thermal_radius - 2.5);
+    const T updraft = c.updraft * (1.0 - r) * exp(-r);
+    const T vx = x[2], w = x[3] - updraft;
+    const T v2 = vx * vx + w * w, v = sqrt(v2);
+    const T dynamic_pressure = 0.5 * c.air_density * c.wing_area * v2;
+    const T lift = u[0] * dynamic_pressure;
+    const T drag = (c.drag_zero_lift + c.drag_induced * u[0] * u[0]) * dynamic_pressure;
+    xdot[0] = vx;
+    xdot[1] = x[3];
+    xdot[2] = (-lift * w - drag * vx) / (c.mass * v);
+    xdot[3] = (lift * vx - drag * w) / (c.mass * v) - c.gravity;
+  }
 };
 
 Problem MakeHangGlider(const TaskOptions& options = {});

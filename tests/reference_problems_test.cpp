@@ -187,11 +187,13 @@ TEST(ReferenceProblems, GoddardRocketReachesTheCopsAltitude) {
 // Its cost is a terminal state, so with λ = 0 the SQP's first Hessian is zero; it failed here
 // (numerical failure after 52 iterations, the range run up to 7370 m) until it started from
 // Ipopt's least-squares multipliers. Ipopt, the SQP and PDDP-AL must agree at every grid, and the
-// range grow toward the published 1248.03 m, within 1e-4 of it at T = 400.
+// range grow toward the published 1248.03 m, within 1e-4 of it at T = 400. At T = 50, with one
+// RK4 step per stage, all three failed (Ipopt ran to a range of 4228 m on integration error);
+// its stages now take two steps each (hang_glider.h).
 TEST(ReferenceProblems, HangGliderRangeApproachesThePublishedValue) {
   const tasks::HangGliderConstants constants;
   double previous = 0.0;
-  for (int T : {100, 200, 400}) {
+  for (int T : {50, 100, 200, 400}) {
     const Problem p = tasks::MakeHangGlider({T});
     const SolveReport sqp = SqpSolver(p).Solve();
     const SolveReport al = AugmentedLagrangianSolver(p).Solve();

@@ -154,6 +154,11 @@ runs:
   # COPS' hang glider: range through a thermal, free final time, terminal conditions.
   - task: hang_glider
     solvers: [pddp-al, pddp-gn-al, ipopt, sqp]
+  # Half its grid: each stage integrated in two RK4 steps (one let every solver find range in
+  # the integration error: Ipopt ran to 4228 m, hang_glider.h).
+  - task: hang_glider
+    horizon: 50
+    solvers: [pddp-al, ipopt, sqp]
   # Control bounds and a singular arc.
   - task: catalyst_mixing
     solvers: [ddp, ilqr, ipopt, sqp]
