@@ -11,6 +11,8 @@
 #include "black_box_fixture.h"
 #include "estimation_fixtures.h"
 #include "ocp/autodiff.h"
+#include "ocp/free_final_time.h"
+#include "problems/hang_glider.h"
 #include "problems/lqr.h"
 #include "problems/pendulum.h"
 #include "problems/quadratic_costs.h"
@@ -171,6 +173,22 @@ TEST(Sqp, AFailedQpNamesWhereItsResidualsAreLargest) {
   EXPECT_NE(r.reason.find("dual residual"), std::string::npos) << r.reason;
   EXPECT_NE(r.reason.find("(largest: control 'acceleration [-]' at stage"), std::string::npos) << r.reason;
   EXPECT_NE(r.reason.find("bound of state 'position [-]' at stage"), std::string::npos) << r.reason;
+}
+
+// The hang glider at T = 50 with one RK4 step per stage (its task takes two since): the SQP's
+// steps ran into the integration error's spurious range, and a QP's iterate became NaN, which
+// its residual maxima read as 0 ("primal residual 0, ..., mean complementarity -nan"). A
+// non-finite QP iterate is now a failure that says so, with no NaN in the reason.
+TEST(Sqp, ANonFiniteQpIterateIsNamedNotReadAsZeroResiduals) {
+  ProblemDefinition def = tasks::MakeHangGlider({50}).definition();
+  def.stages = FreeFinalTimeStages(tasks::HangGliderDynamics{}, Integrator::kRK4, 50, 1);
+  const SolveReport r = SqpSolver(Problem(def)).Solve();
+  ASSERT_NE(r.status, SolveStatus::kConverged) << r.reason;
+  EXPECT_EQ(r.reason.find("nan"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("non-finite"), std::string::npos) << r.reason;
+  // Its own discretisation: converged, at Ipopt's optimum (reference_problems_test.cpp).
+  const SolveReport task = SqpSolver(tasks::MakeHangGlider({50})).Solve();
+  EXPECT_EQ(task.status, SolveStatus::kConverged) << task.reason;
 }
 
 TEST(Sqp, BadInputBecomesAStatus) {

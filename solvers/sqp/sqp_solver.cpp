@@ -307,6 +307,9 @@ SolveReport SqpSolver::SolveUnchecked(const Matrix& initial_controls, const Vect
   // Where they are largest: a constraint row, a variable, a bound pair (lower or upper).
   int qp_worst_primal = -1, qp_worst_dual = -1, qp_worst_pair = -1;
   bool qp_worst_pair_lower = true;
+  // The QP iteration at which its iterate became non-finite (-1: never). NaN residuals would
+  // otherwise read as 0 in the comparisons below and the report (measured: hang_glider at T = 50).
+  int qp_nonfinite_iteration = -1;
   Vector extra_diagonal = Vector::Zero(n);  // added to W (the restoration phase's D_R²; else 0)
   // The restoration QP's relaxation ε_R = 1/ρ of J d + c = 0 (0 in the SQP's own QPs): its
   // primal residual is J d + c − ε_R y and its KKT matrix carries −(ε + ε_R)I, so it solves
@@ -315,7 +318,8 @@ SolveReport SqpSolver::SolveUnchecked(const Matrix& initial_controls, const Vect
   auto solve_qp = [&](double error) {
     mask_fixed();
     bool qp_ok = false;
-    for (int attempt = 0; attempt < 30 && !qp_ok; ++attempt) {
+    qp_nonfinite_iteration = -1;
+    for (int attempt = 0; attempt < 30 && !qp_ok && qp_nonfinite_iteration < 0; ++attempt) {
       d.setZero();
       y = lambda;
       ql = zl;
@@ -324,6 +328,10 @@ SolveReport SqpSolver::SolveUnchecked(const Matrix& initial_controls, const Vect
       for (int i = 0; i < n; ++i) count += has_lo[i] + has_hi[i];
       bool inertia_ok = true;
       for (int k = 0; k < options_.max_qp_iterations; ++k) {
+        if (!(d.allFinite() && y.allFinite() && ql.allFinite() && qu.allFinite())) {
+          qp_nonfinite_iteration = k;
+          break;
+        }
         // Residuals of the QP's KKT conditions.
         HessianTimes(form, hess, d, Wd);
         Wd.array() += extra_diagonal.array() * d.array();
@@ -418,6 +426,7 @@ SolveReport SqpSolver::SolveUnchecked(const Matrix& initial_controls, const Vect
         ql += alpha_d * dql;
         qu += alpha_d * dqu;
       }
+      if (qp_nonfinite_iteration >= 0) break;
       if (!inertia_ok) {
         delta = delta == 0.0 ? 1e-8 : 10.0 * delta;
         if (delta > 1e20) break;
@@ -560,6 +569,11 @@ SolveReport SqpSolver::SolveUnchecked(const Matrix& initial_controls, const Vect
       if (infeasible && restore()) continue;
       if (restart()) continue;
       auto at = [](int index, const std::string& words) { return index >= 0 ? " (largest: " + words + ")" : ""; };
+      if (qp_nonfinite_iteration >= 0)
+        return finish(SolveStatus::kNumericalFailure,
+                      "QP subproblem did not converge: its iterate became non-finite at QP iteration " +
+                          std::to_string(qp_nonfinite_iteration) + " (Hessian shift delta " + Num(delta) +
+                          "; the last SQP iterate's KKT error " + Num(error) + ")");
       return finish(
           SolveStatus::kNumericalFailure,
           "QP subproblem did not converge: last primal residual " + Num(qp_primal) +
