@@ -66,6 +66,7 @@ void AddPddpSetters(Setters<Options>& s, const std::string& prefix, PddpOptions&
   d("gradient_tolerance", &PddpOptions::gradient_tolerance);
   d("cost_tolerance", &PddpOptions::cost_tolerance);
   d("decrement_tolerance", &PddpOptions::decrement_tolerance);
+  d("kkt_certification_tolerance", &PddpOptions::kkt_certification_tolerance);
   d("initial_regularization", &PddpOptions::initial_regularization);
   d("min_regularization", &PddpOptions::min_regularization);
   d("max_regularization", &PddpOptions::max_regularization);

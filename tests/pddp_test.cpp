@@ -376,6 +376,30 @@ TEST(Pddp, RoundOffStopIsJudgedByTheUnregularisedModel) {
   }
 }
 
+TEST(Pddp, AGaussNewtonRoundOffStopIsJudgedByTheTranscriptionsKktError) {
+  // The brachistochrone at T = 80: PDDP-GN reaches the optimum (the SQP's J to 1e-9) and stops
+  // where no decrease above round-off is predicted, its projected gradient 2.7e-4 (the terminal
+  // penalty's w = 1e6 scales it), which the Gauss-Newton model cannot judge: that had been a
+  // numerical failure at a correct answer. The transcription's KKT error there is 5.6e-7.
+  const Problem p = tasks::MakeBrachistochrone({80});
+  PddpOptions o;
+  o.second_order = PddpOptions::SecondOrder::kGaussNewton;
+  const SolveReport r = PddpSolver(p, o).Solve();
+  ASSERT_EQ(r.status, SolveStatus::kConverged) << r.reason;
+  EXPECT_NE(r.reason.find("KKT error"), std::string::npos) << r.reason;
+  EXPECT_GT(r.stationarity, 1e-5) << "the case this test is about (gradient not small)";
+  const SolveReport sqp = SqpSolver(p).Solve();
+  ASSERT_EQ(sqp.status, SolveStatus::kConverged) << sqp.reason;
+  EXPECT_NEAR(r.cost, sqp.cost, 1e-8 * sqp.cost);
+  // A tighter certificate than the point offers: a failure, which says how far it is.
+  o.kkt_certification_tolerance = 1e-8;
+  const SolveReport strict = PddpSolver(p, o).Solve();
+  EXPECT_EQ(strict.status, SolveStatus::kNumericalFailure) << strict.reason;
+  EXPECT_NE(strict.reason.find("the transcription's KKT error"), std::string::npos) << strict.reason;
+  o.kkt_certification_tolerance = -1.0;
+  EXPECT_EQ(PddpSolver(p, o).Solve().status, SolveStatus::kInvalidOptions);
+}
+
 TEST(Pddp, TheDecrementStopOnTheParameterFreeAcrobotIsALocalOptimum) {
   // The acrobot with its masses and lengths free: PDDP stops by the Newton decrement (2.8e-22)
   // at J = 9.6958 with a projected gradient of 24.7, θ = (10, 0.1, 0.103, 2.04), where the

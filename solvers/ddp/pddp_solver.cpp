@@ -7,6 +7,7 @@
 #include "pddp_workspace.h"
 #include "../filter_line_search.h"
 #include "ocp/initial_guess.h"
+#include "ocp/kkt_residual.h"
 #include "ocp/shooting_form.h"
 #include "ocp/timing.h"
 
@@ -43,6 +44,8 @@ bool PddpOptions::IsValid(std::string* why) const {
   if (!(gradient_tolerance >= 0.0 && std::isfinite(gradient_tolerance))) return fail("gradient_tolerance must be finite and >= 0");
   if (!(cost_tolerance >= 0.0 && std::isfinite(cost_tolerance))) return fail("cost_tolerance must be finite and >= 0");
   if (!(decrement_tolerance >= 0.0 && std::isfinite(decrement_tolerance))) return fail("decrement_tolerance must be finite and >= 0");
+  if (!(kkt_certification_tolerance >= 0.0 && std::isfinite(kkt_certification_tolerance)))
+    return fail("kkt_certification_tolerance must be finite and >= 0");
   if (!(initial_regularization >= 0.0) || !std::isfinite(initial_regularization))
     return fail("initial_regularization must be finite and >= 0");
   if (!(min_regularization > 0.0 && std::isfinite(min_regularization))) return fail("min_regularization must be finite and > 0");
@@ -565,6 +568,19 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
           newton_confirmation_tried = true;
           mu = 0.0;  // the next iteration, at the same point, asks the exact model
           continue;
+        }
+        // The model cannot judge the point (Gauss-Newton's, or μ_θ > 0): the independent check
+        // can. Measured: brachistochrone at T = 80, PDDP-GN at Ipopt's J to 10 digits with a
+        // projected gradient of 2.7e-4 (the penalty's w = 1e6 scales it), KKT error 5.6e-7.
+        if (feasible && options_.kkt_certification_tolerance > 0.0) {
+          KktResidualOptions check;
+          check.theta_fixed = npo == 0;
+          const KktResidual kkt = ComputeKktResidual(TranscriptionForm(p), w.X, w.U, w.theta, check);
+          if (kkt.computed && kkt.error <= options_.kkt_certification_tolerance)
+            return finish(SolveStatus::kConverged, "acceptable: " + detail + "; the transcription's KKT error " +
+                                                       Num(kkt.error) + " <= kkt_certification_tolerance");
+          if (kkt.computed)
+            return finish(SolveStatus::kNumericalFailure, detail + "; the transcription's KKT error " + Num(kkt.error));
         }
         return finish(SolveStatus::kNumericalFailure, detail);
       }

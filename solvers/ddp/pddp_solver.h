@@ -35,7 +35,8 @@
 // so that a scaled iterate cannot pass it), or the Newton decrement with μ = 0 (converged); predicted
 // decrease below round-off of J with the line search failing (converged "acceptable" if the
 // gradient is within √gradient_tolerance or the model was the exact Newton one — a stop found
-// with μ > 0 is re-examined once at μ = 0, at the same point — else numerical failure); cost change below cost_tolerance after a full step; max_iterations. Multiple
+// with μ > 0 is re-examined once at μ = 0, at the same point — else certified by the
+// transcription's KKT error, kkt_certification_tolerance, or numerical failure); cost change below cost_tolerance after a full step; max_iterations. Multiple
 // shooting also needs its gaps closed to feasibility_tolerance.
 #pragma once
 
@@ -89,6 +90,12 @@ struct PddpOptions {
   // fooled by the scaling of unstable or long rollouts, whose gradient can stay at 10 while J
   // is optimal to its round-off.
   double decrement_tolerance = 1e-20;
+  // A round-off stop (no decrease above round-off is possible, the line search fails) that the
+  // gradient cannot judge — a Gauss-Newton model, or a gradient inflated by the rollout's
+  // scaling — is converged ("acceptable") if the transcription's KKT error at the iterate
+  // (kkt_residual.h: the check every solver's answer gets in the tables) is ≤ this; else it is
+  // a numerical failure that reports that error. 0: no certification. Ipopt's acceptable_tol.
+  double kkt_certification_tolerance = 1e-6;
   // Also converged when an accepted full iteration changes J by less than this · max(1, |J|).
   double cost_tolerance = 1e-15;
   double initial_regularization = 0.0;   // μ at the start (0: exact Newton steps until a failure asks for more)
