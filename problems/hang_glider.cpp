@@ -34,7 +34,11 @@ Problem MakeHangGlider(const TaskOptions& options) {
   // at T = 50 with one RK4 step per stage (≈ 2 s): Ipopt ran to a "range" of 4228 m (3000
   // iterations, the speed 149 m/s in a final dive), PDDP-AL failed at 2695 m and the SQP's QPs
   // broke down; with two steps per stage all three converge to 1247.24 m (1248.03 continuous).
-  const int steps = (c.default_horizon + grid.horizon - 1) / grid.horizon;
+  // Explicit Euler amplifies the glider's lightly damped oscillation at any step, so it needs a
+  // finer one: at T = 100 with 1 and 4 Euler steps per stage Ipopt reported "ranges" of 17 840
+  // and 13 230 m and PDDP-AL's first rollout diverged; with 16, both reach 1248.20 (64: 1247.95).
+  const int finest = options.integrator == Integrator::kExplicitEuler ? 16 * c.default_horizon : c.default_horizon;
+  const int steps = (finest + grid.horizon - 1) / grid.horizon;
   def.stages = FreeFinalTimeStages(HangGliderDynamics{c}, options.integrator, grid.horizon, steps);
   def.terminal_cost = MakeAutoDiffTerminalCost(MaximizeTerminalState<4, 1, 0>{});  // Φ = −x(t_f)
   def.terminal_constraint =

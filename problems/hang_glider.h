@@ -9,7 +9,8 @@
 // Published: x(t_f) = 1248.03 m (Bulirsch et al.; the continuous problem). The RK4 grid here
 // gives 1247.696 (T = 100), 1247.955 (200), 1247.981 (400), and 1247.236 at T = 50, whose stages
 // are integrated in two RK4 steps each: below T = 100 every stage takes ceil(100 / T) steps, since
-// one step of t_f / 50 let every solver gain range from the integration error (hang_glider.cpp).
+// one step of t_f / 50 let every solver gain range from the integration error (hang_glider.cpp);
+// with explicit Euler, ceil(1600 / T) steps.
 // x = (x, y, v_x, v_y); θ = (t_f): normalised time τ ∈ [0, 1], the dynamics scaled by t_f, RK4,
 // T = 100 (chosen); Φ = −x(t_f), the final conditions a terminal equality. Initial guess: c_L = 1
 // and t_f = 100 s, a glide whose rollout every solver can start from (COPS starts from t_f = 1

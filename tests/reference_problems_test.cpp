@@ -215,5 +215,19 @@ TEST(ReferenceProblems, HangGliderRangeApproachesThePublishedValue) {
   EXPECT_NEAR(previous, constants.published_range, 1e-4 * constants.published_range);
 }
 
+// With explicit Euler and one step per stage the glider's discrete optimum was not the physics
+// (Ipopt: a "range" of 17 840 m; PDDP-AL's first rollout diverged); the task's 16 Euler steps per
+// stage at T = 100 give a range within 2e-4 of the published one, Ipopt and PDDP-AL agreeing.
+TEST(ReferenceProblems, HangGliderWithEulerStepsIsStillTheGlider) {
+  const tasks::HangGliderConstants constants;
+  const Problem p = tasks::MakeHangGlider({100, Integrator::kExplicitEuler});
+  const SolveReport ipopt = IpoptSolver(p, TightIpopt()).Solve();
+  const SolveReport al = AugmentedLagrangianSolver(p).Solve();
+  ASSERT_EQ(ipopt.status, SolveStatus::kConverged) << ipopt.reason;
+  ASSERT_EQ(al.status, SolveStatus::kConverged) << al.reason;
+  EXPECT_NEAR(al.cost, ipopt.cost, 1e-6 * std::abs(ipopt.cost));
+  EXPECT_NEAR(-ipopt.cost, constants.published_range, 2e-4 * constants.published_range);
+}
+
 }  // namespace
 }  // namespace ocp
