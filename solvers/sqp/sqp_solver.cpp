@@ -319,7 +319,7 @@ SolveReport SqpSolver::SolveUnchecked(const Matrix& initial_controls, const Vect
     mask_fixed();
     bool qp_ok = false;
     qp_nonfinite_iteration = -1;
-    for (int attempt = 0; attempt < 30 && !qp_ok && qp_nonfinite_iteration < 0; ++attempt) {
+    for (int attempt = 0; attempt < 30 && !qp_ok; ++attempt) {
       d.setZero();
       y = lambda;
       ql = zl;
