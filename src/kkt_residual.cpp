@@ -24,6 +24,11 @@ namespace {
 
 enum class Activity { kFree, kLower, kUpper, kFixed };
 
+// Iterative refinement of the shifted least-squares system (see the fit below): a few steps, or
+// until the correction vanishes.
+constexpr int kFewRefinementSteps = 5;
+constexpr int kMaxRefinementSteps = 100;
+
 KktResidual NotComputed(std::string reason) {
   KktResidual r;
   r.reason = std::move(reason);
@@ -162,7 +167,7 @@ KktResidual ComputeKktResidual(const TranscriptionForm& form, const Matrix& X, c
   // it quasi-definite, so LDLᵀ exists in any ordering; it is raised if the factorisation fails.
   // Every pass's (λ, ν(λ)) of either fit is a valid estimate, and the one with the least error
   // is kept.
-  auto fit = [&](bool weighted, Estimate& best) -> bool {
+  auto fit = [&](bool weighted, int refinement_steps, Estimate& best) -> bool {
     // The weight of role `role` for variable i (the role's sign is the caller's to check).
     auto weight = [&](int i, Activity role) {
       if (role == Activity::kFixed) return 0.0;
@@ -215,10 +220,15 @@ KktResidual ComputeKktResidual(const TranscriptionForm& form, const Matrix& X, c
         if (ldlt.info() == Eigen::Success) {
           solution = ldlt.solve(rhs);
           // Refinement towards the unshifted system (δ = 0), with the shifted factors (as OSQP's
-          // solution polishing does): each step takes δ's bias down by δ / σ_min(J_F W J_Fᵀ).
+          // solution polishing does): each step takes δ's bias down by δ / (σ² + δ) along each
+          // singular direction of W^½ J_Fᵀ; it stops when the correction vanishes.
           Sparse K_exact = Sparse(K.selfadjointView<Eigen::Lower>());
           for (int i = 0; i < m; ++i) K_exact.coeffRef(n_rows + i, n_rows + i) = 0.0;
-          for (int refine = 0; refine < 5 && solution.allFinite(); ++refine) solution += ldlt.solve(rhs - K_exact * solution);
+          for (int refine = 0; refine < refinement_steps && solution.allFinite(); ++refine) {
+            const Vector correction = ldlt.solve(rhs - K_exact * solution);
+            solution += correction;
+            if (correction.lpNorm<Eigen::Infinity>() <= 1e-13 * solution.lpNorm<Eigen::Infinity>()) break;
+          }
           if (solution.allFinite()) break;
         }
         if (shift > 1e-2 * row_scale) return false;
@@ -253,12 +263,21 @@ KktResidual ComputeKktResidual(const TranscriptionForm& form, const Matrix& X, c
     }
     return true;
   };
+  // Each fit runs twice: with the system refined to convergence, and with a few refinement steps.
+  // The first is the least-squares fit φ asks for: five steps left the quadrotor's optimum
+  // (inertias at 1e-4, σ² near δ) reading 1.9e-3 where refinement to convergence reads 1e-8. But
+  // φ is a proxy for the error (a max-norm), and the passes' roles follow λ: on the Goddard
+  // rocket's SQP answer the biased fit's path reads 2.6e-8 and the exact one's 7.2e-7. Both are
+  // valid estimates, so both are tried and the least error is kept.
   Estimate best;
-  if (!fit(false, best)) return NotComputed("the augmented least-squares system could not be factorised");
+  bool factorised = false;
+  for (const int steps : {kMaxRefinementSteps, kFewRefinementSteps}) factorised = fit(false, steps, best) || factorised;
+  if (!factorised) return NotComputed("the augmented least-squares system could not be factorised");
   // The second fit only where the first leaves an error above round-off. It cannot raise the
   // least error (the better estimate is kept), and if its system cannot be factorised the first
   // fit's estimate stands.
-  if (best.error > 1e-12) fit(true, best);
+  for (const int steps : {kMaxRefinementSteps, kFewRefinementSteps})
+    if (best.error > 1e-12) fit(true, steps, best);
 
   r.dual = best.dual;
   r.complementarity = best.complementarity;

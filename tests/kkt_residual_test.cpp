@@ -151,7 +151,7 @@ TEST(KktResidual, AWeaklyActiveBoundJustBeyondTheToleranceMayCarryASmallMultipli
   for (const SolveReport* r : {&sqp, &al}) {
     const KktResidual k = Check(p, *r, false);
     ASSERT_TRUE(k.computed) << k.reason;
-    EXPECT_LT(k.error, 1e-7) << "dual " << k.dual << ", primal " << k.primal << ", compl " << k.complementarity;
+    EXPECT_LT(k.error, 1e-7) << r->solver << ": dual " << k.dual << ", primal " << k.primal << ", compl " << k.complementarity;
   }
   // Still not fooled: the SQP's answer with the thrust off one stage too early is not stationary.
   SolveReport early = sqp;
@@ -161,6 +161,24 @@ TEST(KktResidual, AWeaklyActiveBoundJustBeyondTheToleranceMayCarryASmallMultipli
   early.controls(0, last_on) = 0.0;
   ASSERT_TRUE(ShootingForm(p).Rollout(early.controls, early.theta, early.states));
   EXPECT_GT(Check(p, early, false).error, 1e-4);  // 5.3e-3
+}
+
+TEST(KktResidual, AnIllConditionedOptimumIsReadAsOptimal) {
+  // The quadrotor with θ free ends with two inertias on their lower bounds (1e-4): the defect
+  // rows' Jacobian then has singular values near the shift of the multiplier fit, and with five
+  // refinement steps the fit's bias read 1.9e-3 at the optimum that Ipopt, PDDP and PDDP-MS
+  // agree on to 1e-10. Refined until its correction vanishes, the fit reads the defects (1e-8).
+  const Problem p = tasks::FindTask("quadrotor").make({});
+  const SolveReport pddp = PddpSolver(p).Solve();
+  ASSERT_EQ(pddp.status, SolveStatus::kConverged) << pddp.reason;
+  const KktResidual k = Check(p, pddp, false);
+  ASSERT_TRUE(k.computed) << k.reason;
+  EXPECT_LT(k.error, 1e-7) << "dual " << k.dual << ", primal " << k.primal << ", compl " << k.complementarity;
+  // The same point with θ held and the first thrust 1 % off is not stationary.
+  SolveReport nudged = pddp;
+  nudged.controls(0, 0) *= 1.01;
+  ASSERT_TRUE(ShootingForm(p).Rollout(nudged.controls, nudged.theta, nudged.states));
+  EXPECT_GT(Check(p, nudged, true).error, 1e-4);
 }
 
 TEST(KktResidual, BadInputIsNamed) {

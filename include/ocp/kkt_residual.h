@@ -18,20 +18,21 @@
 // where only variables within active_tolerance of a bound may carry ν ≥ 0 (a convex piecewise
 // quadratic: a bound-constrained least squares, minimised by a semi-smooth Newton method with a
 // line search on φ, each pass a sparse quasi-definite augmented system, at most
-// max_active_set_passes of them). Where that leaves an error, a second fit lets a variable
-// farther from its bound carry ν too, at the price of its complementarity: its share of φ is
-// (ν · distance)² instead of r_i² (a weakly active bound just beyond active_tolerance). At each λ
-// a bounded variable then takes its cheapest valid role: free (|r_i| in the dual residual) or
-// active (ν = |r_i|, ν · distance in the complementarity). Every (λ, ν) so built is a valid
-// multiplier estimate, and the least error over the passes of both fits is reported: an upper
-// bound on the least KKT error of the point. A converged answer reads small whatever solver
+// max_active_set_passes of them; the system is shifted to be quasi-definite and refined, once
+// to convergence and once for a few steps, both valid estimates). Where that leaves an error, a
+// second fit lets a variable farther from its bound carry ν too, at the price of its
+// complementarity: its share of φ is (ν · distance)² instead of r_i² (a weakly active bound just
+// beyond active_tolerance). At each λ a bounded variable then takes its cheapest valid role:
+// free (|r_i| in the dual residual) or active (ν = |r_i|, ν · distance in the complementarity).
+// Every (λ, ν) so built is a valid multiplier estimate, and the least error over the passes of
+// all fits is reported: an upper bound on the least KKT error of the point. A converged answer reads small whatever solver
 // produced it (interior-point answers a little off their bounds and weakly active bounds with
 // ν = 0 included), a point the gradient pulls off a bound does not.
 // The measure is absolute, as Ipopt's on an unscaled NLP: on a problem whose objective moves by
 // 1e-2 over its whole range (goddard_rocket) even the guess reads below 1e-4.
 //
 // Costs one constraint Jacobian and a few sparse factorisations of an (n + m)-square matrix
-// (13 ms for the cart-pole at T = 800): a check after a solve, not for inner loops.
+// (60 ms for DDP's cart-pole answer at T = 800): a check after a solve, not for inner loops.
 #pragma once
 
 #include <string>
