@@ -115,7 +115,7 @@ const Setters<AugmentedLagrangianOptions>& AlSetters() {
 const Setters<IpoptOptions>& IpoptSetters() {
   static const Setters<IpoptOptions> s = {
       OCP_DOUBLE(tolerance), OCP_DOUBLE(acceptable_tolerance), OCP_DOUBLE(constraint_tolerance),
-      OCP_INT(max_iterations), OCP_INT(print_level), OCP_BOOL(exact_hessian),
+      OCP_DOUBLE(kkt_certification_tolerance), OCP_INT(max_iterations), OCP_INT(print_level), OCP_BOOL(exact_hessian),
       {"mu_strategy", [](IpoptOptions& o, const std::string&, const std::string& v) { o.mu_strategy = v; }},
       {"linear_solver", [](IpoptOptions& o, const std::string&, const std::string& v) { o.linear_solver = v; }}};
   return s;
@@ -129,7 +129,7 @@ const Setters<SqpOptions>& SqpSetters() {
                                         OCP_INT(max_restoration_iterations), OCP_DOUBLE(restoration_penalty),
                                         OCP_DOUBLE(multiplier_init_max),
                                         OCP_DOUBLE(kkt_regularization), OCP_DOUBLE(bound_push),
-                                        OCP_BOOL(verbose)};
+                                        OCP_DOUBLE(kkt_certification_tolerance), OCP_BOOL(verbose)};
   return s;
 }
 const Setters<CeresEstimatorOptions>& CeresSetters() {

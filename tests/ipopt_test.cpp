@@ -96,6 +96,24 @@ TEST(Ipopt, RecoversPendulumParametersFromNoiselessStates) {
   EXPECT_LT(((r.theta - theta_true).array() / theta_true.array()).abs().maxCoeff(), 1e-6) << r.theta.transpose();
 }
 
+TEST(Ipopt, ATinyStepAtAKktPointIsJudgedByTheTranscriptionsKktError) {
+  // The steering problem with t_f held at its guess is a feasibility problem (J = t_f constant):
+  // Ipopt stops on a tiny search direction after 169 iterations, its dual infeasibility 2e-6,
+  // which it calls a failure; the independent check finds the point feasible and stationary.
+  const Problem p = tasks::FindTask("steering").make({});
+  IpoptOptions o;
+  o.optimize_parameters = false;
+  const SolveReport r = IpoptSolver(p, o).Solve();
+  ASSERT_EQ(r.status, SolveStatus::kConverged) << r.reason;
+  EXPECT_NE(r.reason.find("search direction"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("the transcription's KKT error"), std::string::npos) << r.reason;
+  EXPECT_LT(r.max_defect, 1e-8);
+  o.kkt_certification_tolerance = 0.0;
+  EXPECT_EQ(IpoptSolver(p, o).Solve().status, SolveStatus::kNumericalFailure);
+  o.kkt_certification_tolerance = -1.0;
+  EXPECT_EQ(IpoptSolver(p, o).Solve().status, SolveStatus::kInvalidOptions);
+}
+
 TEST(Ipopt, BadInputBecomesAStatus) {
   const Problem p = tasks::MakePendulum({20});
   SolveReport r = IpoptSolver(p).Solve(Matrix::Constant(1, 20, NAN), p.nominal_theta());

@@ -191,6 +191,35 @@ TEST(Sqp, ANonFiniteQpIterateIsNamedNotReadAsZeroResiduals) {
   EXPECT_EQ(task.status, SolveStatus::kConverged) << task.reason;
 }
 
+TEST(Sqp, AFailureAtAKktPointIsJudgedByTheTranscriptionsKktError) {
+  // lift_cruise_landing with the mode durations held: the line search fails after three restarts
+  // at the optimum (J within 8e-8 of Ipopt's with θ held), the SQP's stationarity with the
+  // restarts' multipliers 6.5; the independent check finds the point optimal (1.4e-8).
+  const Problem p = tasks::FindTask("lift_cruise_landing").make({});
+  SqpOptions o;
+  o.optimize_parameters = false;
+  const SolveReport r = SqpSolver(p, o).Solve();
+  ASSERT_EQ(r.status, SolveStatus::kConverged) << r.reason;
+  EXPECT_NE(r.reason.find("the transcription's KKT error"), std::string::npos) << r.reason;
+  EXPECT_GT(r.stationarity, 1e-3) << "the case this test is about (its own measure not small)";
+  IpoptOptions io;
+  io.optimize_parameters = false;
+  const SolveReport ipopt = IpoptSolver(p, io).Solve();
+  ASSERT_EQ(ipopt.status, SolveStatus::kConverged) << ipopt.reason;
+  EXPECT_NEAR(r.cost, ipopt.cost, 1e-6 * ipopt.cost);
+  // Without the certificate it is the failure it was; a failure away from a KKT point (the hang
+  // glider with t_f held at its guess, where the SQP runs off) stays one and says how far it is.
+  o.kkt_certification_tolerance = 0.0;
+  EXPECT_EQ(SqpSolver(p, o).Solve().status, SolveStatus::kNumericalFailure);
+  SqpOptions held;
+  held.optimize_parameters = false;
+  const SolveReport glider = SqpSolver(tasks::MakeHangGlider({}), held).Solve();
+  ASSERT_EQ(glider.status, SolveStatus::kNumericalFailure) << glider.reason;
+  EXPECT_NE(glider.reason.find("the transcription's KKT error"), std::string::npos) << glider.reason;
+  o.kkt_certification_tolerance = -1.0;
+  EXPECT_EQ(SqpSolver(p, o).Solve().status, SolveStatus::kInvalidOptions);
+}
+
 TEST(Sqp, BadInputBecomesAStatus) {
   const Problem p = tasks::MakePendulum({20});
   EXPECT_EQ(SqpSolver(p).Solve(Matrix::Constant(1, 20, NAN), p.nominal_theta()).status, SolveStatus::kInvalidProblem);

@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "ocp/initial_guess.h"
+#include "ocp/kkt_residual.h"
 #include "ocp/shooting_form.h"
 #include "ocp/timing.h"
 #include "ocp/transcription_form.h"
@@ -189,6 +190,8 @@ bool IpoptOptions::IsValid(std::string* why) const {
   if (!(acceptable_tolerance >= tolerance && std::isfinite(acceptable_tolerance)))
     return fail("acceptable_tolerance must be finite and >= tolerance");
   if (!(constraint_tolerance > 0.0 && std::isfinite(constraint_tolerance))) return fail("constraint_tolerance must be finite and > 0");
+  if (!(kkt_certification_tolerance >= 0.0 && std::isfinite(kkt_certification_tolerance)))
+    return fail("kkt_certification_tolerance must be finite and >= 0");
   if (max_iterations < 0) return fail("max_iterations must be >= 0");
   if (print_level < 0 || print_level > 12) return fail("print_level must lie in [0, 12]");
   if (mu_strategy != "adaptive" && mu_strategy != "monotone") return fail("mu_strategy must be adaptive or monotone");
@@ -314,6 +317,24 @@ SolveReport IpoptSolver::SolveUnchecked(const Matrix& initial_controls, const Ve
     report.max_defect = form.MaxDefect(z.data());
     report.max_bound_violation = ShootingForm(problem_).InequalityViolation(report.states, report.controls, report.theta);
     report.stationarity = nlp->dual_infeasibility();
+    // Where Ipopt's multipliers cannot judge its tiny step (measured: the steering problem with
+    // t_f held, a feasibility problem whose cost is constant: 169 iterations, dual infeasibility
+    // 2e-6, KKT error 7e-15 by the check), the independent check can.
+    if (status == Ipopt::Search_Direction_Becomes_Too_Small && report.status != SolveStatus::kConverged &&
+        options_.kkt_certification_tolerance > 0.0) {
+      KktResidualOptions check;
+      check.theta_fixed = !options_.optimize_parameters;
+      const KktResidual kkt = ComputeKktResidual(form, report.states, report.controls, report.theta, check);
+      if (kkt.computed) {
+        char error_text[32];
+        std::snprintf(error_text, sizeof error_text, "%.2g", kkt.error);
+        report.reason += std::string("; the transcription's KKT error ") + error_text;
+        if (kkt.error <= options_.kkt_certification_tolerance && report.max_defect <= options_.constraint_tolerance) {
+          report.status = SolveStatus::kConverged;
+          report.reason = "acceptable: " + report.reason + " <= kkt_certification_tolerance";
+        }
+      }
+    }
   }
   return report;
 }

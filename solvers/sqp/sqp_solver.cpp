@@ -9,6 +9,7 @@
 
 #include "../filter_line_search.h"
 #include "ocp/initial_guess.h"
+#include "ocp/kkt_residual.h"
 #include "ocp/shooting_form.h"
 #include "ocp/timing.h"
 #include "ocp/transcription_form.h"
@@ -148,6 +149,8 @@ bool SqpOptions::IsValid(std::string* why) const {
   if (!(multiplier_init_max >= 0.0)) return fail("multiplier_init_max must be >= 0 (0: lambda starts at 0)");
   if (!(restoration_penalty > 0.0 && std::isfinite(restoration_penalty)))
     return fail("restoration_penalty must be finite and > 0");
+  if (!(kkt_certification_tolerance >= 0.0 && std::isfinite(kkt_certification_tolerance)))
+    return fail("kkt_certification_tolerance must be finite and >= 0");
   return true;
 }
 
@@ -274,6 +277,25 @@ SolveReport SqpSolver::SolveUnchecked(const Matrix& initial_controls, const Vect
     report.max_bound_violation = ShootingForm(problem_).InequalityViolation(report.states, report.controls, report.theta);
     report.timing = {eval_s, factor_s, line_s, SecondsSince(start)};
     return report;
+  };
+
+  // The last word on a failure nothing got past: the independent KKT check at z. Measured:
+  // lift_cruise_landing with θ held, the line search failing after three restarts at the
+  // optimum (J within 8e-8 of Ipopt's, KKT error 1.4e-8) while the SQP's own stationarity,
+  // with the restarts' multipliers, read 6.5.
+  auto finish_failure = [&](const std::string& reason) {
+    if (options_.kkt_certification_tolerance <= 0.0) return finish(SolveStatus::kNumericalFailure, reason);
+    Matrix X, U;
+    Vector theta;
+    form.Unpack(z, X, U, theta);
+    KktResidualOptions check;
+    check.theta_fixed = !options_.optimize_parameters;
+    const KktResidual kkt = ComputeKktResidual(form, X, U, theta, check);
+    if (!kkt.computed) return finish(SolveStatus::kNumericalFailure, reason);
+    if (kkt.error <= options_.kkt_certification_tolerance)
+      return finish(SolveStatus::kConverged, "acceptable: " + reason + "; the transcription's KKT error " +
+                                                 Num(kkt.error) + " <= kkt_certification_tolerance");
+    return finish(SolveStatus::kNumericalFailure, reason + "; the transcription's KKT error " + Num(kkt.error));
   };
 
   // Restart where the QP or the line search fails: the multipliers (λ = 0, bound multipliers 1,
@@ -570,12 +592,10 @@ SolveReport SqpSolver::SolveUnchecked(const Matrix& initial_controls, const Vect
       if (restart()) continue;
       auto at = [](int index, const std::string& words) { return index >= 0 ? " (largest: " + words + ")" : ""; };
       if (qp_nonfinite_iteration >= 0)
-        return finish(SolveStatus::kNumericalFailure,
-                      "QP subproblem did not converge: its iterate became non-finite at QP iteration " +
-                          std::to_string(qp_nonfinite_iteration) + " (Hessian shift delta " + Num(delta) +
-                          "; the last SQP iterate's KKT error " + Num(error) + ")");
-      return finish(
-          SolveStatus::kNumericalFailure,
+        return finish_failure("QP subproblem did not converge: its iterate became non-finite at QP iteration " +
+                              std::to_string(qp_nonfinite_iteration) + " (Hessian shift delta " + Num(delta) +
+                              "; the last SQP iterate's KKT error " + Num(error) + ")");
+      return finish_failure(
           "QP subproblem did not converge: last primal residual " + Num(qp_primal) +
               at(qp_worst_primal, form.DescribeConstraint(qp_worst_primal)) + ", dual residual " + Num(qp_dual) +
               at(qp_worst_dual, form.DescribeVariable(qp_worst_dual)) + ", mean complementarity " +
@@ -627,7 +647,7 @@ SolveReport SqpSolver::SolveUnchecked(const Matrix& initial_controls, const Vect
       evaluate(z, true);
       if (infeasible && restore()) continue;
       if (restart()) continue;
-      return finish(SolveStatus::kNumericalFailure, "filter line search failed (step below 1e-12)");
+      return finish_failure("filter line search failed (step below 1e-12)");
     }
     report.history.back().step = alpha;
     evaluate(z, true);

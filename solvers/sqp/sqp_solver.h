@@ -14,7 +14,8 @@
 // constraints as a quadratic penalty so that each QP is feasible, until the filter accepts the
 // point; at most max_restorations); otherwise, or if that fails, the multipliers and the
 // filter restart at the current iterate (at most max_restarts times); each is counted in the
-// reason, and then the failure is reported as a numerical failure.
+// reason, and then the failure is reported as a numerical failure — unless the independent KKT
+// check (kkt_residual.h) finds the iterate optimal to kkt_certification_tolerance.
 // Stopping: Ipopt's KKT error with its scaling s_d (s_max = 100) on stationarity
 // ∇f + Jᵀλ - ζ_lo + ζ_hi, primal infeasibility ‖c‖∞ and complementarity, below tolerance; or,
 // as Ipopt's "solved to acceptable level", below acceptable_tolerance (with ‖c‖∞ below
@@ -54,6 +55,12 @@ struct SqpOptions {
   int max_restoration_iterations = 30;
   // ρ of the restoration QP's penalty (ρ/2)‖J d + c‖² on the linearised constraints.
   double restoration_penalty = 1e6;
+  // A QP or line-search failure that no restoration or restart gets past is converged
+  // ("acceptable") if the iterate's transcription KKT error (kkt_residual.h: the check every
+  // solver's answer gets in the tables, with multipliers of its own) is at most this: the
+  // SQP's multipliers, reset by the restarts, cannot judge the point then. Else a numerical
+  // failure that reports that error. 0: no certification. The DDP family's option of the name.
+  double kkt_certification_tolerance = 1e-6;
   bool verbose = false;             // one line per iteration on stderr
 
   bool IsValid(std::string* why) const;
