@@ -1,0 +1,78 @@
+# Solver sweep (not part of the main job): every solver on every task at its default horizon, one
+# run each, no warm-up — what a user trying each solver on each task meets. Rows a solver does not
+# apply to (Ceres off estimation windows, the Gauss-Newton solvers on constrained tasks, L-BFGS on
+# bounded ones) end at once as invalid_problem, naming why. The MuJoCo ant and NLopt's SLSQP, MMA
+# and bilevel solvers are left out (minutes per row; the ant has bench/plans/ant.yaml). It found
+# the KKT check's bias at ill-conditioned optima (the quadrotor and acrobot with θ free) and the
+# SQP's and Ipopt's failures at KKT points (src/kkt_residual.cpp, kkt_certification_tolerance).
+# About seven minutes on one core:
+#   ./build/bench/ocpbench plan bench/plans/solver_sweep.yaml
+name: solver_sweep
+repeats: 1
+warmup: false
+output: results/solver_sweep.csv
+runs:
+  - task: lqr
+    solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
+  - task: pendulum
+    solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
+  - task: cartpole
+    solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
+  - task: cartpole_long
+    solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
+  - task: cartpole_estimation
+    solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
+  - task: pendulum_window
+    solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
+  - task: cartpole_window
+    solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
+  - task: quadrotor_window
+    solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
+  - task: cartpole_mpc_window
+    solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
+  - task: alpha_pinene
+    solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
+  - task: gas_oil
+    solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
+  - task: methanol
+    solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
+  - task: marine
+    solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
+  - task: cartpole_sto
+    solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
+  - task: acrobot
+    solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
+  - task: quadrotor
+    solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
+  - task: quadrotor_sto
+    solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
+  - task: lift_cruise
+    solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
+  - task: lift_cruise_landing
+    solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
+  - task: brachistochrone
+    solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
+  - task: brachistochrone_constrained
+    solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
+  - task: bryson_denham
+    solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
+  - task: hanging_chain
+    solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
+  - task: path_constrained_lq
+    solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
+  - task: catalyst_mixing
+    solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
+  - task: min_time_double_integrator
+    solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
+  - task: steering
+    solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
+  - task: goddard_rocket
+    solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
+  - task: hang_glider
+    solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
+  - task: robot_arm
+    solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
+  - task: switched_lq
+    solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
+  - task: switched_lq_sto
+    solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
