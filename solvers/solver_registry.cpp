@@ -147,7 +147,8 @@ const Setters<CeresEstimatorOptions>& CeresSetters() {
 const Setters<NloptReducedOptions>& ReducedSetters() {
   static const Setters<NloptReducedOptions> s = {
       OCP_DOUBLE(gradient_tolerance), OCP_DOUBLE(relative_cost_tolerance), OCP_DOUBLE(relative_step_tolerance),
-      OCP_INT(max_evaluations),       OCP_INT(lbfgs_memory),               OCP_BOOL(verbose)};
+      OCP_INT(max_evaluations),       OCP_INT(lbfgs_memory),               OCP_DOUBLE(kkt_certification_tolerance),
+      OCP_BOOL(verbose)};
   return s;
 }
 const Setters<BilevelOptions>& BilevelSetters() {

@@ -3,6 +3,7 @@
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <vector>
 
@@ -286,6 +287,23 @@ KktResidual ComputeKktResidual(const TranscriptionForm& form, const Matrix& X, c
   r.active_bounds = best.active_bounds;
   r.multipliers = std::move(best.lambda);
   return r;
+}
+
+KktCertification CertifyByKktError(const TranscriptionForm& form, const Matrix& X, const Matrix& U,
+                                   const ConstVectorRef& theta, bool theta_fixed, double tolerance) {
+  KktCertification c;
+  KktResidualOptions options;
+  options.theta_fixed = theta_fixed;
+  const KktResidual kkt = ComputeKktResidual(form, X, U, theta, options);
+  if (!kkt.computed) return c;
+  c.computed = true;
+  c.error = kkt.error;
+  c.certified = kkt.error <= tolerance;
+  char text[96];
+  std::snprintf(text, sizeof text, "; the transcription's KKT error %.3g%s", kkt.error,
+                c.certified ? " <= kkt_certification_tolerance" : "");
+  c.text = text;
+  return c;
 }
 
 }  // namespace ocp

@@ -11,6 +11,7 @@
 #include "nlopt/bilevel_solver.h"
 #include "nlopt/reduced_space_solver.h"
 #include "ocp/autodiff.h"
+#include "problems/registry.h"
 #include "problems/steering.h"
 
 namespace ocp {
@@ -155,6 +156,30 @@ TEST(Nlopt, BilevelAndReducedSlsqpRecoverCartpoleParameters) {
     EXPECT_EQ(r.status, SolveStatus::kConverged) << r.solver << ": " << r.reason;
     EXPECT_LT(((r.theta - theta_true).array() / theta_true.array()).abs().maxCoeff(), 1e-5) << r.solver;
   }
+}
+
+TEST(Nlopt, AToleranceStopAtAKktPointIsJudgedByTheTranscriptionsKktError) {
+  // L-BFGS on the LQR task with θ free stops on ftol at J* (to 5e-9), its projected gradient
+  // 5.5e-7 above the 1e-7 test: that had been a numerical failure at a correct answer.
+  const Problem p = tasks::FindTask("lqr").make({});
+  NloptReducedOptions o;
+  o.algorithm = NloptReducedOptions::Algorithm::kLbfgs;
+  const SolveReport r = NloptReducedSolver(p, o).Solve();
+  ASSERT_EQ(r.status, SolveStatus::kConverged) << r.reason;
+  EXPECT_NE(r.reason.find("the transcription's KKT error"), std::string::npos) << r.reason;
+  const SolveReport pddp = PddpSolver(p).Solve();
+  ASSERT_EQ(pddp.status, SolveStatus::kConverged) << pddp.reason;
+  EXPECT_NEAR(r.cost, pddp.cost, 1e-7 * pddp.cost);
+  o.kkt_certification_tolerance = 0.0;
+  EXPECT_EQ(NloptReducedSolver(p, o).Solve().status, SolveStatus::kNumericalFailure);
+  // A loose ftol stops far from the optimum: still a failure, and it says how far.
+  o.kkt_certification_tolerance = 1e-6;
+  o.relative_cost_tolerance = 1e-2;
+  const SolveReport early = NloptReducedSolver(p, o).Solve();
+  EXPECT_EQ(early.status, SolveStatus::kNumericalFailure) << early.reason;
+  EXPECT_NE(early.reason.find("the transcription's KKT error"), std::string::npos) << early.reason;
+  o.kkt_certification_tolerance = -1.0;
+  EXPECT_EQ(NloptReducedSolver(p, o).Solve().status, SolveStatus::kInvalidOptions);
 }
 
 TEST(Nlopt, FailuresBecomeStatusesNotExceptions) {

@@ -70,4 +70,19 @@ struct KktResidual {
 KktResidual ComputeKktResidual(const TranscriptionForm& form, const Matrix& X, const Matrix& U,
                                const ConstVectorRef& theta, const KktResidualOptions& options = {});
 
+// The last word on a stop a solver's own test cannot judge (a round-off stop under a
+// Gauss-Newton model, a line search failing after multiplier restarts, Ipopt's tiny step, an
+// NLopt tolerance stop before the gradient test): the KKT error of the iterate, with multipliers
+// of its own. certified: computed and error ≤ tolerance; text: "; the transcription's KKT error
+// 1.4e-08 <= kkt_certification_tolerance" (certified), "; the transcription's KKT error 3.2"
+// (not), empty if it could not be computed. Every solver's kkt_certification_tolerance (1e-6).
+struct KktCertification {
+  bool computed = false;
+  bool certified = false;
+  double error = 0.0;
+  std::string text;
+};
+KktCertification CertifyByKktError(const TranscriptionForm& form, const Matrix& X, const Matrix& U,
+                                   const ConstVectorRef& theta, bool theta_fixed, double tolerance);
+
 }  // namespace ocp

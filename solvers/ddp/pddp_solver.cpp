@@ -573,14 +573,10 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
         // can. Measured: brachistochrone at T = 80, PDDP-GN at Ipopt's J to 10 digits with a
         // projected gradient of 2.7e-4 (the penalty's w = 1e6 scales it), KKT error 5.6e-7.
         if (feasible && options_.kkt_certification_tolerance > 0.0) {
-          KktResidualOptions check;
-          check.theta_fixed = npo == 0;
-          const KktResidual kkt = ComputeKktResidual(TranscriptionForm(p), w.X, w.U, w.theta, check);
-          if (kkt.computed && kkt.error <= options_.kkt_certification_tolerance)
-            return finish(SolveStatus::kConverged, "acceptable: " + detail + "; the transcription's KKT error " +
-                                                       Num(kkt.error) + " <= kkt_certification_tolerance");
-          if (kkt.computed)
-            return finish(SolveStatus::kNumericalFailure, detail + "; the transcription's KKT error " + Num(kkt.error));
+          const KktCertification kkt = CertifyByKktError(TranscriptionForm(p), w.X, w.U, w.theta, npo == 0,
+                                                         options_.kkt_certification_tolerance);
+          if (kkt.certified) return finish(SolveStatus::kConverged, "acceptable: " + detail + kkt.text);
+          return finish(SolveStatus::kNumericalFailure, detail + kkt.text);
         }
         return finish(SolveStatus::kNumericalFailure, detail);
       }

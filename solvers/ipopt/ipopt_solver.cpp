@@ -322,17 +322,13 @@ SolveReport IpoptSolver::SolveUnchecked(const Matrix& initial_controls, const Ve
     // 2e-6, KKT error 7e-15 by the check), the independent check can.
     if (status == Ipopt::Search_Direction_Becomes_Too_Small && report.status != SolveStatus::kConverged &&
         options_.kkt_certification_tolerance > 0.0) {
-      KktResidualOptions check;
-      check.theta_fixed = !options_.optimize_parameters;
-      const KktResidual kkt = ComputeKktResidual(form, report.states, report.controls, report.theta, check);
-      if (kkt.computed) {
-        char error_text[32];
-        std::snprintf(error_text, sizeof error_text, "%.2g", kkt.error);
-        report.reason += std::string("; the transcription's KKT error ") + error_text;
-        if (kkt.error <= options_.kkt_certification_tolerance && report.max_defect <= options_.constraint_tolerance) {
-          report.status = SolveStatus::kConverged;
-          report.reason = "acceptable: " + report.reason + " <= kkt_certification_tolerance";
-        }
+      const KktCertification kkt = CertifyByKktError(form, report.states, report.controls, report.theta,
+                                                     !options_.optimize_parameters, options_.kkt_certification_tolerance);
+      if (kkt.certified) {
+        report.status = SolveStatus::kConverged;
+        report.reason = "acceptable: " + report.reason + kkt.text;
+      } else {
+        report.reason += kkt.text;
       }
     }
   }

@@ -20,9 +20,9 @@ struct IpoptOptions {
   double constraint_tolerance = 1e-8;   // "constr_viol_tol": absolute max defect at convergence
   // A stop on a tiny search direction beyond acceptable_tolerance by Ipopt's own measure is
   // converged ("acceptable") if the iterate's transcription KKT error (kkt_residual.h: the check
-  // every answer gets in the tables, with multipliers of its own) is at most this, its defects
-  // within constraint_tolerance; else a numerical failure reporting that error. 0: no
-  // certification. The DDP family's and the SQP's option of the name.
+  // every answer gets in the tables, with multipliers of its own; it includes the defects) is at
+  // most this; else a numerical failure reporting that error. 0: no certification. The DDP
+  // family's, the SQP's and the NLopt baselines' option of the name.
   double kkt_certification_tolerance = 1e-6;
   int max_iterations = 3000;            // "max_iter"
   int print_level = 0;                  // "print_level": 0 silent ... 12 everything

@@ -6,6 +6,7 @@
 
 #include "nlopt_status.h"
 #include "ocp/initial_guess.h"
+#include "ocp/kkt_residual.h"
 #include "ocp/shooting_form.h"
 #include "ocp/timing.h"
 
@@ -21,6 +22,8 @@ bool NloptReducedOptions::IsValid(std::string* why) const {
   if (!(relative_step_tolerance >= 0.0 && std::isfinite(relative_step_tolerance))) return fail("relative_step_tolerance must be finite and >= 0");
   if (max_evaluations < 1) return fail("max_evaluations must be >= 1");
   if (lbfgs_memory < 1) return fail("lbfgs_memory must be >= 1");
+  if (!(kkt_certification_tolerance >= 0.0 && std::isfinite(kkt_certification_tolerance)))
+    return fail("kkt_certification_tolerance must be finite and >= 0");
   return true;
 }
 
@@ -137,6 +140,20 @@ SolveReport NloptReducedSolver::SolveUnchecked(const Matrix& initial_controls, c
       nlopt_support::GradientThreshold(options_.gradient_tolerance, report.cost,
                                        Eigen::Map<const Eigen::VectorXd>(z.data(), static_cast<Eigen::Index>(z.size()))),
       report);
+  // NLopt stops on relative changes; where the gradient test then fails on a correct answer
+  // (measured: L-BFGS on the LQR at J* to 5e-9, ftol reached with a projected gradient of 5.5e-7
+  // against 1e-7), the independent check judges the point.
+  if (report.status == SolveStatus::kNumericalFailure && (outcome.returned || outcome.roundoff_limited) &&
+      options_.kkt_certification_tolerance > 0.0) {
+    const KktCertification kkt =
+        CertifyByKktError(TranscriptionForm(p), X, U, theta, np == 0, options_.kkt_certification_tolerance);
+    if (kkt.certified) {
+      report.status = SolveStatus::kConverged;
+      report.reason = "acceptable: " + report.reason + kkt.text;
+    } else {
+      report.reason += kkt.text;
+    }
+  }
   return report;
 }
 

@@ -11,7 +11,8 @@
 // gradient_tolerance · max(1, |J|) at the end, with a companion test against far iterates
 // (GradientThreshold, nlopt_status.h), and NLopt did not
 // fail (a round-off stop is no failure); otherwise
-// MAXEVAL is max_iterations and a stop on ftol/xtol is a numerical failure with both reasons.
+// MAXEVAL is max_iterations and a stop on ftol/xtol is a numerical failure with both reasons,
+// unless the transcription's KKT error certifies the answer (kkt_certification_tolerance).
 #pragma once
 
 #include <string>
@@ -30,6 +31,11 @@ struct NloptReducedOptions {
   double relative_step_tolerance = 0.0;   // NLopt xtol_rel (0: off)
   int max_evaluations = 20000;            // NLopt maxeval
   int lbfgs_memory = 10;                  // stored corrections for lbfgs
+  // A stop on ftol/xtol or round-off before the gradient test is converged ("acceptable") if the
+  // transcription's KKT error at the answer (kkt_residual.h: the check every solver's answer
+  // gets in the tables) is at most this; else a numerical failure reporting that error. 0: no
+  // certification. Every solver family's option of the name.
+  double kkt_certification_tolerance = 1e-6;
   bool verbose = false;                   // one line per 100 evaluations on stderr
 
   bool IsValid(std::string* why) const;

@@ -288,14 +288,10 @@ SolveReport SqpSolver::SolveUnchecked(const Matrix& initial_controls, const Vect
     Matrix X, U;
     Vector theta;
     form.Unpack(z, X, U, theta);
-    KktResidualOptions check;
-    check.theta_fixed = !options_.optimize_parameters;
-    const KktResidual kkt = ComputeKktResidual(form, X, U, theta, check);
-    if (!kkt.computed) return finish(SolveStatus::kNumericalFailure, reason);
-    if (kkt.error <= options_.kkt_certification_tolerance)
-      return finish(SolveStatus::kConverged, "acceptable: " + reason + "; the transcription's KKT error " +
-                                                 Num(kkt.error) + " <= kkt_certification_tolerance");
-    return finish(SolveStatus::kNumericalFailure, reason + "; the transcription's KKT error " + Num(kkt.error));
+    const KktCertification kkt = CertifyByKktError(form, X, U, theta, !options_.optimize_parameters,
+                                                   options_.kkt_certification_tolerance);
+    if (kkt.certified) return finish(SolveStatus::kConverged, "acceptable: " + reason + kkt.text);
+    return finish(SolveStatus::kNumericalFailure, reason + kkt.text);
   };
 
   // Restart where the QP or the line search fails: the multipliers (λ = 0, bound multipliers 1,
