@@ -1,7 +1,8 @@
 # Solver sweep (not part of the main job): every solver on every task at its default horizon, one
 # run each, no warm-up — what a user trying each solver on each task meets. Rows a solver does not
-# apply to (Ceres off estimation windows, the Gauss-Newton solvers on constrained tasks, L-BFGS on
-# bounded ones) end at once as invalid_problem, naming why. The MuJoCo ant and NLopt's SLSQP, MMA
+# apply to (Ceres off estimation windows, the DDP family without -al on tasks with constraints, the
+# NLopt baselines where there is more than control and parameter bounds) end at once as
+# invalid_problem, naming why. The MuJoCo ant and NLopt's SLSQP, MMA
 # and bilevel solvers are left out (minutes per row; the ant has bench/plans/ant.yaml). It found
 # the KKT check's bias at ill-conditioned optima (the quadrotor and acrobot with θ free) and the
 # SQP's and Ipopt's failures at KKT points (src/kkt_residual.cpp, kkt_certification_tolerance).
