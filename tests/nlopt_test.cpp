@@ -180,6 +180,13 @@ TEST(Nlopt, AToleranceStopAtAKktPointIsJudgedByTheTranscriptionsKktError) {
   EXPECT_NE(early.reason.find("the transcription's KKT error"), std::string::npos) << early.reason;
   o.kkt_certification_tolerance = -1.0;
   EXPECT_EQ(NloptReducedSolver(p, o).Solve().status, SolveStatus::kInvalidOptions);
+  // NLopt's generic failure (L-BFGS's line search) at a KKT point: the pendulum window's
+  // estimate, KKT error 1.1e-7, the gradient test at 3.5e-7 against 1e-7.
+  NloptReducedOptions lbfgs;
+  lbfgs.algorithm = NloptReducedOptions::Algorithm::kLbfgs;
+  const SolveReport window = NloptReducedSolver(tasks::FindTask("pendulum_window").make({}), lbfgs).Solve();
+  EXPECT_EQ(window.status, SolveStatus::kConverged) << window.reason;
+  EXPECT_NE(window.reason.find("NLopt: failure"), std::string::npos) << window.reason;
 }
 
 TEST(Nlopt, FailuresBecomeStatusesNotExceptions) {

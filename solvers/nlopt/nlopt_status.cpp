@@ -30,10 +30,12 @@ Outcome Guarded(const std::function<nlopt::result()>& body) {
   try {
     outcome.result = body();
     outcome.returned = true;
+    outcome.at_iterate = true;
     outcome.message = "NLopt: " + ResultName(outcome.result);
   } catch (const nlopt::roundoff_limited&) {
     outcome.error_status = SolveStatus::kNumericalFailure;
     outcome.roundoff_limited = true;
+    outcome.at_iterate = true;
     outcome.message = "NLopt: roundoff-limited (no further progress possible in floating point)";
   } catch (const nlopt::forced_stop&) {
     outcome.error_status = SolveStatus::kNumericalFailure;
@@ -46,6 +48,7 @@ Outcome Guarded(const std::function<nlopt::result()>& body) {
     outcome.message = "NLopt: out of memory";
   } catch (const std::runtime_error& e) {
     outcome.error_status = SolveStatus::kNumericalFailure;
+    outcome.at_iterate = true;
     outcome.message = std::string("NLopt: failure (") + e.what() + ")";
   }
   return outcome;

@@ -20,6 +20,10 @@ struct Outcome {
   nlopt::result result = nlopt::FAILURE;
   SolveStatus error_status = SolveStatus::kNotRun;  // for a throw: the status it maps to
   bool roundoff_limited = false;    // the throw was nlopt::roundoff_limited (a stop, not an error)
+  // NLopt ended at an iterate worth judging: it returned, or threw round-off or its generic
+  // failure (L-BFGS's line search ends that way near an optimum); not a forced stop, invalid
+  // arguments or exhausted memory.
+  bool at_iterate = false;
   std::string message;              // code name, or the exception's kind and what()
 };
 

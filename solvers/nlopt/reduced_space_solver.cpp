@@ -140,10 +140,11 @@ SolveReport NloptReducedSolver::SolveUnchecked(const Matrix& initial_controls, c
       nlopt_support::GradientThreshold(options_.gradient_tolerance, report.cost,
                                        Eigen::Map<const Eigen::VectorXd>(z.data(), static_cast<Eigen::Index>(z.size()))),
       report);
-  // NLopt stops on relative changes; where the gradient test then fails on a correct answer
-  // (measured: L-BFGS on the LQR at J* to 5e-9, ftol reached with a projected gradient of 5.5e-7
-  // against 1e-7), the independent check judges the point.
-  if (report.status == SolveStatus::kNumericalFailure && (outcome.returned || outcome.roundoff_limited) &&
+  // NLopt stops on relative changes, and L-BFGS's line search ends in a generic failure near an
+  // optimum; where that leaves a correct answer a numerical failure (measured: L-BFGS on the LQR
+  // at J* to 5e-9, ftol reached with a projected gradient of 5.5e-7 against 1e-7; on the pendulum
+  // window "nlopt failure" at KKT error 1.1e-7), the independent check judges the point.
+  if (report.status == SolveStatus::kNumericalFailure && outcome.at_iterate &&
       options_.kkt_certification_tolerance > 0.0) {
     const KktCertification kkt =
         CertifyByKktError(TranscriptionForm(p), X, U, theta, np == 0, options_.kkt_certification_tolerance);

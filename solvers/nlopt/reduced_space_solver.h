@@ -11,8 +11,9 @@
 // gradient_tolerance · max(1, |J|) at the end, with a companion test against far iterates
 // (GradientThreshold, nlopt_status.h), and NLopt did not
 // fail (a round-off stop is no failure); otherwise
-// MAXEVAL is max_iterations and a stop on ftol/xtol is a numerical failure with both reasons,
-// unless the transcription's KKT error certifies the answer (kkt_certification_tolerance).
+// MAXEVAL is max_iterations and a stop on ftol/xtol (or a throw of NLopt's) is a numerical
+// failure with both reasons, unless the transcription's KKT error certifies the answer
+// (kkt_certification_tolerance; not after a forced stop).
 #pragma once
 
 #include <string>
@@ -31,10 +32,10 @@ struct NloptReducedOptions {
   double relative_step_tolerance = 0.0;   // NLopt xtol_rel (0: off)
   int max_evaluations = 20000;            // NLopt maxeval
   int lbfgs_memory = 10;                  // stored corrections for lbfgs
-  // A stop on ftol/xtol or round-off before the gradient test is converged ("acceptable") if the
-  // transcription's KKT error at the answer (kkt_residual.h: the check every solver's answer
-  // gets in the tables) is at most this; else a numerical failure reporting that error. 0: no
-  // certification. Every solver family's option of the name.
+  // A numerical failure on ftol/xtol, round-off or NLopt's generic failure (not a forced stop)
+  // is converged ("acceptable") if the transcription's KKT error at the answer (kkt_residual.h:
+  // the check every solver's answer gets in the tables) is at most this; else it stays one and
+  // reports that error. 0: no certification. Every solver family's option of the name.
   double kkt_certification_tolerance = 1e-6;
   bool verbose = false;                   // one line per 100 evaluations on stderr
 
