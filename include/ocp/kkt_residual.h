@@ -25,9 +25,9 @@
 // beyond active_tolerance). At each λ a bounded variable then takes its cheapest valid role:
 // free (|r_i| in the dual residual) or active (ν = |r_i|, ν · distance in the complementarity).
 // Every (λ, ν) so built is a valid multiplier estimate, and the least error over the passes of
-// all fits is reported: an upper bound on the least KKT error of the point. A converged answer reads small whatever solver
-// produced it (interior-point answers a little off their bounds and weakly active bounds with
-// ν = 0 included), a point the gradient pulls off a bound does not.
+// all fits is reported: an upper bound on the least KKT error of the point. A converged answer
+// reads small whatever solver produced it (interior-point answers a little off their bounds and
+// weakly active bounds with ν = 0 included), a point the gradient pulls off a bound does not.
 // The measure is absolute, as Ipopt's on an unscaled NLP: on a problem whose objective moves by
 // 1e-2 over its whole range (goddard_rocket) even the guess reads below 1e-4.
 //
@@ -72,7 +72,7 @@ KktResidual ComputeKktResidual(const TranscriptionForm& form, const Matrix& X, c
 
 // The last word on a stop a solver's own test cannot judge (a round-off stop under a
 // Gauss-Newton model, a line search failing after multiplier restarts, Ipopt's tiny step, an
-// NLopt tolerance stop before the gradient test): the KKT error of the iterate, with multipliers
+// NLopt stop before its gradient test passes): the KKT error of the iterate, with multipliers
 // of its own. certified: computed and error ≤ tolerance; text: "; the transcription's KKT error
 // 1.4e-08 <= kkt_certification_tolerance" (certified), "; the transcription's KKT error 3.2"
 // (not), empty if it could not be computed. Every solver's kkt_certification_tolerance (1e-6).
