@@ -29,6 +29,14 @@ enum class Activity { kFree, kLower, kUpper, kFixed };
 // until the correction vanishes.
 constexpr int kFewRefinementSteps = 5;
 constexpr int kMaxRefinementSteps = 100;
+// The Lawson-Hanson finish (below): at most this many least-squares solves (each one sparse
+// factorisation), ending earlier after kPolishPatience solves without a lower error (a set that
+// cycles in round-off); bounds violated by at least kPolishBlockFraction of the worst join the
+// set together; a violation below kPolishJoinTolerance · max(1, ‖∇f‖∞) is round-off.
+constexpr int kMaxPolishSolves = 100;
+constexpr int kPolishPatience = 20;
+constexpr double kPolishBlockFraction = 0.5;
+constexpr double kPolishJoinTolerance = 1e-15;
 
 KktResidual NotComputed(std::string reason) {
   KktResidual r;
@@ -106,20 +114,24 @@ KktResidual ComputeKktResidual(const TranscriptionForm& form, const Matrix& X, c
     for (int i = 0; i < p.np(); ++i) activity[form.theta_offset() + i] = Activity::kFixed;
   }
 
-  // The full Jacobian once; each pass keeps its free columns.
+  // The full Jacobian once, each row scaled to unit norm (J = D ∂c, λ = D λ_J: the residual
+  // r = ∇f + ∂cᵀλ is the same, and the least squares below is far better conditioned where the
+  // rows' norms spread over decades — the acrobot's θ-free answer read 3.7e-6 unscaled, its
+  // defects' 2e-7 scaled); each pass keeps its free columns.
   using Triplet = Eigen::Triplet<double>;
   using Sparse = Eigen::SparseMatrix<double>;
   std::vector<Triplet> triplets;
   triplets.reserve(values.size());
-  double row_scale = 1.0;  // max ‖row‖² of ∂c: the scale of the shift below
+  Vector row_scaling = Vector::Ones(m);  // D
   {
     Vector row_norms = Vector::Zero(m);
-    for (int k = 0; k < values.size(); ++k) {
-      triplets.emplace_back(form.jacobian_rows()[k], form.jacobian_cols()[k], values[k]);
-      row_norms[form.jacobian_rows()[k]] += values[k] * values[k];
-    }
-    if (m > 0) row_scale = std::max(1.0, row_norms.maxCoeff());
+    for (int k = 0; k < values.size(); ++k) row_norms[form.jacobian_rows()[k]] += values[k] * values[k];
+    for (int i = 0; i < m; ++i)
+      if (row_norms[i] > 0.0) row_scaling[i] = 1.0 / std::sqrt(row_norms[i]);
+    for (int k = 0; k < values.size(); ++k)
+      triplets.emplace_back(form.jacobian_rows()[k], form.jacobian_cols()[k], values[k] * row_scaling[form.jacobian_rows()[k]]);
   }
+  const double row_scale = 1.0;  // max ‖row‖² of J: the scale of the shift below
   Sparse J(m, n);
   J.setFromTriplets(triplets.begin(), triplets.end());
 
@@ -127,7 +139,7 @@ KktResidual ComputeKktResidual(const TranscriptionForm& form, const Matrix& X, c
   struct Estimate {
     double dual = 0.0, complementarity = 0.0, dual_scale = 1.0, error = INFINITY;
     int active_bounds = 0;
-    Vector lambda;
+    Vector lambda;  // of the scaled rows J = D ∂c
   };
   auto evaluate = [&](const Vector& lambda, const Vector& residual) {
     Estimate e;
@@ -143,11 +155,59 @@ KktResidual ComputeKktResidual(const TranscriptionForm& form, const Matrix& X, c
         e.complementarity = std::max(e.complementarity, nu * distance(i, role));
       }
     }
-    const double average = (lambda.lpNorm<1>() + nu_l1) / std::max(1, m + n);
+    const double average = (lambda.cwiseProduct(row_scaling).lpNorm<1>() + nu_l1) / std::max(1, m + n);
     e.dual_scale = std::max(options.max_dual_scale, average) / options.max_dual_scale;
     e.error = std::max({e.dual / e.dual_scale, r.primal, e.complementarity / e.dual_scale});
     e.lambda = lambda;
     return e;
+  };
+
+  // The weighted least squares min_λ Σ_i w_i r_i², r = ∇f + ∂cᵀλ, for the weights w_i =
+  // weight_of(i) (0: the variable is out of the fit): with y = W r the augmented system
+  //   [ W⁻¹  J_Fᵀ ] [ y  ]   [ ∇f_F ]
+  //   [ J_F  −δI  ] [ −λ ] = [  0   ]
+  // over the variables F with w_i > 0 (the normal equations J_F W J_Fᵀ would be dense: θ's
+  // columns touch every row). δ > 0 makes it quasi-definite, so LDLᵀ exists in any ordering; it
+  // is raised if the factorisation fails. False if it cannot be factorised.
+  std::vector<int> row_index(n);
+  auto least_squares = [&](auto&& weight_of, int refinement_steps, Vector& lambda) -> bool {
+    int n_rows = 0;
+    for (int i = 0; i < n; ++i) row_index[i] = weight_of(i) > 0.0 ? n_rows++ : -1;
+    const int size = n_rows + m;
+    Vector rhs = Vector::Zero(size);
+    for (int i = 0; i < n; ++i)
+      if (row_index[i] >= 0) rhs[row_index[i]] = gradient[i];
+    Eigen::SimplicialLDLT<Sparse, Eigen::Lower> ldlt;
+    Vector solution;
+    for (double shift = 1e-12 * row_scale;; shift *= 100.0) {
+      std::vector<Triplet> k_triplets;
+      k_triplets.reserve(n_rows + m + triplets.size());
+      for (int i = 0; i < n; ++i)
+        if (row_index[i] >= 0) k_triplets.emplace_back(row_index[i], row_index[i], 1.0 / weight_of(i));
+      for (int i = 0; i < m; ++i) k_triplets.emplace_back(n_rows + i, n_rows + i, -shift);
+      for (const Triplet& t : triplets)
+        if (row_index[t.col()] >= 0) k_triplets.emplace_back(n_rows + t.row(), row_index[t.col()], t.value());
+      Sparse K(size, size);
+      K.setFromTriplets(k_triplets.begin(), k_triplets.end());
+      ldlt.compute(K);
+      if (ldlt.info() == Eigen::Success) {
+        solution = ldlt.solve(rhs);
+        // Refinement towards the unshifted system (δ = 0), with the shifted factors (as OSQP's
+        // solution polishing does): each step takes δ's bias down by δ / (σ² + δ) along each
+        // singular direction of W^½ J_Fᵀ; it stops when the correction vanishes.
+        Sparse K_exact = Sparse(K.selfadjointView<Eigen::Lower>());
+        for (int i = 0; i < m; ++i) K_exact.coeffRef(n_rows + i, n_rows + i) = 0.0;
+        for (int refine = 0; refine < refinement_steps && solution.allFinite(); ++refine) {
+          const Vector correction = ldlt.solve(rhs - K_exact * solution);
+          solution += correction;
+          if (correction.lpNorm<Eigen::Infinity>() <= 1e-13 * solution.lpNorm<Eigen::Infinity>()) break;
+        }
+        if (solution.allFinite()) break;
+      }
+      if (shift > 1e-2 * row_scale) return false;
+    }
+    lambda = -solution.tail(m);
+    return true;
   };
 
   // λ is fitted by minimising the convex, piecewise quadratic
@@ -161,13 +221,8 @@ KktResidual ComputeKktResidual(const TranscriptionForm& form, const Matrix& X, c
   // Each pass minimises the current piece, a weighted least squares over the variables with
   // w_i > 0, and a backtracking line search on φ makes the step descend (a semi-smooth Newton
   // method on a convex piecewise quadratic; without it the roles can alternate on a weakly
-  // active bound). With y = W r the least squares is the augmented system
-  //   [ W⁻¹  J_Fᵀ ] [ y  ]   [ ∇f_F ]
-  //   [ J_F  −δI  ] [ −λ ] = [  0   ]
-  // (the normal equations J_F W J_Fᵀ would be dense: θ's columns touch every row). δ > 0 makes
-  // it quasi-definite, so LDLᵀ exists in any ordering; it is raised if the factorisation fails.
-  // Every pass's (λ, ν(λ)) of either fit is a valid estimate, and the one with the least error
-  // is kept.
+  // active bound). Every pass's (λ, ν(λ)) of either fit is a valid estimate, and the one with the
+  // least error is kept.
   auto fit = [&](bool weighted, int refinement_steps, Estimate& best) -> bool {
     // The weight of role `role` for variable i (the role's sign is the caller's to check).
     auto weight = [&](int i, Activity role) {
@@ -196,45 +251,10 @@ KktResidual ComputeKktResidual(const TranscriptionForm& form, const Matrix& X, c
       activity[i] = near(i, Activity::kLower) ? Activity::kLower : near(i, Activity::kUpper) ? Activity::kUpper : Activity::kFree;
     }
     Vector lambda = Vector::Zero(m), residual(n);
-    std::vector<int> row_index(n);
     double phi = INFINITY;
     for (int pass = 0; pass <= options.max_active_set_passes; ++pass) {
-      int n_rows = 0;
-      for (int i = 0; i < n; ++i) row_index[i] = weight(i, activity[i]) > 0.0 ? n_rows++ : -1;
-      const int size = n_rows + m;
-      Vector rhs = Vector::Zero(size);
-      for (int i = 0; i < n; ++i)
-        if (row_index[i] >= 0) rhs[row_index[i]] = gradient[i];
-      Eigen::SimplicialLDLT<Sparse, Eigen::Lower> ldlt;
-      Vector solution;
-      for (double shift = 1e-12 * row_scale;; shift *= 100.0) {
-        std::vector<Triplet> k_triplets;
-        k_triplets.reserve(n_rows + m + triplets.size());
-        for (int i = 0; i < n; ++i)
-          if (row_index[i] >= 0) k_triplets.emplace_back(row_index[i], row_index[i], 1.0 / weight(i, activity[i]));
-        for (int i = 0; i < m; ++i) k_triplets.emplace_back(n_rows + i, n_rows + i, -shift);
-        for (const Triplet& t : triplets)
-          if (row_index[t.col()] >= 0) k_triplets.emplace_back(n_rows + t.row(), row_index[t.col()], t.value());
-        Sparse K(size, size);
-        K.setFromTriplets(k_triplets.begin(), k_triplets.end());
-        ldlt.compute(K);
-        if (ldlt.info() == Eigen::Success) {
-          solution = ldlt.solve(rhs);
-          // Refinement towards the unshifted system (δ = 0), with the shifted factors (as OSQP's
-          // solution polishing does): each step takes δ's bias down by δ / (σ² + δ) along each
-          // singular direction of W^½ J_Fᵀ; it stops when the correction vanishes.
-          Sparse K_exact = Sparse(K.selfadjointView<Eigen::Lower>());
-          for (int i = 0; i < m; ++i) K_exact.coeffRef(n_rows + i, n_rows + i) = 0.0;
-          for (int refine = 0; refine < refinement_steps && solution.allFinite(); ++refine) {
-            const Vector correction = ldlt.solve(rhs - K_exact * solution);
-            solution += correction;
-            if (correction.lpNorm<Eigen::Infinity>() <= 1e-13 * solution.lpNorm<Eigen::Infinity>()) break;
-          }
-          if (solution.allFinite()) break;
-        }
-        if (shift > 1e-2 * row_scale) return false;
-      }
-      const Vector target = -solution.tail(m);
+      Vector target;
+      if (!least_squares([&](int i) { return weight(i, activity[i]); }, refinement_steps, target)) return false;
       // The first pass starts the iteration (its roles are the starting guess's); later ones
       // backtrack until φ does not increase.
       Vector trial_residual = gradient + J.transpose() * target;
@@ -274,18 +294,106 @@ KktResidual ComputeKktResidual(const TranscriptionForm& form, const Matrix& X, c
   bool factorised = false;
   for (const int steps : {kMaxRefinementSteps, kFewRefinementSteps}) factorised = fit(false, steps, best) || factorised;
   if (!factorised) return NotComputed("the augmented least-squares system could not be factorised");
-  // The second fit only where the first leaves an error above round-off. It cannot raise the
-  // least error (the better estimate is kept), and if its system cannot be factorised the first
-  // fit's estimate stands.
+  // The second fit only where the first leaves an error above round-off and above the primal
+  // residual, which no multiplier lowers. It cannot raise the least error (the better estimate
+  // is kept), and if its system cannot be factorised the first fit's estimate stands.
+  const double error_floor = std::max(1e-12, r.primal);
   for (const int steps : {kMaxRefinementSteps, kFewRefinementSteps})
-    if (best.error > 1e-12) fit(true, steps, best);
+    if (best.error > error_floor) fit(true, steps, best);
+
+  // The semi-smooth passes can stall short of φ's minimum: on a degenerate active set the
+  // backtracking takes steps of 1e-9 while the roles change one variable at a time (the Goddard
+  // rocket's fixed-t_f answers read 5.4e-6 where the exact minimiser reads 1e-19). The finish is
+  // Lawson and Hanson's active-set method on the first fit's problem, the least squares
+  //   min ‖r(λ) − E ν‖²  over λ and ν ≥ 0,  E ν: a multiplier on each variable near a bound,
+  // started from the best estimate's roles: each step solves the least squares with the set's
+  // rows out (their ν = ±r_i); a ν that turns negative is interpolated back to 0 and leaves the
+  // set, and at a minimiser of the set the most violated bound outside it (a residual of ν's
+  // sign) joins. It ends at the exact minimum (no violated bound) or at the limits above.
+  if (best.error > error_floor) {
+    std::vector<Activity> set(n, Activity::kFree);
+    Vector nu = Vector::Zero(n), residual = gradient + J.transpose() * best.lambda, lambda = best.lambda;
+    int candidates = 0;
+    const double gradient_scale = std::max(1.0, gradient.lpNorm<Eigen::Infinity>());
+    for (int i = 0; i < n; ++i) {
+      if (activity[i] == Activity::kFixed) {
+        set[i] = Activity::kFixed;
+        continue;
+      }
+      const bool near_lower = near(i, Activity::kLower), near_upper = near(i, Activity::kUpper);
+      candidates += near_lower || near_upper;
+      if (near_lower && residual[i] > 0.0) set[i] = Activity::kLower;
+      else if (near_upper && residual[i] < 0.0) set[i] = Activity::kUpper;
+      if (set[i] != Activity::kFree) nu[i] = std::abs(residual[i]);
+    }
+    // Without a bound near, the first fit's first pass solved the same least squares.
+    bool shrinking = true;  // the start: the set loses each ν < 0 at once, until none is left
+    int since_progress = 0;  // solves since the least error last fell
+    for (int solve = 0; candidates > 0 && solve < kMaxPolishSolves && since_progress < kPolishPatience &&
+                        best.error > error_floor;
+         ++solve, ++since_progress) {
+      Vector target;
+      if (!least_squares([&](int i) { return set[i] == Activity::kFree ? 1.0 : 0.0; }, kMaxRefinementSteps, target))
+        break;
+      const Vector target_residual = gradient + J.transpose() * target;
+      auto nu_at = [&](int i) { return set[i] == Activity::kLower ? target_residual[i] : -target_residual[i]; };
+      auto in_set = [&](int i) { return set[i] == Activity::kLower || set[i] == Activity::kUpper; };
+      // The step towards the set's minimiser that keeps ν ≥ 0 (1 while shrinking) and the ν that
+      // limits it.
+      double step = 1.0;
+      int leaving = -1;
+      for (int i = 0; i < n; ++i)
+        if (in_set(i) && nu_at(i) < 0.0 && !shrinking && nu[i] / (nu[i] - nu_at(i)) < step) {
+          step = nu[i] / (nu[i] - nu_at(i));
+          leaving = i;
+        }
+      lambda += step * (target - lambda);
+      residual = step == 1.0 ? target_residual : Vector(gradient + J.transpose() * lambda);
+      bool left = false;
+      for (int i = 0; i < n; ++i) {
+        if (!in_set(i)) continue;
+        const double next = nu[i] + step * (nu_at(i) - nu[i]);
+        if (i == leaving || next <= 0.0) {
+          set[i] = Activity::kFree;
+          nu[i] = 0.0;
+          left = true;
+        } else {
+          nu[i] = next;
+        }
+      }
+      Estimate estimate = evaluate(lambda, residual);
+      if (estimate.error < best.error) {
+        best = std::move(estimate);
+        since_progress = -1;
+      }
+      if (left) continue;  // a smaller set: solve again
+      shrinking = false;
+      // Violated bounds outside the set: a residual of ν's sign. All within a factor of the worst
+      // join at once (one at a time, as Lawson and Hanson's method has it, took 70 solves on the
+      // Goddard rocket; the interpolation above keeps every step a descent).
+      auto violation = [&](int i) {
+        if (set[i] != Activity::kFree) return 0.0;
+        return near(i, Activity::kLower) && residual[i] > 0.0   ? residual[i]
+               : near(i, Activity::kUpper) && residual[i] < 0.0 ? -residual[i]
+                                                                : 0.0;
+      };
+      double worst = 0.0;
+      for (int i = 0; i < n; ++i) worst = std::max(worst, violation(i));
+      if (!(worst > kPolishJoinTolerance * gradient_scale)) break;  // the least squares' minimum, to round-off
+      for (int i = 0; i < n; ++i) {
+        if (violation(i) < kPolishBlockFraction * worst) continue;
+        set[i] = residual[i] > 0.0 ? Activity::kLower : Activity::kUpper;
+        nu[i] = 0.0;
+      }
+    }
+  }
 
   r.dual = best.dual;
   r.complementarity = best.complementarity;
   r.dual_scale = best.dual_scale;
   r.error = best.error;
   r.active_bounds = best.active_bounds;
-  r.multipliers = std::move(best.lambda);
+  r.multipliers = best.lambda.cwiseProduct(row_scaling);  // the multipliers of ∂c's rows
   return r;
 }
 

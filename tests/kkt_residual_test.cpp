@@ -163,6 +163,30 @@ TEST(KktResidual, AWeaklyActiveBoundJustBeyondTheToleranceMayCarryASmallMultipli
   EXPECT_GT(Check(p, early, false).error, 1e-4);  // 5.3e-3
 }
 
+TEST(KktResidual, ADegenerateActiveSetIsFittedExactly) {
+  // The Goddard rocket with t_f held: the thrust sits on its bounds over most stages and many of
+  // them carry no multiplier. The semi-smooth passes of the fit then crawl (steps of 1e-9, the
+  // roles changing one variable at a time) and every solver's answer read 5.4e-6 ("not
+  // verified"), where the exact least squares leaves a dual residual of 1e-19; the Lawson-Hanson
+  // finish reaches it, and the error is the defects' (1.2e-9).
+  const Problem p = tasks::FindTask("goddard_rocket").make({});
+  IpoptOptions io;
+  io.optimize_parameters = false;
+  const SolveReport ipopt = IpoptSolver(p, io).Solve();
+  ASSERT_EQ(ipopt.status, SolveStatus::kConverged) << ipopt.reason;
+  const KktResidual k = Check(p, ipopt, true);
+  ASSERT_TRUE(k.computed) << k.reason;
+  EXPECT_LT(k.error, 1e-7) << "dual " << k.dual << ", primal " << k.primal << ", compl " << k.complementarity;
+  EXPECT_LT(k.dual, 1e-12);
+  // Still not fooled: full thrust (the optimum: a bang-bang burn with t_f held) 10 % lower on the
+  // first stage.
+  SolveReport nudged = ipopt;
+  ASSERT_NEAR(nudged.controls(0, 0), p.control_bounds(0).upper[0], 1e-6);
+  nudged.controls(0, 0) *= 0.9;
+  ASSERT_TRUE(ShootingForm(p).Rollout(nudged.controls, nudged.theta, nudged.states));
+  EXPECT_GT(Check(p, nudged, true).error, 1e-4);  // 8e-4
+}
+
 TEST(KktResidual, AnIllConditionedOptimumIsReadAsOptimal) {
   // The quadrotor with θ free ends with two inertias on their lower bounds (1e-4): the defect
   // rows' Jacobian then has singular values near the shift of the multiplier fit, and with five

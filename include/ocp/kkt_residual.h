@@ -22,8 +22,13 @@
 // to convergence and once for a few steps, both valid estimates). Where that leaves an error, a
 // second fit lets a variable farther from its bound carry ν too, at the price of its
 // complementarity: its share of φ is (ν · distance)² instead of r_i² (a weakly active bound just
-// beyond active_tolerance). At each λ a bounded variable then takes its cheapest valid role:
-// free (|r_i| in the dual residual) or active (ν = |r_i|, ν · distance in the complementarity).
+// beyond active_tolerance). The semi-smooth passes can stall on a degenerate active set, so
+// the fit ends with Lawson and Hanson's active-set method on the first fit's bound-constrained
+// least squares, started from the best roles so far, which ends at that least squares' exact
+// minimum (or after 20 solves without progress, a set cycling in round-off). The rows of ∂c are
+// scaled to unit norm for the fit. At each λ a bounded variable then takes its cheapest valid
+// role: free (|r_i| in the dual residual) or active (ν = |r_i|, ν · distance in the
+// complementarity).
 // Every (λ, ν) so built is a valid multiplier estimate, and the least error over the passes of
 // all fits is reported: an upper bound on the least KKT error of the point. A converged answer
 // reads small whatever solver produced it (interior-point answers a little off their bounds and
@@ -32,7 +37,7 @@
 // 1e-2 over its whole range (goddard_rocket) even the guess reads below 1e-4.
 //
 // Costs one constraint Jacobian and a few sparse factorisations of an (n + m)-square matrix
-// (60 ms for DDP's cart-pole answer at T = 800): a check after a solve, not for inner loops.
+// (80 ms for DDP's cart-pole answer at T = 800): a check after a solve, not for inner loops.
 #pragma once
 
 #include <string>
