@@ -8,6 +8,7 @@
 //   ocpbench list                                  tasks (nx, nu, np, default T) and solvers (form)
 //   ocpbench check --task NAME                     derivatives of the task against finite differences
 //   ocpbench solve --task NAME --solver NAME [--horizon T] [--set solver.option=value ...] [--full]
+//                  [--init task|continuation]
 //   ocpbench run --task a,b --solver x,y [--horizon 50,100] [--repeats 5] --out results/x.csv
 //                [--history h.csv] [--trajectories t.csv] [--set solver.option=value ...]
 //                [--integrator rk4] [--init task|continuation] [--shard K/N] [--no-warmup] [-q]
@@ -33,6 +34,7 @@
 #include "cli/atomic_file.h"
 #include "cli/benchmark_plan.h"
 #include "cli/convergence_study.h"
+#include "cli/initialization.h"
 #include "cli/plan_runner.h"
 #include "cli/results_csv.h"
 #include "cli/shard_merge.h"
@@ -112,12 +114,15 @@ ocp::SolverSettings SettingsFor(const std::string& solver, const std::vector<std
 }
 
 int Solve(const std::string& task, const std::string& solver, int horizon, const std::vector<std::string>& sets,
-          bool full_report) {
+          const std::string& init_text, bool full_report) {
   if (horizon < 0 || horizon > ocp::bench::kMaxHorizon)
     throw PlanError("--horizon: " + std::to_string(horizon) + " is not in [0, " + std::to_string(ocp::bench::kMaxHorizon) + "]");
   const ocp::SolverSettings settings = SettingsFor(solver, sets);  // checked before the task is built
-  const ocp::Problem p = ocp::tasks::FindTask(task).make({horizon});
-  ocp::SolveReport r = ocp::RunSolver(solver, p, settings);
+  const ocp::bench::Initialization init = ocp::bench::ParseInitialization(init_text);
+  const ocp::tasks::TaskOptions options{horizon};
+  const ocp::Problem p = ocp::tasks::FindTask(task).make(options);
+  // Under continuation the report is the strategy's (iterations summed, the levels in its reason).
+  ocp::SolveReport r = ocp::bench::SolveWithInitialization(task, options, p, solver, settings, init);
   if (const std::string warnings = ocp::tasks::TakeMujocoWarnings(); !warnings.empty()) r.reason += "; " + warnings;
   std::printf("%s T=%d: %s\n", task.c_str(), p.horizon(), full_report ? r.FullReport().c_str() : r.BriefReport().c_str());
   return r.usable() ? 0 : 1;
@@ -296,6 +301,8 @@ int main(int argc, char** argv) {
   solve->add_option("--horizon", horizon, "number of stages T (0: the task's default)")->capture_default_str();
   solve->add_option("--set", sets, "solver.option=value (repeatable)");
   solve->add_flag("--full", full_report, "print the full report with the iteration log");
+  solve->add_option("--init", init, "initialisation strategy: task (the task's guess) or continuation (shorter horizons first)")
+      ->capture_default_str();
 
   auto* run = app.add_subcommand("run", "run tasks x solvers x horizons with repeats into a CSV");
   std::string tasks_text, solvers_text, horizons_text, out, history, trajectories, shard;
@@ -368,7 +375,7 @@ int main(int argc, char** argv) {
   try {
     if (*list) return List();
     if (*check) return Check(task, integrator);
-    if (*solve) return Solve(task, solver, horizon, sets, full_report);
+    if (*solve) return Solve(task, solver, horizon, sets, init, full_report);
     if (*run) {
       BenchmarkPlan plan;
       plan.name = "command-line";

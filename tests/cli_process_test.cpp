@@ -242,6 +242,21 @@ TEST(CliProcess, BadInputExitsTwoNamingTheCulprit) {
   std::filesystem::remove_all(dir);
 }
 
+// `solve --init continuation` reports the strategy: the levels' path in the (full) reason, the
+// iterations summed. A bad strategy is named like run's.
+TEST(CliProcess, SolveTakesTheInitialisationStrategy) {
+  const Outcome continued = RunCli("solve --task cartpole_long --horizon 100 --solver ilqr --init continuation --full");
+  EXPECT_EQ(continued.exit_code, 0) << continued.output;
+  EXPECT_NE(continued.output.find("[continuation by extension T=50: converged in "), std::string::npos) << continued.output;
+  EXPECT_NE(continued.output.find("T=100: converged in "), std::string::npos) << continued.output;
+  const Outcome plain = RunCli("solve --task cartpole_long --horizon 100 --solver ilqr --full");
+  EXPECT_EQ(plain.exit_code, 0) << plain.output;
+  EXPECT_EQ(plain.output.find("[continuation"), std::string::npos) << plain.output;
+  const Outcome bad = RunCli("solve --task lqr --solver ilqr --init sideways");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("unknown initialisation 'sideways'"), std::string::npos) << bad.output;
+}
+
 // Outputs that are not plain files. A link is followed and stays a link; a device is written in
 // place (a rename would put a regular file where /dev/full was), and a write error there exits
 // 2 naming the path; a result table must be a file (resume and merge read it back, summaries go
