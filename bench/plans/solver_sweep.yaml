@@ -4,7 +4,8 @@
 # NLopt baselines where there is more than control and parameter bounds) end at once as
 # invalid_problem, naming why. The MuJoCo ant and NLopt's SLSQP, MMA
 # and bilevel solvers are left out (minutes per row; the ant has bench/plans/ant.yaml). It found
-# the KKT check's bias at ill-conditioned optima (the quadrotor and acrobot with θ free) and the
+# the KKT check's bias at ill-conditioned optima (the quadrotor and acrobot with θ free), its
+# multiplier fit stalling on degenerate active sets (the Goddard rocket with t_f held), and the
 # SQP's and Ipopt's failures at KKT points (src/kkt_residual.cpp, kkt_certification_tolerance).
 # About seven minutes on one core:
 #   ./build/bench/ocpbench plan bench/plans/solver_sweep.yaml
