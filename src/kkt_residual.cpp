@@ -131,7 +131,6 @@ KktResidual ComputeKktResidual(const TranscriptionForm& form, const Matrix& X, c
     for (int k = 0; k < values.size(); ++k)
       triplets.emplace_back(form.jacobian_rows()[k], form.jacobian_cols()[k], values[k] * row_scaling[form.jacobian_rows()[k]]);
   }
-  const double row_scale = 1.0;  // max ‖row‖² of J: the scale of the shift below
   Sparse J(m, n);
   J.setFromTriplets(triplets.begin(), triplets.end());
 
@@ -167,8 +166,9 @@ KktResidual ComputeKktResidual(const TranscriptionForm& form, const Matrix& X, c
   //   [ W⁻¹  J_Fᵀ ] [ y  ]   [ ∇f_F ]
   //   [ J_F  −δI  ] [ −λ ] = [  0   ]
   // over the variables F with w_i > 0 (the normal equations J_F W J_Fᵀ would be dense: θ's
-  // columns touch every row). δ > 0 makes it quasi-definite, so LDLᵀ exists in any ordering; it
-  // is raised if the factorisation fails. False if it cannot be factorised.
+  // columns touch every row). δ > 0 (1e-12 against J's unit rows) makes it quasi-definite, so
+  // LDLᵀ exists in any ordering; it is raised if the factorisation fails. False if it cannot be
+  // factorised.
   std::vector<int> row_index(n);
   auto least_squares = [&](auto&& weight_of, int refinement_steps, Vector& lambda) -> bool {
     int n_rows = 0;
@@ -179,7 +179,7 @@ KktResidual ComputeKktResidual(const TranscriptionForm& form, const Matrix& X, c
       if (row_index[i] >= 0) rhs[row_index[i]] = gradient[i];
     Eigen::SimplicialLDLT<Sparse, Eigen::Lower> ldlt;
     Vector solution;
-    for (double shift = 1e-12 * row_scale;; shift *= 100.0) {
+    for (double shift = 1e-12;; shift *= 100.0) {
       std::vector<Triplet> k_triplets;
       k_triplets.reserve(n_rows + m + triplets.size());
       for (int i = 0; i < n; ++i)
@@ -204,7 +204,7 @@ KktResidual ComputeKktResidual(const TranscriptionForm& form, const Matrix& X, c
         }
         if (solution.allFinite()) break;
       }
-      if (shift > 1e-2 * row_scale) return false;
+      if (shift > 1e-2) return false;
     }
     lambda = -solution.tail(m);
     return true;
@@ -308,8 +308,8 @@ KktResidual ComputeKktResidual(const TranscriptionForm& form, const Matrix& X, c
   //   min ‖r(λ) − E ν‖²  over λ and ν ≥ 0,  E ν: a multiplier on each variable near a bound,
   // started from the best estimate's roles: each step solves the least squares with the set's
   // rows out (their ν = ±r_i); a ν that turns negative is interpolated back to 0 and leaves the
-  // set, and at a minimiser of the set the most violated bound outside it (a residual of ν's
-  // sign) joins. It ends at the exact minimum (no violated bound) or at the limits above.
+  // set, and at a minimiser of the set the most violated bounds outside it (a residual of ν's
+  // sign) join. It ends at the exact minimum (no violated bound) or at the limits above.
   if (best.error > error_floor) {
     std::vector<Activity> set(n, Activity::kFree);
     Vector nu = Vector::Zero(n), residual = gradient + J.transpose() * best.lambda, lambda = best.lambda;
