@@ -400,6 +400,25 @@ TEST(Pddp, AGaussNewtonRoundOffStopIsJudgedByTheTranscriptionsKktError) {
   EXPECT_EQ(PddpSolver(p, o).Solve().status, SolveStatus::kInvalidOptions);
 }
 
+TEST(Pddp, AGaussNewtonModelAtRoundOffIsNeverTakenForTheExactNewtonOne) {
+  // The closed-loop cart-pole window at H = 50: PDDP-GN ends at the optimum's J to 10 digits
+  // where its model predicts no decrease above round-off (1.2e-14) at μ = 0, its projected
+  // gradient 0.046. With μ = 0 the stop had been read as the exact Newton model's ("acceptable")
+  // although the model is Gauss-Newton's; the transcription's KKT error there is 2.4e-6, above
+  // kkt_certification_tolerance. The stop goes to the KKT check, and the status follows it.
+  const Problem p = tasks::FindTask("cartpole_mpc_window").make({50});
+  PddpOptions o;
+  o.second_order = PddpOptions::SecondOrder::kGaussNewton;
+  const SolveReport r = PddpSolver(p, o).Solve();
+  ASSERT_NE(r.reason.find("no decrease above round-off"), std::string::npos) << "the case this test is about: " << r.reason;
+  EXPECT_NE(r.reason.find("the transcription's KKT error"), std::string::npos) << r.reason;
+  KktResidualOptions ko;
+  const KktResidual k = ComputeKktResidual(TranscriptionForm(p), r.states, r.controls, r.theta, ko);
+  ASSERT_TRUE(k.computed) << k.reason;
+  EXPECT_EQ(r.status == SolveStatus::kConverged, k.error <= o.kkt_certification_tolerance)
+      << SolveStatusName(r.status) << " with KKT error " << k.error << ": " << r.reason;
+}
+
 TEST(Pddp, TheDecrementStopOnTheParameterFreeAcrobotIsALocalOptimum) {
   // The acrobot with its masses and lengths free: PDDP stops by the Newton decrement (2.8e-22)
   // at J = 9.6958 with a projected gradient of 24.7, θ = (10, 0.1, 0.103, 2.04), where the

@@ -400,7 +400,11 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
     // from J. It is affine invariant, so unlike the gradient it is not inflated by the scaling
     // that unstable or long rollouts give their optimum (gradients of 10 at J's round-off).
     const double decrement = -(w.expected_linear + w.expected_quadratic);
-    const bool exact_newton = mu == 0.0 && (npo == 0 || w.theta_regularization == 0.0);
+    // The model is the exact Newton one only with the dynamics' curvature in it (full second
+    // order, not its Gauss-Newton fallback: a Gauss-Newton model's decrement at round-off says
+    // nothing of the gradient) and no regularisation.
+    const bool exact_newton = use_dynamics_hessian && w.contract_dynamics_hessians && mu == 0.0 &&
+                              (npo == 0 || w.theta_regularization == 0.0);
     if (gradient_small) {
       if (!(decrement > std::sqrt(options_.gradient_tolerance) * scale)) return finish(SolveStatus::kConverged, gradient_reason());
       if (iteration > options_.max_iterations) break;
@@ -564,7 +568,7 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
         if (stationarity <= std::sqrt(options_.gradient_tolerance) * scale || (feasible && exact_newton)) {
           return finish(SolveStatus::kConverged, "acceptable: " + detail);
         }
-        if (feasible && !exact_newton && !newton_confirmation_tried) {
+        if (feasible && !exact_newton && use_dynamics_hessian && !newton_confirmation_tried) {
           newton_confirmation_tried = true;
           mu = 0.0;  // the next iteration, at the same point, asks the exact model
           continue;
