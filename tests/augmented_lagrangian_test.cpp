@@ -21,6 +21,8 @@
 #include "problems/goddard_rocket.h"
 #include "problems/min_time_double_integrator.h"
 #include "problems/path_constrained_lq.h"
+#include "problems/pendulum.h"
+#include "problems/robot_arm.h"
 #include "problems/steering.h"
 #include "path_constraint_fixtures.h"
 #include "sqp/sqp_solver.h"
@@ -219,6 +221,48 @@ TEST(AugmentedLagrangian, AugmentedCostDerivativesMatchFiniteDifferences) {
     EXPECT_LT(terminal.first_order_error, 1e-6) << p.name() << " " << terminal.Summary();
     EXPECT_LT(terminal.second_order_error, 1e-4) << p.name() << " " << terminal.Summary();
   }
+}
+
+// A multiple-shooting inner solver starts from the problem's state guess (the robot arm's
+// interpolated joint angles), as the plain -ms solvers do: its first record shows the guess's
+// gaps. (The outer loop had passed the controls alone: the -ms-al solvers started from their
+// rollout, gaps 0, whatever guess the task or a coarser grid gave.)
+TEST(AugmentedLagrangian, AMultipleShootingInnerSolveStartsFromTheStateGuess) {
+  const Problem p = tasks::MakeRobotArm({50});
+  ASSERT_GT(p.initial_states().size(), 0);
+  const ShootingForm shooting(p);
+  double guess_gap = 0.0;
+  Vector next(p.nx());
+  for (int t = 0; t < p.horizon(); ++t) {
+    p.dynamics(t).Evaluate(p.initial_states().col(t), p.initial_controls().col(t), p.nominal_theta(), next);
+    guess_gap = std::max(guess_gap, (next - p.initial_states().col(t + 1)).cwiseAbs().maxCoeff());
+  }
+  ASSERT_GT(guess_gap, 1e-3);
+  AugmentedLagrangianOptions o;
+  o.inner.multiple_shooting = true;
+  const SolveReport r = AugmentedLagrangianSolver(p, o).Solve();
+  ASSERT_FALSE(r.history.empty());
+  EXPECT_NEAR(r.history.front().infeasibility, guess_gap, 1e-12 * (1.0 + guess_gap));
+  EXPECT_EQ(r.status, SolveStatus::kConverged) << r.reason;
+  EXPECT_LT(r.max_defect, 1e-8);
+}
+
+// With no constraint beyond the boxes the outer loop has nothing to do: -al is its inner solver,
+// to the iteration. (It had run a loose first inner solve and repeated inner solves after an
+// iteration limit: pendulum, PDDP-GN, 77 iterations against 68.)
+TEST(AugmentedLagrangian, WithoutConstraintsBeyondTheBoxesItIsItsInnerSolver) {
+  const Problem p = tasks::MakePendulum({100});
+  ASSERT_TRUE(p.ConstraintsBeyondBoxes().empty());
+  AugmentedLagrangianOptions o;
+  o.inner.second_order = PddpOptions::SecondOrder::kGaussNewton;
+  const SolveReport al = AugmentedLagrangianSolver(p, o).Solve();
+  const SolveReport inner = PddpSolver(p, o.inner).Solve();
+  EXPECT_EQ(al.status, inner.status);
+  EXPECT_EQ(al.iterations, inner.iterations);
+  EXPECT_EQ(al.cost, inner.cost);
+  EXPECT_EQ(al.outer_iterations, 1);
+  EXPECT_EQ(al.solver, "pddp-gn-al");
+  EXPECT_NE(al.reason.find("no constraint beyond the boxes"), std::string::npos) << al.reason;
 }
 
 TEST(AugmentedLagrangian, BadInputAndInfeasibleConstraintsBecomeStatuses) {

@@ -58,21 +58,40 @@ AugmentedLagrangianSolver::AugmentedLagrangianSolver(Problem problem, AugmentedL
 
 std::string AugmentedLagrangianSolver::name() const { return PddpSolver(problem_, options_.inner).name() + "-al"; }
 
-SolveReport AugmentedLagrangianSolver::Solve() { return Solve(problem_.initial_controls(), problem_.nominal_theta()); }
+SolveReport AugmentedLagrangianSolver::Solve() {
+  return Solve(problem_.initial_controls(), problem_.nominal_theta(), problem_.initial_states());
+}
 
 SolveReport AugmentedLagrangianSolver::Solve(const Matrix& initial_controls, const Vector& initial_theta) {
-  SolveReport report = SolveUnchecked(initial_controls, initial_theta);
+  return Solve(initial_controls, initial_theta, Matrix());
+}
+
+SolveReport AugmentedLagrangianSolver::Solve(const Matrix& initial_controls, const Vector& initial_theta,
+                                             const Matrix& initial_states) {
+  SolveReport report = SolveUnchecked(initial_controls, initial_theta, initial_states);
   ApplyStatusRule(&report);  // solve_report.h: one rule for every solver's status
   return report;
 }
 
-SolveReport AugmentedLagrangianSolver::SolveUnchecked(const Matrix& initial_controls, const Vector& initial_theta) {
+SolveReport AugmentedLagrangianSolver::SolveUnchecked(const Matrix& initial_controls, const Vector& initial_theta,
+                                                      const Matrix& initial_states) {
   const Clock::time_point start = Clock::now();
   SolveReport report;
   report.solver = name();
   report.derivative_source = DerivativeSourceName(problem_.dynamics(0).derivative_source());
   if (!ValidateSolveInputs(options_, problem_, initial_controls, initial_theta, report)) return report;
   const Problem& p = problem_;
+  if (p.ConstraintsBeyondBoxes().empty()) {
+    // Nothing for the outer loop: multipliers and penalty would never enter, and inner solves
+    // repeated after an iteration limit only hid that limit (measured: cartpole_long at
+    // T = 400, pddp-ms-al through 21 inner solves and 10 750 iterations).
+    const SolveReport inner = PddpSolver(p, options_.inner).Solve(initial_controls, initial_theta, initial_states);
+    report = inner;
+    report.solver = name();
+    report.outer_iterations = 1;
+    report.reason = inner.reason + " (no constraint beyond the boxes: the inner " + inner.solver + " solve alone)";
+    return report;
+  }
 
   // The inner problem: the costs read the multipliers, which the outer loop updates.
   auto state = std::make_shared<al::MultiplierState>(al::MultiplierState::Zero(p, options_.initial_penalty));
@@ -82,6 +101,7 @@ SolveReport AugmentedLagrangianSolver::SolveUnchecked(const Matrix& initial_cont
   double inner_tolerance = std::max(options_.inner.gradient_tolerance, options_.initial_inner_tolerance);
 
   const ShootingForm original(p);
+  const Matrix kNoStates;
   Matrix U = initial_controls, X;
   Vector theta = initial_theta, c;
   double previous_violation = INFINITY;
@@ -126,7 +146,9 @@ SolveReport AugmentedLagrangianSolver::SolveUnchecked(const Matrix& initial_cont
     }
     const bool final_tolerance = inner_tolerance <= options_.inner.gradient_tolerance;
     PddpSolver inner(inner_problem, inner_options);
-    const SolveReport r = inner.Solve(U, theta);
+    // The state guess at first; then multiple shooting continues from its own states.
+    const Matrix& states = outer == 0 ? initial_states : options_.inner.multiple_shooting ? X : kNoStates;
+    const SolveReport r = inner.Solve(U, theta, states);
     inner_tolerance = std::max(options_.inner.gradient_tolerance, 0.1 * inner_tolerance);
     report.iterations += r.iterations;
     report.fallback_iterations += r.fallback_iterations;

@@ -17,6 +17,11 @@
 // (the first-order update of Bertsekas 1982 and ALTRO, Howell et al. 2019). Converged when the
 // inner solve converged at the final inner tolerance and the largest violation ≤
 // constraint_tolerance. Early inner solves are inexact (see initial_inner_tolerance).
+// The first inner solve starts from the given state trajectory (the problem's initial_states,
+// or Solve's): a multiple-shooting inner solver starts from it, single shooting tracks it (as
+// PddpSolver does); each later multiple-shooting solve starts from the last one's states, gaps
+// and all. A problem with no constraint beyond the boxes is the inner solver's alone: one inner
+// solve at the final tolerance, the reason saying so.
 #pragma once
 
 #include <string>
@@ -52,13 +57,17 @@ struct AugmentedLagrangianOptions {
 class AugmentedLagrangianSolver {
  public:
   explicit AugmentedLagrangianSolver(Problem problem, AugmentedLagrangianOptions options = {});
+  // From the problem's initial controls, nominal θ and state guess (initial_states).
   SolveReport Solve();
   SolveReport Solve(const Matrix& initial_controls, const Vector& initial_theta);
+  // With a state trajectory guess (nx × (T+1); empty: the rollout of the controls).
+  SolveReport Solve(const Matrix& initial_controls, const Vector& initial_theta, const Matrix& initial_states);
   // The inner solver's name with "-al": "pddp-al", "ddp-al", ...
   std::string name() const;
 
  private:
-  SolveReport SolveUnchecked(const Matrix& initial_controls, const Vector& initial_theta);  // Solve() without ApplyStatusRule
+  SolveReport SolveUnchecked(const Matrix& initial_controls, const Vector& initial_theta,
+                             const Matrix& initial_states);  // Solve() without ApplyStatusRule
   Problem problem_;
   AugmentedLagrangianOptions options_;
 };
