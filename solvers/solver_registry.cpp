@@ -218,7 +218,23 @@ SolveReport Dispatch(const std::string& name, const Problem* problem, const Solv
   if (base == "ipopt") {
     IpoptOptions o;
     o.optimize_parameters = !fixed_theta;
-    Apply(name, IpoptSetters(), settings, o);
+    // Ours first; any other name is Ipopt's own option, passed through typed (AddIpoptOption).
+    SolverSettings ours;
+    for (const auto& [key, value] : settings) {
+      if (IpoptSetters().count(key)) {
+        ours.emplace(key, value);
+        continue;
+      }
+      std::string why;
+      if (!AddIpoptOption(o, key, value, &why)) {
+        if (why.rfind("Ipopt has no option", 0) != 0) throw std::invalid_argument("option " + name + "." + key + ": " + why);
+        std::string known;
+        for (const auto& [n, setter] : IpoptSetters()) known += (known.empty() ? "" : ", ") + n;
+        throw std::invalid_argument("unknown option '" + key + "' for solver " + name + " (known: " + known +
+                                    ", or any option of Ipopt's own)");
+      }
+    }
+    Apply(name, IpoptSetters(), ours, o);
     return run ? IpoptSolver(*problem, o).Solve() : SolveReport{};
   }
   if (base == "sqp") {

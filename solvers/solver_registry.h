@@ -10,8 +10,9 @@
 //
 // Settings are the fields of the solver's options struct under their C++ names (e.g.
 // max_iterations, tolerance; inner.max_iterations for the -al and bilevel solvers); the list for
-// each solver is SolverOptionNames(name). Values are parsed strictly: a bad number, an unknown
-// name or a setting for another solver is an error naming it.
+// each solver is SolverOptionNames(name). Ipopt also takes any option of Ipopt's own by its
+// Ipopt name (e.g. mu_init, nlp_scaling_method), typed as Ipopt registers it. Values are parsed
+// strictly: a bad number, an unknown name or a setting for another solver is an error naming it.
 #pragma once
 
 #include <map>

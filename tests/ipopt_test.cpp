@@ -16,6 +16,7 @@
 #include "problems/quadratic_costs.h"
 #include "problems/registry.h"
 #include "problems/switched_lq.h"
+#include "solver_registry.h"
 
 namespace ocp {
 namespace {
@@ -158,6 +159,32 @@ TEST(Ipopt, BadInputBecomesAStatus) {
 
 namespace ocp {
 namespace {
+
+// Any option of Ipopt's own reaches Ipopt by its name, typed as Ipopt registers it; an unknown
+// name or a value of the wrong type is an error naming it, and Ipopt's range check a status.
+TEST(Ipopt, TakesIpoptsOwnOptionsByName) {
+  const Problem p = tasks::MakePendulum({40});
+  const SolveReport limited = RunSolver("ipopt-fixed-theta", p, {{"max_iter", "2"}});  // integer
+  EXPECT_EQ(limited.status, SolveStatus::kMaxIterations) << limited.reason;
+  EXPECT_EQ(limited.iterations, 2);
+  const SolveReport unscaled = RunSolver("ipopt-fixed-theta", p, {{"nlp_scaling_method", "none"}, {"mu_init", "1e-3"}});
+  EXPECT_EQ(unscaled.status, SolveStatus::kConverged) << unscaled.reason;
+  const SolveReport negative = RunSolver("ipopt-fixed-theta", p, {{"mu_init", "-1"}});  // Ipopt: mu_init > 0
+  EXPECT_EQ(negative.status, SolveStatus::kInvalidOptions);
+  EXPECT_NE(negative.reason.find("mu_init"), std::string::npos) << negative.reason;
+  auto error = [&](const SolverSettings& settings) {
+    try {
+      ValidateSolverSettings("ipopt", settings);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error({{"mu_init", "small"}}).find("takes a number, not 'small'"), std::string::npos);
+  EXPECT_NE(error({{"max_soc", "1.5"}}).find("takes an integer"), std::string::npos);
+  EXPECT_NE(error({{"mu_inti", "1e-3"}}).find("unknown option 'mu_inti' for solver ipopt"), std::string::npos);
+  EXPECT_EQ(error({{"tolerance", "1e-9"}, {"bound_push", "1e-6"}}), "");
+}
 
 TEST(Ipopt, SwitchedLqAgreesWithPddpAndThePublishedOptimum) {
   const tasks::SwitchedLqConstants c;

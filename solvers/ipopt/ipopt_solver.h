@@ -41,6 +41,12 @@ struct IpoptOptions {
   bool IsValid(std::string* why) const;
 };
 
+// Adds Ipopt's own option `name` = text to o, typed as Ipopt registers it (number, integer or
+// string): any option of Ipopt's documentation, e.g. mu_init, nlp_scaling_method, max_soc.
+// False, with why, if Ipopt has no option of that name or the text is not of its type; Ipopt
+// checks a value's range when the solve sets it (invalid_options, naming it).
+bool AddIpoptOption(IpoptOptions& o, const std::string& name, const std::string& text, std::string* why);
+
 class IpoptSolver {
  public:
   explicit IpoptSolver(Problem problem, IpoptOptions options = {});
