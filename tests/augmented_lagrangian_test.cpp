@@ -230,7 +230,6 @@ TEST(AugmentedLagrangian, AugmentedCostDerivativesMatchFiniteDifferences) {
 TEST(AugmentedLagrangian, AMultipleShootingInnerSolveStartsFromTheStateGuess) {
   const Problem p = tasks::MakeRobotArm({50});
   ASSERT_GT(p.initial_states().size(), 0);
-  const ShootingForm shooting(p);
   double guess_gap = 0.0;
   Vector next(p.nx());
   for (int t = 0; t < p.horizon(); ++t) {
