@@ -165,15 +165,20 @@ const Setters<BilevelOptions>& BilevelSetters() {
 #undef OCP_INT
 #undef OCP_BOOL
 
+// "a, b, c": the settable names, for error messages.
+template <class Options>
+std::string KnownNames(const Setters<Options>& setters) {
+  std::string known;
+  for (const auto& [name, setter] : setters) known += (known.empty() ? "" : ", ") + name;
+  return known;
+}
+
 template <class Options>
 void Apply(const std::string& solver, const Setters<Options>& setters, const SolverSettings& settings, Options& o) {
   for (const auto& [key, value] : settings) {
     const auto it = setters.find(key);
-    if (it == setters.end()) {
-      std::string known;
-      for (const auto& [name, setter] : setters) known += (known.empty() ? "" : ", ") + name;
-      throw std::invalid_argument("unknown option '" + key + "' for solver " + solver + " (known: " + known + ")");
-    }
+    if (it == setters.end())
+      throw std::invalid_argument("unknown option '" + key + "' for solver " + solver + " (known: " + KnownNames(setters) + ")");
     it->second(o, solver + "." + key, value);
   }
   // Each value's rule (ranges, finiteness, names) is checked here too, so that a plan with a bad
@@ -218,20 +223,21 @@ SolveReport Dispatch(const std::string& name, const Problem* problem, const Solv
   if (base == "ipopt") {
     IpoptOptions o;
     o.optimize_parameters = !fixed_theta;
-    // Ours first; any other name is Ipopt's own option, passed through typed (AddIpoptOption).
+    // Ours first; any other name is Ipopt's own option, parsed as Ipopt registers it.
     SolverSettings ours;
     for (const auto& [key, value] : settings) {
+      const std::string qualified = name + "." + key;
       if (IpoptSetters().count(key)) {
         ours.emplace(key, value);
         continue;
       }
-      std::string why;
-      if (!AddIpoptOption(o, key, value, &why)) {
-        if (why.rfind("Ipopt has no option", 0) != 0) throw std::invalid_argument("option " + name + "." + key + ": " + why);
-        std::string known;
-        for (const auto& [n, setter] : IpoptSetters()) known += (known.empty() ? "" : ", ") + n;
-        throw std::invalid_argument("unknown option '" + key + "' for solver " + name + " (known: " + known +
-                                    ", or any option of Ipopt's own)");
+      switch (IpoptOptionKindOf(key)) {
+        case IpoptOptionKind::kNumber: o.numeric_options.emplace_back(key, ParseDouble(qualified, value)); break;
+        case IpoptOptionKind::kInteger: o.integer_options.emplace_back(key, ParseInt(qualified, value)); break;
+        case IpoptOptionKind::kString: o.string_options.emplace_back(key, value); break;
+        case IpoptOptionKind::kUnknown:
+          throw std::invalid_argument("unknown option '" + key + "' for solver " + name + " (known: " +
+                                      KnownNames(IpoptSetters()) + ", or any option of Ipopt's own)");
       }
     }
     Apply(name, IpoptSetters(), ours, o);

@@ -180,8 +180,8 @@ TEST(Ipopt, TakesIpoptsOwnOptionsByName) {
     }
     return std::string();
   };
-  EXPECT_NE(error({{"mu_init", "small"}}).find("takes a number, not 'small'"), std::string::npos);
-  EXPECT_NE(error({{"max_soc", "1.5"}}).find("takes an integer"), std::string::npos);
+  EXPECT_NE(error({{"mu_init", "small"}}).find("ipopt.mu_init: 'small' is not a number"), std::string::npos);
+  EXPECT_NE(error({{"max_soc", "1.5"}}).find("ipopt.max_soc: '1.5' is not an integer"), std::string::npos);
   EXPECT_NE(error({{"mu_inti", "1e-3"}}).find("unknown option 'mu_inti' for solver ipopt"), std::string::npos);
   EXPECT_EQ(error({{"tolerance", "1e-9"}, {"bound_push", "1e-6"}}), "");
 }

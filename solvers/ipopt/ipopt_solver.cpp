@@ -6,8 +6,6 @@
 #include <IpTNLP.hpp>
 
 #include <algorithm>
-#include <cerrno>
-#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <iterator>
@@ -339,41 +337,19 @@ SolveReport IpoptSolver::SolveUnchecked(const Matrix& initial_controls, const Ve
   return report;
 }
 
-bool AddIpoptOption(IpoptOptions& o, const std::string& name, const std::string& text, std::string* why) {
+IpoptOptionKind IpoptOptionKindOf(const std::string& name) {
   // Ipopt's registry of options, built once (an application registers them all).
   static std::mutex mutex;
   static Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  Ipopt::RegisteredOptionType type = Ipopt::OT_Unknown;
-  {
-    const std::lock_guard<std::mutex> lock(mutex);
-    const Ipopt::SmartPtr<const Ipopt::RegisteredOption> option = app->RegOptions()->GetOption(name);
-    if (Ipopt::IsValid(option)) type = option->Type();
+  const std::lock_guard<std::mutex> lock(mutex);
+  const Ipopt::SmartPtr<const Ipopt::RegisteredOption> option = app->RegOptions()->GetOption(name);
+  if (!Ipopt::IsValid(option)) return IpoptOptionKind::kUnknown;
+  switch (option->Type()) {
+    case Ipopt::OT_Number: return IpoptOptionKind::kNumber;
+    case Ipopt::OT_Integer: return IpoptOptionKind::kInteger;
+    case Ipopt::OT_String: return IpoptOptionKind::kString;
+    default: return IpoptOptionKind::kUnknown;
   }
-  char* end = nullptr;
-  errno = 0;
-  switch (type) {
-    case Ipopt::OT_Number: {
-      const double v = std::strtod(text.c_str(), &end);
-      if (text.empty() || *end != '\0' || errno == ERANGE) break;
-      o.numeric_options.emplace_back(name, v);
-      return true;
-    }
-    case Ipopt::OT_Integer: {
-      const long v = std::strtol(text.c_str(), &end, 10);
-      if (text.empty() || *end != '\0' || errno == ERANGE || v < -2147483647L || v > 2147483647L) break;
-      o.integer_options.emplace_back(name, static_cast<int>(v));
-      return true;
-    }
-    case Ipopt::OT_String:
-      o.string_options.emplace_back(name, text);
-      return true;
-    default:
-      if (why) *why = "Ipopt has no option '" + name + "'";
-      return false;
-  }
-  if (why) *why = "Ipopt's option " + name + " takes " + (type == Ipopt::OT_Number ? "a number" : "an integer") +
-                  ", not '" + text + "'";
-  return false;
 }
 
 }  // namespace ocp

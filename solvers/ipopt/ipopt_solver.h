@@ -41,11 +41,12 @@ struct IpoptOptions {
   bool IsValid(std::string* why) const;
 };
 
-// Adds Ipopt's own option `name` = text to o, typed as Ipopt registers it (number, integer or
-// string): any option of Ipopt's documentation, e.g. mu_init, nlp_scaling_method, max_soc.
-// False, with why, if Ipopt has no option of that name or the text is not of its type; Ipopt
-// checks a value's range when the solve sets it (invalid_options, naming it).
-bool AddIpoptOption(IpoptOptions& o, const std::string& name, const std::string& text, std::string* why);
+// How Ipopt registers its own option `name` (any option of Ipopt's documentation, e.g. mu_init,
+// nlp_scaling_method, max_soc): a number, an integer, a string, or kUnknown if it has none of
+// that name. Values of such options go into IpoptOptions' numeric_options, integer_options and
+// string_options; Ipopt checks their range when the solve sets them (invalid_options, naming it).
+enum class IpoptOptionKind { kNumber, kInteger, kString, kUnknown };
+IpoptOptionKind IpoptOptionKindOf(const std::string& name);
 
 class IpoptSolver {
  public:
