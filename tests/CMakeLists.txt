@@ -9,6 +9,7 @@ function(ocp_test name)
 endfunction()
 
 ocp_test(second_order_jet_test)
+ocp_test(hessian_tape_test)
 ocp_test(integrator_test)
 ocp_test(running_cost_test)
 ocp_test(free_final_time_test)

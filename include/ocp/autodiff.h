@@ -120,24 +120,6 @@ Inputs<TapedScalar<ND>, NX, NU, NP> SeedTape(HessianTape<ND>& tape, const double
   for (int i = 0; i < NP; ++i) in.p[i] = NX + NU + i < ND ? tape.Input(p[i], NX + NU + i) : S(p[i]);
   return in;
 }
-// After a reverse sweep: hessian = the recorded inputs' rows, made exactly symmetric (the sweep
-// gives each row to round-off).
-template <int ND, int NX, int NU, int NP>
-void ReadHessian(const HessianTape<ND>& tape, const Inputs<TapedScalar<ND>, NX, NU, NP>& in, MatrixRef hessian) {
-  hessian.setZero();
-  auto rows = [&](const auto& block, int offset) {
-    for (std::size_t i = 0; i < block.size(); ++i) {
-      if (block[i].index >= 0) hessian.row(offset + static_cast<int>(i)) = tape.HessianRow(block[i].index).transpose();
-    }
-  };
-  rows(in.x, 0);
-  rows(in.u, NX);
-  rows(in.p, NX + NU);
-  for (Eigen::Index i = 0; i < hessian.rows(); ++i) {
-    for (Eigen::Index j = 0; j < i; ++j) hessian(i, j) = hessian(j, i) = 0.5 * (hessian(i, j) + hessian(j, i));
-  }
-}
-
 // Below this many directions dense second-order jets beat the tape (O(N²) per operation, but
 // no recording): measured by bench/derivatives_benchmark, the two cost the same at N = 3.
 constexpr int kMinTapeDirections = 4;
@@ -171,8 +153,9 @@ void VectorWeightedHessian(const F& f, const double* x, const double* u, const d
     std::array<TapedScalar<ND>, NO> out;
     const auto in = SeedTape<ND, NX, NU, NP>(tape, x, u, p);
     in.Call(f, out.data());
-    tape.Reverse(out.data(), lambda, NO);
-    ReadHessian(tape, in, hessian);
+    typename HessianTape<ND>::Hessian sum;
+    tape.ReverseHessian(out.data(), lambda, NO, sum);
+    hessian = sum;
   }
 }
 template <int ND, int NX, int NU, int NP, class F>
@@ -197,13 +180,14 @@ double ScalarGradientAndHessian(const F& f, const double* x, const double* u, co
     const auto in = SeedTape<ND, NX, NU, NP>(tape, x, u, p);
     const TapedScalar<ND> value = in.Call(f);
     const double one = 1.0;
-    tape.Reverse(&value, &one, 1);
+    typename HessianTape<ND>::Hessian sum;
+    tape.ReverseHessian(&value, &one, 1, sum);
     if (value.index >= 0) {
       gradient = value.scale * tape.TangentOf(value.index);
     } else {
       gradient.setZero();
     }
-    ReadHessian(tape, in, hessian);
+    hessian = sum;
     return value.a;
   }
 }

@@ -7,7 +7,9 @@
 // propagates the adjoint of s = Σ_i λ_i F_i backwards in the same value-plus-tangent arithmetic:
 // the adjoint of input j is ∂s/∂z_j, and its tangent is the j-th row of ∇²s = Σ_i λ_i ∇²F_i.
 // Cost: one forward Jet sweep plus one reverse sweep of ~2× its flops, for any number of outputs;
-// the dense Hessians of the individual outputs are never formed.
+// the dense Hessians of the individual outputs are never formed. With few directions
+// (kOuterProductMaxDirections) a scalar reverse sweep and an outer product of forward tangents
+// per nonlinear node are cheaper (ReverseHessian).
 //
 // Each operation is stored as its kind, its operands and its local first and second partial
 // derivatives (scalars): the reverse sweep needs nothing else but the operands' tangents.
@@ -45,6 +47,13 @@ namespace ocp {
 template <int N>
 class HessianTape;
 
+// Up to this many directions HessianTape::ReverseHessian sums outer products of the forward
+// tangents instead of running the reverse tangent sweep. Measured by bench/derivatives_benchmark
+// with the outer products at every N ≤ 9, against the tangent sweep: 0.74–0.88× at N = 4–5
+// (the cart-pole's RK4 step with θ fixed 0.93 → 0.75 µs, the acrobot's 1.64 → 1.42), mixed at
+// N = 6 (0.93–1.36×), mostly slower above (cart-pole with θ, N = 8: 1.52 → 1.89 µs).
+constexpr int kOuterProductMaxDirections = 5;
+
 // The scalar type model code is evaluated with: the value a and, if index >= 0, the affine image
 // scale · node + (a − scale · node value) of a tape node. Keeping the scale (and the offset, in
 // a) outside the tape means that multiplying by or adding a constant records nothing, and
@@ -70,6 +79,7 @@ template <int N>
 class HessianTape {
  public:
   using Tangent = Eigen::Matrix<double, N, 1>;
+  using Hessian = Eigen::Matrix<double, N, N>;
   using TangentMap = Eigen::Map<Tangent>;
   using ConstTangentMap = Eigen::Map<const Tangent>;
 
@@ -77,12 +87,14 @@ class HessianTape {
   void Clear() {
     size_ = 0;
     binary_size_ = 0;
+    inputs_.clear();
   }
   int size() const { return size_; }
 
   // An input with the given value, seeded in direction `direction` ∈ [0, N).
   TapedScalar<N> Input(double value, int direction) {
-    TapedScalar<N> s = Push(Node{kInput, -1, -1, 0, 0, 0}, value);
+    TapedScalar<N> s = Push(Node{kInput, direction, -1, 0, 0, 0}, value);
+    inputs_.push_back(s.index);
     WritableTangent(s.index).setZero();
     WritableTangent(s.index)[direction] = 1.0;
     return s;
@@ -97,10 +109,9 @@ class HessianTape {
   // Gradient(j) = ∂s/∂z_j and HessianRow(j) = ∂²s/∂z_j∂z (row j of ∇²s over the N directions).
   void Reverse(const TapedScalar<N>* outputs, const double* weights, int count) {
     const std::size_t n = static_cast<std::size_t>(size_);
-    if (adjoint_values_.size() < nodes_.size()) {  // grows with the forward buffers, then stays
-      adjoint_values_.resize(nodes_.size());
-      adjoint_tangents_.resize(tangents_.size());
-    }
+    // Grow with the forward buffers, then stay (ReverseScalar grows only the values).
+    if (adjoint_values_.size() < nodes_.size()) adjoint_values_.resize(nodes_.size());
+    if (adjoint_tangents_.size() < tangents_.size()) adjoint_tangents_.resize(tangents_.size());
     std::fill(adjoint_values_.begin(), adjoint_values_.begin() + n, 0.0);
     std::fill(adjoint_tangents_.begin(), adjoint_tangents_.begin() + n * N, 0.0);
     for (int i = 0; i < count; ++i) {
@@ -143,6 +154,22 @@ class HessianTape {
           break;
         }
       }
+    }
+  }
+  // ∇²s over the N directions for s = Σ_i weights[i] · outputs[i], exactly symmetric; afterwards
+  // Gradient(j) = ∂s/∂z_j as after Reverse. Up to kOuterProductMaxDirections directions the
+  // Hessian is summed over the nonlinear nodes instead, from a scalar reverse sweep and the
+  // forward tangents: ∇²s = Σ_c ∂s/∂c · Σ_ab ∂²c/∂a∂b ∇a ∇bᵀ, O(N²) per nonlinear node where
+  // the reverse tangent sweep costs O(N) per node, linear ones included.
+  void ReverseHessian(const TapedScalar<N>* outputs, const double* weights, int count, Hessian& hessian) {
+    if constexpr (N <= kOuterProductMaxDirections) {
+      ReverseScalar(outputs, weights, count, hessian);
+      hessian = (hessian + hessian.transpose()).eval();  // the sum holds each symmetric pair once
+    } else {
+      Reverse(outputs, weights, count);
+      hessian.setZero();
+      for (int index : inputs_) hessian.row(nodes_[index].a) = HessianRow(index).transpose();
+      hessian = (0.5 * (hessian + hessian.transpose())).eval();  // rows agree to round-off
     }
   }
   double Gradient(int input_index) const { return adjoint_values_[input_index]; }
@@ -193,9 +220,51 @@ class HessianTape {
 
  private:
   enum Kind : int { kInput, kLinear, kMul, kUnary, kBinary };
+
+  // ReverseHessian's outer-product form: half of ∇²s in half_hessian (∇²s = H + Hᵀ).
+  void ReverseScalar(const TapedScalar<N>* outputs, const double* weights, int count, Hessian& half_hessian) {
+    const std::size_t n = static_cast<std::size_t>(size_);
+    if (adjoint_values_.size() < nodes_.size()) adjoint_values_.resize(nodes_.size());
+    std::fill(adjoint_values_.begin(), adjoint_values_.begin() + n, 0.0);
+    for (int i = 0; i < count; ++i) {
+      if (outputs[i].index >= 0) adjoint_values_[outputs[i].index] += weights[i] * outputs[i].scale;
+    }
+    Hessian h = Hessian::Zero();
+    for (std::size_t c = n; c-- > 0;) {
+      const Node& node = nodes_[c];
+      const double ca = adjoint_values_[c];
+      switch (node.kind) {
+        case kInput:
+          break;
+        case kLinear:
+          adjoint_values_[node.a] += ca * node.d1;
+          adjoint_values_[node.b] += ca * node.d2;
+          break;
+        case kMul:  // ∂²c/∂a∂b = d3: the pair ∇a ∇bᵀ + ∇b ∇aᵀ, half of it here
+          adjoint_values_[node.a] += ca * node.d1;
+          adjoint_values_[node.b] += ca * node.d2;
+          h.noalias() += ((ca * node.d3) * TangentOf(node.a)) * TangentOf(node.b).transpose();
+          break;
+        case kUnary:
+          adjoint_values_[node.a] += ca * node.d1;
+          h.noalias() += ((0.5 * ca * node.d2) * TangentOf(node.a)) * TangentOf(node.a).transpose();
+          break;
+        case kBinary: {
+          const double* d = &binary_partials_[std::size_t(node.d1)];  // da, db, daa, dab, dbb
+          adjoint_values_[node.a] += ca * d[0];
+          adjoint_values_[node.b] += ca * d[1];
+          const ConstTangentMap ta = TangentOf(node.a), tb = TangentOf(node.b);
+          h.noalias() += ((0.5 * ca * d[2]) * ta + (ca * d[3]) * tb) * ta.transpose();
+          h.noalias() += ((0.5 * ca * d[4]) * tb) * tb.transpose();
+          break;
+        }
+      }
+    }
+    half_hessian = h;
+  }
   struct Node {
     Kind kind;
-    int a, b;            // operand nodes
+    int a, b;            // operand nodes (kInput: a = its direction)
     double d1, d2, d3;   // local partials (kBinary: d1 = its slot in binary_partials_)
   };
 
@@ -223,6 +292,7 @@ class HessianTape {
   std::vector<double> tangents_;                           // forward sweep: N tangents per node (values live in the scalars)
   std::vector<double> binary_partials_;                    // five partials per kBinary node
   std::vector<double> adjoint_values_, adjoint_tangents_;  // reverse sweep
+  std::vector<int> inputs_;                                // the input nodes, in recording order
 };
 
 // One tape per thread and width, reused across evaluations (models are shared between threads).
