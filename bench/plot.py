@@ -207,7 +207,9 @@ def trajectories(rows, directory):
     for r in rows:
         if int(r["horizon"]) == first_T[r["task"]]:
             by_task[r["task"]][label(r)][(r["kind"], int(r["index"]))].append((float(r["time"]), float(r["value"])))
-            names[(r["task"], r["kind"], int(r["index"]))] = r.get("name") or f"{r['kind']}[{r['index']}]"
+            key = (r["task"], r["kind"], int(r["index"]))
+            if r.get("name") or key not in names:  # the name is on each series' stage-0 row only
+                names[key] = r.get("name") or f"{r['kind']}[{r['index']}]"
     for task, solvers in by_task.items():
         series = sorted({key for per in solvers.values() for key in per})
         cols = min(4, len(series))

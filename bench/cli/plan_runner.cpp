@@ -59,6 +59,12 @@ std::string Number(double v) {
   return text;
 }
 
+std::string TrajectoryNumber(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.10g", v);
+  return text;
+}
+
 // The signal that asked a plan to stop (0: none); set by the handler, read between solves.
 volatile std::sig_atomic_t g_stop_signal = 0;
 extern "C" void RequestStop(int signal) { g_stop_signal = signal; }
@@ -279,14 +285,18 @@ RunOutput RunPlan(const BenchmarkPlan& plan, const std::vector<Case>& cases, boo
                   << Number(h.regularization) << "\n";
         }
       if (repeat == 0 && c.record_details && trajectories_file && report.states.cols() == problem.horizon() + 1) {
+        // Ten digits and each series' name on its stage-0 row only: the default plan's file stays
+        // near 4 MB (twelve digits and a name on every row made it 5.1 MB), and plots need no more.
         for (int t = 0; t <= problem.horizon(); ++t)
           for (int i = 0; i < problem.nx(); ++i)
-            trajectories << prefix << "x," << t << "," << i << "," << Number(problem.time(t)) << ","
-                         << Number(report.states(i, t)) << "," << problem.state_name(i) << "\n";
+            trajectories << prefix << "x," << t << "," << i << "," << TrajectoryNumber(problem.time(t)) << ","
+                         << TrajectoryNumber(report.states(i, t)) << "," << (t == 0 ? problem.state_name(i) : "")
+                         << "\n";
         for (int t = 0; t < report.controls.cols(); ++t)
           for (int i = 0; i < problem.nu(); ++i)
-            trajectories << prefix << "u," << t << "," << i << "," << Number(problem.time(t)) << ","
-                         << Number(report.controls(i, t)) << "," << problem.control_name(i) << "\n";
+            trajectories << prefix << "u," << t << "," << i << "," << TrajectoryNumber(problem.time(t)) << ","
+                         << TrajectoryNumber(report.controls(i, t)) << "," << (t == 0 ? problem.control_name(i) : "")
+                         << "\n";
       }
       if (!quiet) {
         const double elapsed = SecondsSince(start);
