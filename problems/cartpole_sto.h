@@ -8,9 +8,12 @@
 // A shorter swing-up saves w per second and needs more force: the switch time is a trade-off.
 // (Weights chosen for that trade-off.) T = 80 (40 stages per mode), RK4; x_0 = (0, π, 0, 0);
 // initial guess d = (2, 2), u = 0.
-// The problem is multimodal (measured, T = 80): from this guess PDDP-AL and Ipopt reach the same
-// local minimum, J = 12.5193 at d1 = 1.5603 s, in which the pole goes round once more during the
-// balance mode; the SQP reaches J = 2.2540 at d1 = 1.7131 s (swing up once, then hold).
+// The problem is multimodal (measured, T = 80): from this guess PDDP-AL, Ipopt and the SQP reach
+// the same local minimum, J = 12.5193 at d1 = 1.5603 s, in which the pole falls again during the
+// balance mode and is swung up a second time. cartpole_sto_state_guess is the same problem with
+// the manoeuvre as the state guess (CartpoleStoManoeuvreGuess); from it Ipopt, the SQP and
+// PDDP-MS-AL reach J = 2.2540 at d1 = 1.7131 s (swing up once, then hold), while single-shooting
+// PDDP-AL, which takes no state guess, stays at 12.5193.
 #pragma once
 
 #include "ocp/switching_time.h"
@@ -20,5 +23,10 @@ namespace ocp::tasks {
 
 SwitchingTimeDefinition MakeCartpoleStoDefinition(const TaskOptions& options = {});
 Problem MakeCartpoleSto(const TaskOptions& options = {});
+// The manoeuvre as an nx × (T + 1) state guess for d: the pole angle from π (hanging) to 0
+// (upright) linearly over the swing-up mode's stages, upright after it; cart and rates at 0.
+Matrix CartpoleStoManoeuvreGuess(const SwitchingTimeDefinition& d);
+// cartpole_sto with that guess (and the name cartpole_sto_state_guess).
+Problem MakeCartpoleStoStateGuess(const TaskOptions& options = {});
 
 }  // namespace ocp::tasks

@@ -200,6 +200,7 @@ Problem MakeSwitchingTimeProblem(const SwitchingTimeDefinition& d) {
   }
   def.theta_bounds = Bounds::Box(lower, upper);
   def.initial_controls = d.initial_controls;
+  def.initial_states = d.initial_states;
   def.time_step = 1.0 / d.modes[0].stages;  // normalised; physical times: StageTimes
   def.state_names = d.state_names;
   def.control_names = d.control_names;

@@ -18,6 +18,7 @@
 #include "problems/quadrotor_sto.h"
 #include "problems/switched_lq.h"
 #include "problems/switched_lq_sto.h"
+#include "sqp/sqp_solver.h"
 
 namespace ocp {
 namespace {
@@ -124,6 +125,39 @@ TEST(SwitchingTime, PddpAndIpoptAgreeOnEveryStoTask) {
     EXPECT_NEAR(al.cost, ipopt.cost, 1e-6 * std::abs(ipopt.cost)) << d.name;
     for (size_t i = 0; i < d.modes.size(); ++i) EXPECT_NEAR(al.theta[i], ipopt.theta[i], 1e-4) << d.name << " d" << i;
     EXPECT_NEAR(al.theta.head(d.modes.size()).sum(), d.total_time, 1e-7) << d.name;
+  }
+}
+
+// SwitchingTimeDefinition::initial_states reaches the transcription solvers. On the cart-pole
+// STO it decides the minimum (problems/cartpole_sto.h): from the rollout of zero force Ipopt, the
+// SQP and PDDP-AL converge to J = 12.519, where the pole falls during the balance mode and is
+// swung up a second time; from the manoeuvre as the state guess Ipopt and the SQP both reach
+// J = 2.254, and the pole stays up.
+TEST(SwitchingTime, CartpoleStoFromTheManoeuvreAsStateGuessStaysUpInTheBalanceMode) {
+  SwitchingTimeDefinition d = tasks::MakeCartpoleStoDefinition();
+  const std::vector<int> starts = ModeStartStages(d);
+  const int T = starts.back();
+  d.initial_states = tasks::CartpoleStoManoeuvreGuess(d);
+  const Problem p = MakeSwitchingTimeProblem(d);
+  ASSERT_EQ(p.initial_states().cols(), T + 1);
+  const SolveReport ipopt = TightIpopt(p);
+  const SolveReport sqp = SqpSolver(p).Solve();
+  ASSERT_EQ(ipopt.status, SolveStatus::kConverged) << ipopt.reason;
+  ASSERT_EQ(sqp.status, SolveStatus::kConverged) << sqp.reason;
+  std::printf("cartpole_sto from the manoeuvre guess: Ipopt J = %.9f (%d it), SQP J = %.9f (%d it); d1 = %.6f\n",
+              ipopt.cost, ipopt.iterations, sqp.cost, sqp.iterations, ipopt.theta[0]);
+  EXPECT_NEAR(sqp.cost, ipopt.cost, 1e-6 * ipopt.cost);
+  EXPECT_NEAR(sqp.theta[0], ipopt.theta[0], 1e-4);
+  EXPECT_LT(ipopt.cost, 3.0);
+  for (int t = starts[1]; t <= T; ++t) EXPECT_LT(std::abs(ipopt.states(1, t)), 0.25) << "stage " << t;
+
+  SwitchingTimeDefinition bad = d;
+  bad.initial_states = Matrix::Zero(4, 3);
+  try {
+    MakeSwitchingTimeProblem(bad);
+    ADD_FAILURE() << "a 4 x 3 state guess accepted for T = " << T;
+  } catch (const InvalidProblemError& e) {
+    EXPECT_EQ(e.field(), "initial_states");
   }
 }
 

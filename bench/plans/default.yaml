@@ -114,6 +114,10 @@ runs:
     solvers: [pddp-al, pddp-gn-al, ipopt, sqp]
   - task: cartpole_sto
     solvers: [pddp-al, ipopt, sqp]
+  # The same from the manoeuvre as state guess (problems/cartpole_sto.h): another minimum for the
+  # solvers that take states (PDDP-MS-AL, Ipopt, the SQP); single-shooting PDDP-AL does not.
+  - task: cartpole_sto_state_guess
+    solvers: [pddp-al, pddp-ms-al, ipopt, sqp]
   - task: quadrotor_sto
     solvers: [pddp-al, ipopt, sqp]
   - task: lift_cruise

@@ -42,6 +42,8 @@ runs:
     solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
   - task: cartpole_sto
     solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
+  - task: cartpole_sto_state_guess
+    solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
   - task: acrobot
     solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
   - task: quadrotor

@@ -157,6 +157,9 @@ struct SwitchingTimeDefinition {
   Bounds control_bounds;              // for modes without their own (empty: unbounded)
   Bounds state_bounds;                // on x_1..x_T, all modes (empty: unbounded)
   Matrix initial_controls;            // nu × Σ N_i; empty: zeros projected on the bounds
+  // nx × (Σ N_i + 1) state guess for the solvers whose states are variables (transcription,
+  // multiple shooting; ProblemDefinition::initial_states); empty: the rollout of the controls.
+  Matrix initial_states;
   // Optional "name [unit]" lists (ProblemDefinition's); θ's names are "duration of <mode> [s]"
   // followed by physical_parameter_names (give one per φ, or none when P = 0).
   std::vector<std::string> state_names, control_names, physical_parameter_names;
