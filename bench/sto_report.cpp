@@ -28,11 +28,9 @@ int main(int argc, char** argv) {
   trajectories << "task,solver,mode,stage,time,kind,index,value\n";
   durations << "task,iteration,mode,duration\n";
   // cartpole_sto twice: from its own guess and from the manoeuvre as state guess (two minima).
-  ocp::SwitchingTimeDefinition cartpole_state_guess = ocp::tasks::MakeCartpoleStoDefinition();
-  cartpole_state_guess.name = "cartpole_sto_state_guess";
-  cartpole_state_guess.initial_states = ocp::tasks::CartpoleStoManoeuvreGuess(cartpole_state_guess);
   const std::vector<ocp::SwitchingTimeDefinition> definitions = {
-      ocp::tasks::MakeSwitchedLqStoDefinition(), ocp::tasks::MakeCartpoleStoDefinition(), cartpole_state_guess,
+      ocp::tasks::MakeSwitchedLqStoDefinition(), ocp::tasks::MakeCartpoleStoDefinition(),
+      ocp::tasks::MakeCartpoleStoStateGuessDefinition(),
       ocp::tasks::MakeQuadrotorStoDefinition(), ocp::tasks::MakeLiftCruiseDefinition(),
       ocp::tasks::MakeLiftCruiseLandingDefinition()};
   for (const auto& d : definitions) {

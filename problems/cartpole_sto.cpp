@@ -68,18 +68,17 @@ SwitchingTimeDefinition MakeCartpoleStoDefinition(const TaskOptions& options) {
 
 Problem MakeCartpoleSto(const TaskOptions& options) { return MakeSwitchingTimeProblem(MakeCartpoleStoDefinition(options)); }
 
-Matrix CartpoleStoManoeuvreGuess(const SwitchingTimeDefinition& d) {
+SwitchingTimeDefinition MakeCartpoleStoStateGuessDefinition(const TaskOptions& options) {
+  SwitchingTimeDefinition d = MakeCartpoleStoDefinition(options);
+  d.name = "cartpole_sto_state_guess";
   const std::vector<int> starts = ModeStartStages(d);
-  Matrix X = Matrix::Zero(4, starts.back() + 1);
-  for (int t = 0; t <= starts[1]; ++t) X(1, t) = M_PI * (1.0 - static_cast<double>(t) / starts[1]);
-  return X;
+  d.initial_states = Matrix::Zero(4, starts.back() + 1);
+  for (int t = 0; t <= starts[1]; ++t) d.initial_states(1, t) = M_PI * (1.0 - static_cast<double>(t) / starts[1]);
+  return d;
 }
 
 Problem MakeCartpoleStoStateGuess(const TaskOptions& options) {
-  SwitchingTimeDefinition d = MakeCartpoleStoDefinition(options);
-  d.name = "cartpole_sto_state_guess";
-  d.initial_states = CartpoleStoManoeuvreGuess(d);
-  return MakeSwitchingTimeProblem(d);
+  return MakeSwitchingTimeProblem(MakeCartpoleStoStateGuessDefinition(options));
 }
 
 }  // namespace ocp::tasks

@@ -11,7 +11,7 @@
 // The problem is multimodal (measured, T = 80): from this guess PDDP-AL, Ipopt and the SQP reach
 // the same local minimum, J = 12.5193 at d1 = 1.5603 s, in which the pole falls again during the
 // balance mode and is swung up a second time. cartpole_sto_state_guess is the same problem with
-// the manoeuvre as the state guess (CartpoleStoManoeuvreGuess); from it Ipopt, the SQP and
+// the manoeuvre as the state guess (below); from it Ipopt, the SQP and
 // PDDP-MS-AL reach J = 2.2540 at d1 = 1.7131 s (swing up once, then hold), while single-shooting
 // PDDP-AL, which takes no state guess, stays at 12.5193.
 #pragma once
@@ -23,10 +23,10 @@ namespace ocp::tasks {
 
 SwitchingTimeDefinition MakeCartpoleStoDefinition(const TaskOptions& options = {});
 Problem MakeCartpoleSto(const TaskOptions& options = {});
-// The manoeuvre as an nx × (T + 1) state guess for d: the pole angle from π (hanging) to 0
-// (upright) linearly over the swing-up mode's stages, upright after it; cart and rates at 0.
-Matrix CartpoleStoManoeuvreGuess(const SwitchingTimeDefinition& d);
-// cartpole_sto with that guess (and the name cartpole_sto_state_guess).
+// cartpole_sto named cartpole_sto_state_guess, with the manoeuvre as state guess: the pole angle
+// from π (hanging) to 0 (upright) linearly over the swing-up mode's stages, upright after it; the
+// cart and the rates at 0.
+SwitchingTimeDefinition MakeCartpoleStoStateGuessDefinition(const TaskOptions& options = {});
 Problem MakeCartpoleStoStateGuess(const TaskOptions& options = {});
 
 }  // namespace ocp::tasks

@@ -134,12 +134,12 @@ TEST(SwitchingTime, PddpAndIpoptAgreeOnEveryStoTask) {
 // swung up a second time; from the manoeuvre as the state guess Ipopt and the SQP both reach
 // J = 2.254, and the pole stays up.
 TEST(SwitchingTime, CartpoleStoFromTheManoeuvreAsStateGuessStaysUpInTheBalanceMode) {
-  SwitchingTimeDefinition d = tasks::MakeCartpoleStoDefinition();
+  const SwitchingTimeDefinition d = tasks::MakeCartpoleStoStateGuessDefinition();
   const std::vector<int> starts = ModeStartStages(d);
   const int T = starts.back();
-  d.initial_states = tasks::CartpoleStoManoeuvreGuess(d);
   const Problem p = MakeSwitchingTimeProblem(d);
   ASSERT_EQ(p.initial_states().cols(), T + 1);
+  EXPECT_EQ(p.initial_states(), d.initial_states);
   const SolveReport ipopt = TightIpopt(p);
   const SolveReport sqp = SqpSolver(p).Solve();
   ASSERT_EQ(ipopt.status, SolveStatus::kConverged) << ipopt.reason;
