@@ -55,6 +55,7 @@ endif()
 add_library(ocp
   src/derivative_check.cpp
   src/finite_difference.cpp
+  src/integration_error.cpp
   src/integrator.cpp
   src/kkt_residual.cpp
   src/least_squares_form.cpp

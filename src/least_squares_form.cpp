@@ -26,6 +26,12 @@ class WindowDynamics final : public DynamicsModel {
     base_->Evaluate(x, u_, p.head(base_->np()), x_next);
     x_next += w;
   }
+  bool EvaluateRefined(const ConstVectorRef& x, const ConstVectorRef& w, const ConstVectorRef& p, int refinement,
+                       VectorRef x_next) const override {
+    if (!base_->EvaluateRefined(x, u_, p.head(base_->np()), refinement, x_next)) return false;
+    x_next += w;
+    return true;
+  }
   void Jacobian(const ConstVectorRef& x, const ConstVectorRef& w, const ConstVectorRef& p, VectorRef x_next,
                 MatrixRef jacobian) const override {
     const int n = nx(), m = base_->nu(), q = base_->np();

@@ -65,6 +65,11 @@ struct Discretized {
   void operator()(const T* x, const T* u, const T* p, T* x_next) const {
     IntegrateSteps(model, integrator, dt, steps, x, u, p, x_next);
   }
+  // The stage with `refinement` times as many steps (DynamicsModel::EvaluateRefined).
+  template <class T>
+  void Refined(int refinement, const T* x, const T* u, const T* p, T* x_next) const {
+    IntegrateSteps(model, integrator, dt, steps * refinement, x, u, p, x_next);
+  }
 
   ContinuousModel model;  // ẋ = f(x, u; θ)
   Integrator integrator;  // the one-step rule
@@ -84,6 +89,15 @@ struct Discretized {
 #endif
 
 namespace autodiff_internal {
+// Whether a discrete map can integrate its stage more finely (see AutoDiffDynamics::EvaluateRefined).
+template <class Map, class = void>
+struct HasRefinedStep : std::false_type {};
+template <class Map>
+struct HasRefinedStep<Map, std::void_t<decltype(std::declval<const Map&>().Refined(
+                               1, static_cast<const double*>(nullptr), static_cast<const double*>(nullptr),
+                               static_cast<const double*>(nullptr), static_cast<double*>(nullptr)))>>
+    : std::true_type {};
+
 // The three input blocks (x, u, p) of a kernel as scalars of type S. Seeded: the first ND
 // variables of z = (x, u, p) carry a direction each, the rest are constants.
 template <class S, int NX, int NU, int NP>
@@ -220,6 +234,18 @@ class AutoDiffDynamics final : public DynamicsModel {
   static constexpr int kNz = kNx + kNu + kNp;
 
   explicit AutoDiffDynamics(Map map) : DynamicsModel(kNx, kNu, kNp), map_(std::move(map)) {}
+  // A map with a Refined(refinement, x, u, p, x_next) member (Discretized, TimeVaryingDiscretized)
+  // is a discretised continuous model; any other map has no refinement.
+  bool EvaluateRefined(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p, int refinement,
+                       VectorRef x_next) const override {
+    if constexpr (autodiff_internal::HasRefinedStep<Map>::value) {
+      map_.Refined(refinement, x.data(), u.data(), p.data(), x_next.data());
+      return true;
+    } else {
+      (void)x, (void)u, (void)p, (void)refinement, (void)x_next;
+      return false;
+    }
+  }
   // The wrapped templated map (e.g. to read its time step).
   const Map& map() const { return map_; }
 

@@ -65,6 +65,15 @@ class DynamicsModel {
     (void)x, (void)u, (void)p, (void)lambda, (void)hessian;
     return false;
   }
+  // The same stage's continuous dynamics integrated with `refinement` (≥ 1) times as many steps
+  // of its integrator, u and θ held over the stage: the reference of the integration-error check
+  // (integration_error.h). False, and nothing written, for a model that is not a discretised
+  // continuous one (a discrete map, a physics engine's step).
+  virtual bool EvaluateRefined(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
+                               int refinement, VectorRef x_next) const {
+    (void)x, (void)u, (void)p, (void)refinement, (void)x_next;
+    return false;
+  }
   // False for models without second derivatives (solvers then use Gauss-Newton).
   virtual bool HasSecondDerivatives() const { return true; }
   virtual DerivativeSource derivative_source() const = 0;

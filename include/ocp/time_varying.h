@@ -17,6 +17,7 @@
 // dependence through τ = t / t_f instead.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <type_traits>
 #include <utility>
@@ -74,6 +75,19 @@ struct TimeVaryingDiscretized {
   template <class T>
   void operator()(const T* x, const T* u, const T* p, T* x_next) const {
     IntegrateStepInTime<kNx>(time_varying_internal::WithTime<Model>{model}, integrator, start, step, x, u, p, x_next);
+  }
+  // The stage in `refinement` steps of h_k / refinement (DynamicsModel::EvaluateRefined).
+  template <class T>
+  void Refined(int refinement, const T* x, const T* u, const T* p, T* x_next) const {
+    std::array<T, kNx> current, next;
+    for (int i = 0; i < kNx; ++i) current[i] = x[i];
+    const double h = step / refinement;
+    for (int k = 0; k < refinement; ++k) {
+      IntegrateStepInTime<kNx>(time_varying_internal::WithTime<Model>{model}, integrator, start + k * h, h,
+                               current.data(), u, p, next.data());
+      current = next;
+    }
+    for (int i = 0; i < kNx; ++i) x_next[i] = current[i];
   }
 };
 

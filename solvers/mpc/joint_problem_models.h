@@ -21,6 +21,10 @@ class PaddedDynamics final : public DynamicsModel {
                 MatrixRef jacobian) const override;
   void WeightedHessian(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
                        const ConstVectorRef& lambda, MatrixRef hessian) const override;
+  bool EvaluateRefined(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p, int refinement,
+                       VectorRef x_next) const override {
+    return base_->EvaluateRefined(x, u, p.head(base_->np()), refinement, x_next);
+  }
   bool HasSecondDerivatives() const override { return base_->HasSecondDerivatives(); }
   DerivativeSource derivative_source() const override { return base_->derivative_source(); }
 
