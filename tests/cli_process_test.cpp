@@ -89,25 +89,36 @@ TEST(CliProcess, BadInputExitsTwoNamingTheCulprit) {
   WriteAll(dir + "/header_only.csv", header);
   WriteAll(dir + "/partial.csv", good.substr(0, good.rfind('\n', good.size() - 2) + 1));
   {
-    // Two older schemas: before the kkt_error column, and before the shard columns too.
-    const int kkt_column = static_cast<int>(
-        std::find(ResultColumns().begin(), ResultColumns().end(), "kkt_error") - ResultColumns().begin());
-    std::string old = "", before_kkt = "";
+    // Three older schemas: before the integration_error column, before the kkt_error column too,
+    // and before the shard columns as well.
+    auto column = [](const char* name) {
+      return static_cast<int>(std::find(ResultColumns().begin(), ResultColumns().end(), name) - ResultColumns().begin());
+    };
+    const int kkt_column = column("kkt_error"), integration_column = column("integration_error");
+    ASSERT_EQ(integration_column, kkt_column + 1);
+    std::string old = "", before_kkt = "", before_integration = "";
     std::istringstream lines(good);
     for (std::string line; std::getline(lines, line);) {
       std::vector<std::string> fields;
       std::stringstream split(line);
       for (std::string field; std::getline(split, field, ',');) fields.push_back(field);
       if (!line.empty() && line.back() == ',') fields.emplace_back();
+      auto join = [&] {
+        std::string joined;
+        for (size_t j = 0; j < fields.size(); ++j) joined += (j ? "," : "") + fields[j];
+        return joined;
+      };
+      fields.erase(fields.begin() + integration_column);
+      before_integration += join() + "\n";
       fields.erase(fields.begin() + kkt_column);
-      std::string joined;
-      for (size_t j = 0; j < fields.size(); ++j) joined += (j ? "," : "") + fields[j];
+      std::string joined = join();
       before_kkt += joined + "\n";
       for (int k = 0; k < 3; ++k) joined = joined.substr(0, joined.rfind(','));
       old += joined + "\n";
     }
     WriteAll(dir + "/old_schema.csv", old);
     WriteAll(dir + "/before_kkt.csv", before_kkt);
+    WriteAll(dir + "/before_integration.csv", before_integration);
   }
   const std::string shard_run = "run --task lqr --solver ddp,ilqr --no-warmup -q --out " + dir + "/sh.csv";
   ASSERT_EQ(RunCli(shard_run + " --repeats 1 --shard 0/2").exit_code, 0);
@@ -214,6 +225,7 @@ TEST(CliProcess, BadInputExitsTwoNamingTheCulprit) {
       {"merge " + dir + "/partial.csv -o " + dir + "/m.csv", 2, "is partial: 1 of its 2 rows"},
       {"merge " + dir + "/old_schema.csv -o " + dir + "/m.csv", 2, "no plan_hash, shard, shard_rows columns"},
       {"merge " + dir + "/before_kkt.csv -o " + dir + "/m.csv", 2, "no kkt_error column"},
+      {"merge " + dir + "/before_integration.csv -o " + dir + "/m.csv", 2, "no integration_error column"},
       {"merge " + dir + "/sh.shard0of2.csv -o " + dir + "/m.csv", 2, "shard(s) 1 of 2 missing"},
       {"merge " + dir + "/sh.shard0of2.csv " + dir + "/sh.shard1of2.csv -o " + dir + "/m.csv", 2, "missing"},
       {"merge --plan " + dir + "/no_runs.yaml", 2, "--shards"},

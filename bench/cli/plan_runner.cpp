@@ -15,6 +15,7 @@
 
 #include "atomic_file.h"
 #include "ocp/integrator.h"
+#include "ocp/integration_error.h"
 #include "ocp/kkt_residual.h"
 #include "ocp/timing.h"
 #include "problems/ant.h"
@@ -51,6 +52,11 @@ double KktError(const Problem& problem, const std::string& theta_mode, const Sol
   options.theta_fixed = theta_mode == "fixed";
   const KktResidual k = ComputeKktResidual(TranscriptionForm(problem), report.states, report.controls, report.theta, options);
   return k.computed ? k.error : std::numeric_limits<double>::quiet_NaN();
+}
+
+double IntegrationErrorOf(const Problem& problem, const SolveReport& report) {
+  const IntegrationError e = ComputeIntegrationError(problem, report.states, report.controls, report.theta);
+  return e.computed ? e.error : std::numeric_limits<double>::quiet_NaN();
 }
 
 std::string Number(double v) {
@@ -270,7 +276,8 @@ RunOutput RunPlan(const BenchmarkPlan& plan, const std::vector<Case>& cases, boo
                      repeat + 1, warnings.c_str());
       }
       context.repeat = repeat;
-      output.rows.push_back(MakeResultRow(context, report, KktError(problem, context.theta_mode, report)));
+      output.rows.push_back(MakeResultRow(context, report, KktError(problem, context.theta_mode, report),
+                                                IntegrationErrorOf(problem, report)));
       if (!report.usable()) ++output.unusable;
       const std::string prefix = c.task + "," + std::to_string(problem.horizon()) + "," + c.integrator + "," +
                                  c.solver + "," + (c.variant.find(',') == std::string::npos ? c.variant : "\"" + c.variant + "\"") + ",";

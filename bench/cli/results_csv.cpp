@@ -90,7 +90,8 @@ const std::vector<std::string>& ResultColumns() {
       "integrator",    "theta_mode",     "nx",           "nu",          "np",
       "repeat",        "status",         "iterations",   "outer_iterations",
       "function_evaluations",            "cost",         "cost_gap",    "max_defect",
-      "max_bound_violation",             "stationarity", "kkt_error",   "wall_ms",     "ms_per_iteration",
+      "max_bound_violation",             "stationarity", "kkt_error",   "integration_error",
+      "wall_ms",       "ms_per_iteration",
       "derivatives_ms", "backward_ms",   "forward_ms",   "theta",       "git_revision",
       "compiler_flags", "date",          "plan_hash",    "shard",       "shard_rows"};
   return columns;
@@ -99,7 +100,7 @@ const std::vector<std::string>& ResultColumns() {
 const std::string& ResultRow::at(const std::string& column) const { return fields.at(ColumnIndex(column)); }
 std::string& ResultRow::at(const std::string& column) { return fields.at(ColumnIndex(column)); }
 
-ResultRow MakeResultRow(const RunContext& c, const SolveReport& r, double kkt_error) {
+ResultRow MakeResultRow(const RunContext& c, const SolveReport& r, double kkt_error, double integration_error) {
   ResultRow row;
   row.fields.assign(ResultColumns().size(), "");
   std::string theta;
@@ -125,6 +126,7 @@ ResultRow MakeResultRow(const RunContext& c, const SolveReport& r, double kkt_er
   row.at("max_bound_violation") = Number(r.max_bound_violation);
   row.at("stationarity") = Number(r.stationarity);
   row.at("kkt_error") = std::isnan(kkt_error) ? "" : Number(kkt_error);
+  row.at("integration_error") = std::isnan(integration_error) ? "" : Number(integration_error);
   row.at("wall_ms") = Number(wall_ms);
   row.at("ms_per_iteration") = r.iterations > 0 ? Number(wall_ms / r.iterations) : "";
   row.at("derivatives_ms") = Number(1e3 * r.timing.derivatives_s);
@@ -147,6 +149,8 @@ void FinalizeRows(std::vector<ResultRow>& rows) {
   for (const ResultRow& r : rows) {
     const double cost = ToDouble(r.at("cost"));
     if (r.at("status") != "converged" || !std::isfinite(cost)) continue;
+    // An answer that lives on the discretisation's error is no one's target.
+    if (ToDouble(r.at("integration_error")) > kIntegrationErrorArtefact) continue;
     auto [it, inserted] = best.emplace(group(r), cost);
     if (!inserted) it->second = std::min(it->second, cost);
   }
@@ -232,13 +236,17 @@ std::vector<ResultRow> ReadResultCsv(std::istream& in, const std::string& path, 
   static const std::vector<std::string> integers = {"horizon", "nx", "nu", "np", "repeat", "iterations",
                                                     "outer_iterations", "function_evaluations", "shard_rows"};
   static const std::vector<std::string> numbers = {"cost", "cost_gap", "max_defect", "max_bound_violation",
-                                                   "stationarity", "kkt_error", "wall_ms", "ms_per_iteration", "derivatives_ms",
+                                                   "stationarity", "kkt_error", "integration_error", "wall_ms", "ms_per_iteration", "derivatives_ms",
                                                    "backward_ms", "forward_ms"};
   std::string line;
   if (!std::getline(in, line)) throw std::runtime_error(path + ":1: the file is empty (a shard still running, or killed?)");
   const std::vector<std::string> header = SplitCsvLine(line);
   if (header != ResultColumns()) {
-    std::vector<std::string> before_kkt = ResultColumns();  // the schema before the kkt_error column
+    std::vector<std::string> before_integration = ResultColumns();  // before the integration_error column
+    before_integration.erase(std::find(before_integration.begin(), before_integration.end(), "integration_error"));
+    if (header == before_integration)
+      throw std::runtime_error(path + ":1: written by an older ocpbench (no integration_error column); run it again");
+    std::vector<std::string> before_kkt = before_integration;  // and before the kkt_error column
     before_kkt.erase(std::find(before_kkt.begin(), before_kkt.end(), "kkt_error"));
     if (header == before_kkt)
       throw std::runtime_error(path + ":1: written by an older ocpbench (no kkt_error column); run it again");
@@ -298,7 +306,7 @@ void WriteSummary(const std::vector<ResultRow>& rows, const std::string& csv_pat
   AtomicFile csv_file(csv_path), md_file(markdown_path);
   std::ostream& csv = csv_file.stream();
   std::ostream& md = md_file.stream();
-  csv << "task,horizon,integrator,solver,variant,status,iterations_median,cost,cost_gap,kkt_error,wall_ms_median,"
+  csv << "task,horizon,integrator,solver,variant,status,iterations_median,cost,cost_gap,kkt_error,integration_error,wall_ms_median,"
          "wall_ms_min,wall_ms_max,repeats\n";
   md << "| task | T | solver | status | iterations | cost | cost gap | KKT error | wall ms (median) | min–max |\n"
      << "|---|---|---|---|---|---|---|---|---|---|\n";
@@ -309,7 +317,7 @@ void WriteSummary(const std::vector<ResultRow>& rows, const std::string& csv_pat
                  hi = *std::max_element(c.wall.begin(), c.wall.end());
     csv << Quote(r.at("task")) << "," << r.at("horizon") << "," << r.at("integrator") << "," << r.at("solver") << ","
         << Quote(r.at("variant")) << "," << r.at("status") << "," << Number(Median(c.iterations)) << "," << r.at("cost")
-        << "," << r.at("cost_gap") << "," << r.at("kkt_error") << "," << Number(wall) << "," << Number(lo) << "," << Number(hi) << ","
+        << "," << r.at("cost_gap") << "," << r.at("kkt_error") << "," << r.at("integration_error") << "," << Number(wall) << "," << Number(lo) << "," << Number(hi) << ","
         << c.wall.size() << "\n";
     char line[512];
     const double gap = ToDouble(r.at("cost_gap"));

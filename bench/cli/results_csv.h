@@ -6,10 +6,13 @@
 //   ceres-single-shooting, which solves a window without process noise; cost_gap compares within it),
 //   nx, nu, np, repeat (0-based, after the warm-up), status, iterations, outer_iterations,
 //   function_evaluations, cost, cost_gap ((cost − best) / max(1, |best|), best = lowest cost of a
-//   converged row with the same task, horizon, integrator and theta_mode; empty if none),
+//   converged row with the same task, horizon, integrator and theta_mode whose integration_error
+//   is at most kIntegrationErrorArtefact; empty if none),
 //   max_defect, max_bound_violation, stationarity (the solver's own measure), kkt_error (the same
 //   check for every solver: the transcription's KKT error at the returned trajectory,
-//   ocp/kkt_residual.h; empty where it does not apply or could not be computed), wall_ms, ms_per_iteration,
+//   ocp/kkt_residual.h; empty where it does not apply or could not be computed), integration_error
+//   (the returned trajectory's local integration error against 16× finer steps, ocp/integration_error.h;
+//   empty for models that are not discretised continuous ones), wall_ms, ms_per_iteration,
 //   derivatives_ms, backward_ms (backward pass / KKT factorisation), forward_ms (forward pass /
 //   line search), theta (space-separated), git_revision, compiler_flags, date (UTC, ISO 8601),
 //   plan_hash (16 hex digits: the whole plan's cases and repeats, PlanHash in plan_runner.h),
@@ -45,9 +48,18 @@ struct RunContext {
   std::string plan_hash, shard = "0/1";
   int shard_rows = 0;
 };
-// kkt_error: NaN writes an empty field.
+// Above this integration_error an answer is taken for a discretisation artefact: it does not set
+// its group's best cost (FinalizeRows), and the convergence table says so. Measured over the
+// solver sweep and the same at 0.7 T and 1.5 T (1537 converged rows): physical answers read at
+// most 1.2e-2 (lift_cruise_landing at T = 84, a coarse grid), artefacts 0.23 and more (the
+// pendulum, cart-pole and acrobot with θ free at their parameter bounds, 2.3–30; the hang
+// glider's 5396 m at T = 150, 1.3).
+constexpr double kIntegrationErrorArtefact = 0.1;
+
+// kkt_error, integration_error: NaN writes an empty field.
 ResultRow MakeResultRow(const RunContext& context, const SolveReport& report,
-                        double kkt_error = std::numeric_limits<double>::quiet_NaN());
+                        double kkt_error = std::numeric_limits<double>::quiet_NaN(),
+                        double integration_error = std::numeric_limits<double>::quiet_NaN());
 
 // Fills cost_gap of every row (see the schema) and sorts the rows.
 void FinalizeRows(std::vector<ResultRow>& rows);
