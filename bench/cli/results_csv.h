@@ -51,9 +51,9 @@ struct RunContext {
 // Above this integration_error an answer is taken for a discretisation artefact: it does not set
 // its group's best cost (FinalizeRows), and the convergence table says so. Measured over the
 // solver sweep and the same at 0.7 T and 1.5 T (1537 converged rows): physical answers read at
-// most 1.2e-2 (lift_cruise_landing at T = 84, a coarse grid), artefacts 0.23 and more (the
-// pendulum, cart-pole and acrobot with θ free at their parameter bounds, 2.3–30; the hang
-// glider's 5396 m at T = 150, 1.3).
+// most 1.2e-2 (lift_cruise_landing at T = 84, a coarse grid; the main job's hang glider at T = 50,
+// two RK4 steps per stage, 2.9e-2), artefacts 0.23 and more (the pendulum, cart-pole and acrobot
+// with θ free at their parameter bounds, 0.23–30; the hang glider's 5396 m at T = 150, 1.3).
 constexpr double kIntegrationErrorArtefact = 0.1;
 
 // kkt_error, integration_error: NaN writes an empty field.
