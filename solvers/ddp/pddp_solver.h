@@ -107,7 +107,15 @@ struct PddpOptions {
   // th_stepdec and th_stepinc). 0 ≤ increase < decrease ≤ 1. (Measured on the Gauss-Newton AL
   // rows with t_f free, which crawl at ε = 1/64 and μ = 100: an increase step of 0.02–0.13 moved
   // their iterations erratically, 3311–15076 on the hang glider against 24925, 4999–23970 on the
-  // Goddard rocket, the quadrotor_sto from 573 to 766–1467; the defaults stay.)
+  // Goddard rocket, the quadrotor_sto from 573 to 766–1467; the defaults stay. Two other
+  // schedules, measured on the solver sweep, the main plan and the horizon sweep, iterations of
+  // the DDP family's distinct converged rows: Ceres' Levenberg-Marquardt update after a full
+  // step, μ × max(1/factor, 1 − (2ρ − 1)³) with ρ the actual over the predicted decrease,
+  // geometric mean 0.96, 0.985 and 1.00× with two rows more converged, but the cart-pole's DDP at
+  // T = 400 in the 14.59 minimum; Tassa's accelerating factor (1.6 and 3), 0.97–0.99× with
+  // statuses won and lost. Where μ alternates between 100 (full steps, ρ = 1.02) and 10
+  // (ε = 1/1024) on lift_cruise, the step at 10 crosses the angle-of-attack penalty's wall
+  // (J + 1.5e4 at ε = 1), which no rule on ρ or ε sees coming.)
   double regularization_decrease_step = 0.5;
   double regularization_increase_step = 0.01;
   // Full second order: an iteration whose Q_uu stays indefinite up to max_regularization uses
