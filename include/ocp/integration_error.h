@@ -15,8 +15,9 @@
 // that state's range on the trajectory. It compares the map with itself at the returned points,
 // so the trajectory's own gaps (a multiple-shooting iterate, an infeasible answer) do not enter,
 // and an open-loop unstable system does not inflate it as a re-simulation from x_0 would. A
-// well-resolved answer reads at the integrator's local error (RK4 on the cart-pole's 0.05 s steps:
-// about 1e-7); an answer that lives on the integration error reads of order 1.
+// well-resolved answer reads at the integrator's local error (the cart-pole's swing-up on 0.05 s
+// RK4 steps: 4e-6; the coarsest grids of the benchmark up to 3e-2); one that lives on the
+// integration error 0.2 and more (bench/cli/results_csv.h, kIntegrationErrorArtefact).
 //
 // Costs T refined evaluations of the dynamics (16 RK4 steps per stage by default): a check after
 // a solve, like the KKT error. Not computed (reason says why) where a stage's model is not a
