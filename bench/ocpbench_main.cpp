@@ -39,6 +39,7 @@
 #include "cli/results_csv.h"
 #include "cli/shard_merge.h"
 #include "ocp/derivative_check.h"
+#include "ocp/integration_error.h"
 #include "problems/ant.h"
 #include "problems/registry.h"
 #include "solver_registry.h"
@@ -125,6 +126,17 @@ int Solve(const std::string& task, const std::string& solver, int horizon, const
   ocp::SolveReport r = ocp::bench::SolveWithInitialization(task, options, p, solver, settings, init);
   if (const std::string warnings = ocp::tasks::TakeMujocoWarnings(); !warnings.empty()) r.reason += "; " + warnings;
   std::printf("%s T=%d: %s\n", task.c_str(), p.horizon(), full_report ? r.FullReport().c_str() : r.BriefReport().c_str());
+  if (full_report) {  // whether the answer is the continuous problem's (ocp/integration_error.h)
+    const ocp::IntegrationError e = ocp::ComputeIntegrationError(p, r.states, r.controls, r.theta);
+    if (!e.computed) {
+      std::printf("  integration error: not computed (%s)\n", e.reason.c_str());
+    } else {
+      const bool artefact = e.error > ocp::bench::kIntegrationErrorArtefact;
+      std::printf("  integration error: %.3g at stage %d, state '%s' (each stage against 16x finer steps)%s\n", e.error,
+                  e.stage, p.state_name(e.state).c_str(),
+                  artefact ? ": above 0.1, a discretisation artefact, not the continuous problem's answer" : "");
+    }
+  }
   return r.usable() ? 0 : 1;
 }
 

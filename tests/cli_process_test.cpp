@@ -269,6 +269,21 @@ TEST(CliProcess, SolveTakesTheInitialisationStrategy) {
   EXPECT_NE(bad.output.find("unknown initialisation 'sideways'"), std::string::npos) << bad.output;
 }
 
+// `solve --full` says whether the answer is the continuous problem's: the pendulum with θ free is
+// RK4's (ocp/integration_error.h), with θ held it is resolved; a discrete model says why not.
+TEST(CliProcess, SolveFullReportsTheIntegrationError) {
+  const Outcome free = RunCli("solve --task pendulum --solver pddp --full");
+  EXPECT_EQ(free.exit_code, 0) << free.output;
+  EXPECT_NE(free.output.find("integration error: "), std::string::npos) << free.output;
+  EXPECT_NE(free.output.find("a discretisation artefact"), std::string::npos) << free.output;
+  const Outcome held = RunCli("solve --task pendulum --solver ddp --full");
+  EXPECT_EQ(held.exit_code, 0) << held.output;
+  EXPECT_NE(held.output.find("integration error: "), std::string::npos) << held.output;
+  EXPECT_EQ(held.output.find("artefact"), std::string::npos) << held.output;
+  const Outcome discrete = RunCli("solve --task lqr --solver ddp --full");
+  EXPECT_NE(discrete.output.find("integration error: not computed (stage 0"), std::string::npos) << discrete.output;
+}
+
 // Outputs that are not plain files. A link is followed and stays a link; a device is written in
 // place (a rename would put a regular file where /dev/full was), and a write error there exits
 // 2 naming the path; a result table must be a file (resume and merge read it back, summaries go
