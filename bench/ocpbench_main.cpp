@@ -132,9 +132,12 @@ int Solve(const std::string& task, const std::string& solver, int horizon, const
       std::printf("  integration error: not computed (%s)\n", e.reason.c_str());
     } else {
       const bool artefact = e.error > ocp::bench::kIntegrationErrorArtefact;
-      std::printf("  integration error: %.3g at stage %d, state '%s' (each stage against 16x finer steps)%s\n", e.error,
-                  e.stage, p.state_name(e.state).c_str(),
-                  artefact ? ": above 0.1, a discretisation artefact, not the continuous problem's answer" : "");
+      std::printf("  integration error: %.3g at stage %d, state '%s' (each stage against 16x finer steps)", e.error, e.stage,
+                  p.state_name(e.state).c_str());
+      if (artefact)
+        std::printf(": above %g, a discretisation artefact, not the continuous problem's answer",
+                    ocp::bench::kIntegrationErrorArtefact);
+      std::printf("\n");
     }
   }
   return r.usable() ? 0 : 1;
