@@ -57,14 +57,20 @@ TEST(KktResidual, LqrOptimumIsStationaryAndItsGuessIsNot) {
 
 TEST(KktResidual, ShootingOptimumOfAnUnstableRolloutPassesWhereItsGradientDoesNot) {
   // The cart-pole with θ free ends with θ at its lower bounds (a light, short pole: an unstable
-  // rollout over 4 s). PDDP converges on its Newton decrement while its projected shooting
-  // gradient stays above 1; on the transcription both its answer and Ipopt's are KKT points.
+  // rollout over 4 s). At PDDP's answer the open-loop projected shooting gradient (the NLopt
+  // baselines' measure; PDDP's own is taken in the coordinates of its gains) stays above 1; on
+  // the transcription both its answer and Ipopt's are KKT points.
   const Problem p = tasks::FindTask("cartpole").make({100});
   PddpOptions o;
   o.max_iterations = 3000;
   const SolveReport pddp = PddpSolver(p, o).Solve();
   ASSERT_EQ(pddp.status, SolveStatus::kConverged) << pddp.reason;
-  EXPECT_GT(pddp.stationarity, 1.0);  // what the check is for: the shooting gradient misleads
+  const ShootingForm shooting(p);
+  Matrix gU;
+  Vector gtheta;
+  shooting.ReducedGradient(pddp.controls, pddp.theta, gU, gtheta);
+  // What the check is for: the shooting gradient misleads.
+  EXPECT_GT(shooting.ProjectedGradientNorm(pddp.controls, pddp.theta, gU, gtheta, true), 1.0);
   IpoptOptions io;
   io.tolerance = 1e-10;
   const SolveReport ipopt = IpoptSolver(p, io).Solve();

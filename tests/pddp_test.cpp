@@ -350,29 +350,51 @@ TEST(Pddp, RegularisationIsTheLeastRungOfTheLadderThatPasses) {
   }
 }
 
-TEST(Pddp, RoundOffStopIsJudgedByTheUnregularisedModel) {
+// The open-loop projected gradient ∇_U J, ∇_θ J at (U, θ) (ShootingForm's, the NLopt baselines').
+double OpenLoopGradient(const Problem& p, const SolveReport& r) {
+  const ShootingForm shooting(p);
+  Matrix gU;
+  Vector gtheta;
+  shooting.ReducedGradient(r.controls, r.theta, gU, gtheta);
+  return shooting.ProjectedGradientNorm(r.controls, r.theta, gU, gtheta, true);
+}
+
+TEST(Pddp, StopsOnAnUnstableRolloutAreKktPoints) {
   // The cart-pole with θ free drives θ to its lower bounds (a 5 cm pole), where single-shooting
-  // sensitivities grow like e^30 over the horizon: the projected gradient stays at 10-20 at the
-  // solution, and the iteration ends when no decrease above J's round-off is predicted. There μ
-  // is whatever the last failures left (1e-11 .. 1e-10); it had made that stop a numerical failure
-  // although the point is a KKT point. Now the stop is re-examined at μ = 0, and the answer is
-  // checked independently: the SQP, started at PDDP's point, confirms it in a few iterations at
-  // the same cost.
+  // sensitivities grow like e^30 over the horizon: at the solution the open-loop gradient stays
+  // at 10-20. The stopping gradient, the smaller of it and the gradient in the coordinates of
+  // the last gains, does not; and with
+  // the gradient test out of the way (gradient_tolerance 1e-20) the iteration ends on the other
+  // stops — the Newton decrement, or no decrease above round-off, re-examined at μ = 0 and,
+  // for Gauss-Newton's model, certified by the transcription's KKT error. (Before the stop was
+  // re-examined, μ was whatever the last failures left, 1e-11 .. 1e-10, and such a stop had been
+  // a numerical failure at a KKT point.) Every stop is checked independently: the SQP, started
+  // at PDDP's point, confirms it in a few iterations at the same cost.
   const Problem p = tasks::MakeCartpole({100});
   struct Case { const char* name; PddpOptions::SecondOrder order; bool multiple; };
   for (const Case c : {Case{"pddp-gn-ms", PddpOptions::SecondOrder::kGaussNewton, true},
                        Case{"pddp", PddpOptions::SecondOrder::kFull, false}}) {
-    PddpOptions o;
-    o.second_order = c.order;
-    o.multiple_shooting = c.multiple;
-    o.max_iterations = 3000;
-    const SolveReport r = PddpSolver(p, o).Solve();
-    ASSERT_EQ(r.status, SolveStatus::kConverged) << c.name << ": " << r.reason;
-    EXPECT_GT(r.stationarity, 1.0) << c.name << ": the case this test is about (gradient not small)";
-    const SolveReport kkt = SqpSolver(p).Solve(r.controls, r.theta, r.states);
-    ASSERT_EQ(kkt.status, SolveStatus::kConverged) << c.name << ": " << kkt.reason;
-    EXPECT_LE(kkt.iterations, 20) << c.name;
-    EXPECT_NEAR(kkt.cost, r.cost, 1e-7 * r.cost) << c.name;
+    for (double gradient_tolerance : {PddpOptions{}.gradient_tolerance, 1e-20}) {
+      SCOPED_TRACE(std::string(c.name) + (gradient_tolerance > 1e-12 ? " (gradient test)" : " (other stops)"));
+      PddpOptions o;
+      o.second_order = c.order;
+      o.multiple_shooting = c.multiple;
+      o.max_iterations = 3000;
+      o.gradient_tolerance = gradient_tolerance;
+      const SolveReport r = PddpSolver(p, o).Solve();
+      ASSERT_EQ(r.status, SolveStatus::kConverged) << r.reason;
+      EXPECT_GT(OpenLoopGradient(p, r), 1.0) << "the case this test is about (open-loop gradient not small)";
+      if (gradient_tolerance > 1e-12) {
+        EXPECT_NE(r.reason.find("projected gradient"), std::string::npos) << r.reason;
+        EXPECT_LE(r.stationarity, gradient_tolerance * std::max(1.0, std::abs(r.cost)));
+      } else {
+        EXPECT_EQ(r.reason.find("<= gradient_tolerance"), std::string::npos) << r.reason;
+      }
+      const SolveReport kkt = SqpSolver(p).Solve(r.controls, r.theta, r.states);
+      ASSERT_EQ(kkt.status, SolveStatus::kConverged) << kkt.reason;
+      EXPECT_LE(kkt.iterations, 20);
+      EXPECT_NEAR(kkt.cost, r.cost, 1e-7 * r.cost);
+    }
   }
 }
 
@@ -402,14 +424,19 @@ TEST(Pddp, AGaussNewtonRoundOffStopIsJudgedByTheTranscriptionsKktError) {
 
 TEST(Pddp, AGaussNewtonModelAtRoundOffIsNeverTakenForTheExactNewtonOne) {
   // The closed-loop cart-pole window at H = 50: PDDP-GN ends at the optimum's J to 10 digits
-  // where its model predicts no decrease above round-off (1.2e-14) at μ = 0, its projected
-  // gradient 0.046. With μ = 0 the stop had been read as the exact Newton model's ("acceptable")
-  // although the model is Gauss-Newton's; the transcription's KKT error there is 2.4e-6, above
+  // where its model predicts no decrease above round-off (1.2e-14) at μ = 0. With μ = 0 the
+  // stop had been read as the exact Newton model's ("acceptable") although the model is
+  // Gauss-Newton's; the transcription's KKT error there is 2.4e-6, above
   // kkt_certification_tolerance. The stop goes to the KKT check, and the status follows it.
+  // (Its projected gradient there, 6.5e-6 — 0.046 open-loop — is within √gradient_tolerance · |J|
+  // of the default tolerance, which makes the stop acceptable by the gradient alone; so the test
+  // tightens the tolerance until only the model could accept it.)
   const Problem p = tasks::FindTask("cartpole_mpc_window").make({50});
   PddpOptions o;
   o.second_order = PddpOptions::SecondOrder::kGaussNewton;
+  o.gradient_tolerance = 1e-14;
   const SolveReport r = PddpSolver(p, o).Solve();
+  ASSERT_GT(r.stationarity, std::sqrt(o.gradient_tolerance) * std::abs(r.cost)) << "the case this test is about";
   ASSERT_NE(r.reason.find("no decrease above round-off"), std::string::npos) << "the case this test is about: " << r.reason;
   EXPECT_NE(r.reason.find("the transcription's KKT error"), std::string::npos) << r.reason;
   KktResidualOptions ko;
@@ -419,18 +446,20 @@ TEST(Pddp, AGaussNewtonModelAtRoundOffIsNeverTakenForTheExactNewtonOne) {
       << SolveStatusName(r.status) << " with KKT error " << k.error << ": " << r.reason;
 }
 
-TEST(Pddp, TheDecrementStopOnTheParameterFreeAcrobotIsALocalOptimum) {
-  // The acrobot with its masses and lengths free: PDDP stops by the Newton decrement (2.8e-22)
-  // at J = 9.6958 with a projected gradient of 24.7, θ = (10, 0.1, 0.103, 2.04), where the
-  // rollout amplifies a control perturbation so much that a central difference of J does not
-  // settle between h = 1e-4 and 1e-8. Ipopt from the task's guess ends elsewhere (J = 5.819,
-  // another minimum), so the stop was suspected of being a false "converged". It is not: the SQP
-  // started at PDDP's point confirms it in a few iterations, and the independent check reads it
-  // as a KKT point.
+TEST(Pddp, TheStopOnTheParameterFreeAcrobotIsALocalOptimum) {
+  // The acrobot with its masses and lengths free: PDDP stops at J = 9.6958, θ = (10, 0.1, 0.103,
+  // 2.04), where the rollout amplifies a control perturbation so much that a central difference
+  // of J does not settle between h = 1e-4 and 1e-8, and the open-loop projected gradient reads
+  // 24.7. It had stopped there by the Newton decrement (2.8e-22); the gradient in the
+  // coordinates of the last gains is round-off there (5e-12), so it now stops by that. Ipopt
+  // from the task's guess ends elsewhere (J = 5.819, a discretisation artefact), so the stop was
+  // suspected of being a false "converged". It is not: the SQP started at PDDP's point confirms
+  // it in a few iterations, and the independent check reads it as a KKT point.
   const Problem p = tasks::FindTask("acrobot").make({100});
   const SolveReport r = PddpSolver(p).Solve();
   ASSERT_EQ(r.status, SolveStatus::kConverged) << r.reason;
-  EXPECT_GT(r.stationarity, 1.0) << "the case this test is about (gradient not small)";
+  EXPECT_GT(OpenLoopGradient(p, r), 1.0) << "the case this test is about (open-loop gradient not small)";
+  EXPECT_LE(r.stationarity, PddpOptions{}.gradient_tolerance * std::max(1.0, std::abs(r.cost)));
   const SolveReport sqp = SqpSolver(p).Solve(r.controls, r.theta, r.states);
   ASSERT_EQ(sqp.status, SolveStatus::kConverged) << sqp.reason;
   EXPECT_LE(sqp.iterations, 20);

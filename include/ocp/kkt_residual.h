@@ -2,8 +2,10 @@
 // transcription NLP (transcription_form.h) at a returned trajectory (X, U, θ).
 //
 // Each solver reports its own stationarity: the DDP family its projected reduced gradient (the
-// open-loop shooting gradient, which an unstable rollout inflates to 10 or more at a point that
-// is optimal to round-off), Ipopt and the SQP their scaled KKT errors. Those do not compare.
+// smaller of the open-loop one and that in its feedback gains' coordinates), the NLopt
+// baselines their open-loop shooting gradient (which an unstable rollout inflates to 10 or more
+// at a point that is optimal to round-off), Ipopt and the SQP their scaled KKT errors. Those do
+// not compare.
 // This check takes the returned trajectory alone and computes, on the same sparse NLP for every
 // solver,
 //

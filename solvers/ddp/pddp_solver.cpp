@@ -350,7 +350,15 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
     pddp::EvaluateDerivatives(p, w, &pool);
     pddp::ReducedGradient(p, w);
     report.timing.derivatives_s += SecondsSince(phase);
-    const double stationarity = shooting.ProjectedGradientNorm(w.U, w.theta, w.grad_U, w.grad_theta, npo > 0);
+    // The smaller of the two projected gradients (pddp::ReducedGradient): each vanishes exactly at
+    // a stationary point; the open-loop one is inflated where the rollout is unstable, the one in
+    // the gains' coordinates where the last gains fit the point poorly. (Measured on the solver
+    // sweep, against the open-loop gradient alone: 99 converged rows fewer iterations, 10 more,
+    // all of them augmented-Lagrangian rows whose inner stops moved; with the gains' gradient
+    // alone 20 more, switched_lq's PDDP-GN 137 → 275.)
+    const double stationarity =
+        std::min(shooting.ProjectedGradientNorm(w.U, w.theta, w.grad_U, w.grad_theta, npo > 0),
+                 shooting.ProjectedGradientNorm(w.U, w.theta, w.policy_grad_U, w.policy_grad_theta, npo > 0));
     report.stationarity = stationarity;
     const double scale = std::max(1.0, std::abs(cost));
     const double infeasibility = multiple && T > 0 ? w.gaps.cwiseAbs().maxCoeff() : 0.0;

@@ -32,7 +32,10 @@
 // changed. With θ held fixed (DDP, iLQR) no derivative is taken with respect to θ, and constant
 // cost Hessians (CostModel::HasConstantHessian) are computed once per solve.
 // Stopping: projected gradient (confirmed by a Newton decrement below √gradient_tolerance · |J|,
-// so that a scaled iterate cannot pass it), or the Newton decrement with μ = 0 (converged); predicted
+// so that a scaled iterate cannot pass it) — the smaller of the open-loop one and that of J in
+// the coordinates u_t = v_t + K_t δx_t + M_t δθ of the last backward pass's gains, which is zero
+// where the open-loop one is but not grown by an unstable rollout's round-off
+// (pddp::ReducedGradient) — or the Newton decrement with μ = 0 (converged); predicted
 // decrease below round-off of J with the line search failing (converged "acceptable" if the
 // gradient is within √gradient_tolerance or the model was the exact Newton one — a stop found
 // with μ > 0 is re-examined once at μ = 0, at the same point — else certified by the

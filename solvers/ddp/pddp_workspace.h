@@ -51,8 +51,12 @@ struct Workspace {
   std::vector<Vector> k;          // feedforward gains, nu
   std::vector<Matrix> K, M;       // state (nu × nx) and parameter (nu × npo) feedback gains
   Vector m;                       // parameter step, npo
-  Matrix grad_U;                  // ∇_U J, nu × T (adjoint)
-  Vector grad_theta;              // ∇_θ J, np (adjoint)
+  // The stopping test's gradients (ReducedGradient): open loop, and in the coordinates
+  // u_t = v_t + K_t δx_t + M_t δθ of the last gains (policy_...).
+  Matrix grad_U, policy_grad_U;           // nu × T
+  Vector grad_theta, policy_grad_theta;   // np
+  Vector policy_costate;                  // nx: ReducedGradient's π_t
+  Vector free_gradient;                   // nu: ReducedGradient's g_t without the controls at a bound
   double expected_linear = 0.0;     // ΔJ(ε) = ε · expected_linear + ε² · expected_quadratic
   double expected_quadratic = 0.0;
   double theta_regularization = 0.0;      // μ_θ used for the last parameter step
@@ -104,7 +108,11 @@ void HoldActiveRows(const Active& active, Vec& lower, Vec& upper) {
 // Jacobians of F and gradients/Hessians of ℓ and Φ along (X, U, θ); constant cost Hessians
 // only at the first call. With a pool, the stages are split across its threads.
 void EvaluateDerivatives(const Problem& problem, Workspace& w, StagePool* pool = nullptr);
-// ∇_U J and ∇_θ J by the adjoint recursion on the stored derivatives.
+// ∇_U J, ∇_θ J (grad_U, grad_theta) and ∂J/∂v, ∂J/∂θ in the coordinates u_t = v_t + K_t δx_t +
+// M_t δθ of the last backward pass's gains, without the rows of controls at a bound
+// (policy_grad_U, policy_grad_theta; equal to the former before any pass, the gains being zero),
+// by adjoint recursions on the stored derivatives. Both are zero exactly at a stationary point;
+// the second is not grown by an unstable rollout's round-off (see the definition).
 void ReducedGradient(const Problem& problem, Workspace& w);
 // One backward pass with regularisation mu: gains k, K, M, the parameter step m and the
 // expected-reduction terms. With w.second_order and w.contract_dynamics_hessians it adds
