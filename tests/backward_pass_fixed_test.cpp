@@ -69,5 +69,36 @@ TEST(FixedSizeBackwardPass, MatchesTheDynamicStepsOnEveryInstantiatedTask) {
   EXPECT_GE(compared, 40) << "too few backward passes compared: an instantiation or a task went missing";
 }
 
+TEST(FixedSizeBackwardPass, ReducedGradientsMatchTheDynamicSteps) {
+  // Both of ReducedGradient's gradients, open loop and in the gains' coordinates, after a backward
+  // pass (nonzero gains) along a rollout, with controls on their bounds at some stages.
+  int compared = 0, changed = 0;
+  for (const auto& task : tasks::AllTasks()) {
+    const Problem p = task.make({});
+    for (int npo : {0, p.np()}) {
+      for (double scale : {1.0, 3.0}) {
+        SCOPED_TRACE(task.name + " npo " + std::to_string(npo) + " scale " + std::to_string(scale));
+        Pass fixed(p, npo, false, true, scale), dynamic(p, npo, false, false, scale);
+        if (!fixed.w.X.allFinite()) continue;
+        bool completed = false;
+        if (!pddp::FixedSizeBackwardPass(p, 0.1, fixed.w, &completed)) break;  // no instantiation
+        if (!completed) continue;
+        dynamic.w.K = fixed.w.K;
+        dynamic.w.M = fixed.w.M;
+        ASSERT_TRUE(pddp::FixedSizeReducedGradient(p, fixed.w));
+        pddp::ReducedGradient(p, dynamic.w);
+        ++compared;
+        EXPECT_LE(RelativeGap(fixed.w.grad_U, dynamic.w.grad_U), 1e-12);
+        EXPECT_LE(RelativeGap(fixed.w.grad_theta, dynamic.w.grad_theta), 1e-12);
+        EXPECT_LE(RelativeGap(fixed.w.policy_grad_U, dynamic.w.policy_grad_U), 1e-12);
+        EXPECT_LE(RelativeGap(fixed.w.policy_grad_theta, dynamic.w.policy_grad_theta), 1e-12);
+        if (RelativeGap(fixed.w.policy_grad_U, fixed.w.grad_U) > 1e-6) ++changed;  // (all controls held: equal)
+      }
+    }
+  }
+  EXPECT_GE(compared, 40) << "too few gradients compared: an instantiation or a task went missing";
+  EXPECT_GE(changed, 10) << "the gains change the gradient's coordinates where controls are free";
+}
+
 }  // namespace
 }  // namespace ocp

@@ -128,36 +128,112 @@ bool Run(const Problem& p, double mu, Workspace& w) {
   return NPO == 0 || ParameterStep(p, mu, w);
 }
 
+// ReducedGradient's two recursions (pddp_workspace.cpp): λ (open loop) and π (in the last gains'
+// coordinates), with the stage's blocks mapped onto fixed-size types.
+template <int NX, int NU, int NPO>
+void RunReducedGradient(const Problem& p, Workspace& w) {
+  constexpr int NZ = NX + NU + NPO;
+  using VecX = Eigen::Matrix<double, NX, 1>;
+  using VecU = Eigen::Matrix<double, NU, 1>;
+  using VecP = Eigen::Matrix<double, NPO, 1>;
+  using VecZ = Eigen::Matrix<double, NZ, 1>;
+  using MatXZ = Eigen::Matrix<double, NX, NZ>;
+  VecX lambda = Eigen::Map<const VecX>(w.terminal_grad.data());
+  VecX pi = lambda;
+  VecP theta_grad, policy_theta_grad;
+  if constexpr (NPO > 0) {
+    theta_grad = Eigen::Map<const VecP>(w.terminal_grad.data() + NX);
+    policy_theta_grad = theta_grad;
+  }
+  for (int t = w.T - 1; t >= 0; --t) {
+    const Eigen::Map<const MatXZ> Fz(w.jac[t].data());
+    const Eigen::Map<const VecZ> l(w.cost_grad[t].data());
+    const auto Fx = Fz.template leftCols<NX>();
+    const auto Fu = Fz.template middleCols<NU>(NX);
+    const VecU g_open = l.template segment<NU>(NX) + Fu.transpose() * lambda;
+    const VecU g = l.template segment<NU>(NX) + Fu.transpose() * pi;
+    Eigen::Map<VecU>(w.grad_U.col(t).data()) = g_open;
+    Eigen::Map<VecU>(w.policy_grad_U.col(t).data()) = g;
+    if constexpr (NPO > 0) {
+      const auto Ftheta = Fz.template rightCols<NPO>();
+      theta_grad += l.template tail<NPO>() + Ftheta.transpose() * lambda;
+      policy_theta_grad += l.template tail<NPO>() + Ftheta.transpose() * pi;
+    }
+    const Bounds& b = p.control_bounds(t);
+    VecU free_g;
+    for (int i = 0; i < NU; ++i) {
+      const double u = w.U(i, t);
+      free_g[i] = (u <= b.lower[i] || u >= b.upper[i]) ? 0.0 : g[i];
+    }
+    const VecX next_lambda = l.template head<NX>() + Fx.transpose() * lambda;
+    const VecX next_pi = l.template head<NX>() + Fx.transpose() * pi +
+                         Eigen::Map<const Eigen::Matrix<double, NU, NX>>(w.K[t].data()).transpose() * free_g;
+    if constexpr (NPO > 0) {
+      policy_theta_grad += Eigen::Map<const Eigen::Matrix<double, NU, NPO>>(w.M[t].data()).transpose() * free_g;
+    }
+    lambda = next_lambda;
+    pi = next_pi;
+  }
+  w.grad_theta.setZero();
+  w.policy_grad_theta.setZero();
+  if constexpr (NPO > 0) {
+    w.grad_theta.head(NPO) = theta_grad;
+    w.policy_grad_theta.head(NPO) = policy_theta_grad;
+    if (p.has_parametric_initial_state()) {
+      p.initial_state_model().Jacobian(w.theta, w.f, w.x0_jac);
+      w.dx = lambda;
+      w.policy_costate = pi;
+      w.grad_theta.noalias() += w.x0_jac.transpose() * w.dx;
+      w.policy_grad_theta.noalias() += w.x0_jac.transpose() * w.policy_costate;
+    }
+  }
+}
+
 }  // namespace
 
+// The built-in tasks' sizes, with θ held fixed (npo = 0) and optimised (npo = np).
+#define OCP_FIXED_SIZES(X) \
+  X(2, 1, 0)               \
+  X(2, 1, 1)               \
+  X(2, 1, 2)               \
+  X(2, 1, 3)               \
+  X(3, 1, 0)               \
+  X(3, 1, 1)               \
+  X(4, 1, 0)               \
+  X(4, 1, 1)               \
+  X(4, 1, 2)               \
+  X(4, 1, 3)               \
+  X(4, 1, 4)               \
+  X(4, 2, 0)               \
+  X(4, 2, 1)               \
+  X(6, 3, 0)               \
+  X(6, 3, 3)               \
+  X(6, 3, 4)               \
+  X(12, 4, 0)              \
+  X(12, 4, 3)              \
+  X(12, 4, 5)
+
 bool FixedSizeBackwardPass(const Problem& p, double mu, Workspace& w, bool* completed) {
-  // The built-in tasks' sizes, with θ held fixed (npo = 0) and optimised (npo = np).
 #define OCP_FIXED_SIZE(NX, NU, NPO)                          \
   if (w.nx == NX && w.nu == NU && w.npo == NPO) {            \
     *completed = Run<NX, NU, NPO>(p, mu, w);                 \
     return true;                                             \
   }
-  OCP_FIXED_SIZE(2, 1, 0)
-  OCP_FIXED_SIZE(2, 1, 1)
-  OCP_FIXED_SIZE(2, 1, 2)
-  OCP_FIXED_SIZE(2, 1, 3)
-  OCP_FIXED_SIZE(3, 1, 0)
-  OCP_FIXED_SIZE(3, 1, 1)
-  OCP_FIXED_SIZE(4, 1, 0)
-  OCP_FIXED_SIZE(4, 1, 1)
-  OCP_FIXED_SIZE(4, 1, 2)
-  OCP_FIXED_SIZE(4, 1, 3)
-  OCP_FIXED_SIZE(4, 1, 4)
-  OCP_FIXED_SIZE(4, 2, 0)
-  OCP_FIXED_SIZE(4, 2, 1)
-  OCP_FIXED_SIZE(6, 3, 0)
-  OCP_FIXED_SIZE(6, 3, 3)
-  OCP_FIXED_SIZE(6, 3, 4)
-  OCP_FIXED_SIZE(12, 4, 0)
-  OCP_FIXED_SIZE(12, 4, 3)
-  OCP_FIXED_SIZE(12, 4, 5)
+  OCP_FIXED_SIZES(OCP_FIXED_SIZE)
 #undef OCP_FIXED_SIZE
   return false;
 }
+
+bool FixedSizeReducedGradient(const Problem& p, Workspace& w) {
+#define OCP_FIXED_SIZE(NX, NU, NPO)                          \
+  if (w.nx == NX && w.nu == NU && w.npo == NPO) {            \
+    RunReducedGradient<NX, NU, NPO>(p, w);                   \
+    return true;                                             \
+  }
+  OCP_FIXED_SIZES(OCP_FIXED_SIZE)
+#undef OCP_FIXED_SIZE
+  return false;
+}
+#undef OCP_FIXED_SIZES
 
 }  // namespace ocp::pddp

@@ -124,6 +124,7 @@ void EvaluateDerivatives(const Problem& p, Workspace& w, StagePool* pool) {
 }
 
 void ReducedGradient(const Problem& p, Workspace& w) {
+  if (w.fixed_size_kernels && FixedSizeReducedGradient(p, w)) return;
   const int nx = w.nx, nu = w.nu, npo = w.npo;
   // Two gradients of J, each zero exactly where the other is (the change of variables between
   // them is unit triangular):
