@@ -134,9 +134,9 @@ void ReducedGradient(const Problem& p, Workspace& w) {
   //    K, M without the rows of controls at a bound), g_t = ∂J/∂v_t = ℓ_u + F_uᵀ π_{t+1} with
   //    π_t = ℓ_x + F_xᵀ π_{t+1} + K̃_tᵀ g_t, and ∂J/∂θ adds M̃_tᵀ g_t per stage.
   // λ runs backward through F_xᵀ alone and, where the rollout is unstable, grows round-off with
-  // it; π runs through the closed loop. (Measured at verified KKT points, KKT error ≤ 1e-12:
-  // the acrobot with θ free, 26 open loop against 8e-13; cartpole_long at T = 800, 20 — the
-  // control box — against 3e-19.) λ is kept in Vy.head(nx), free before the backward pass.
+  // it; π runs through the closed loop. (Measured at points the KKT check verifies to 1e-9 or
+  // better: the acrobot with θ free, 26 open loop against 8e-13; cartpole_long at T = 800, 20 —
+  // the control box — against 3e-19.) λ is kept in Vy.head(nx), free before the backward pass.
   auto lambda = w.Vy.head(nx);
   lambda = w.terminal_grad.head(nx);
   w.policy_costate = lambda;
