@@ -86,6 +86,9 @@ void AddPddpSetters(Setters<Options>& s, const std::string& prefix, PddpOptions&
   s[prefix + "track_state_guess"] = [get](Options& o, const std::string& k, const std::string& v) {
     get(o).track_state_guess = ParseBool(k, v);
   };
+  s[prefix + "theta_curvature"] = [get](Options& o, const std::string& k, const std::string& v) {
+    get(o).theta_curvature = ParseBool(k, v);
+  };
   s[prefix + "gauss_newton_fallback"] = [get](Options& o, const std::string& k, const std::string& v) {
     get(o).gauss_newton_fallback = ParseBool(k, v);
   };

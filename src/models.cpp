@@ -73,6 +73,15 @@ void DynamicsModel::WeightedHessianWrtStateControl(const ConstVectorRef& x, cons
   hessian = s.hessian.topLeftCorner(nx_ + nu_, nx_ + nu_);
 }
 
+void DynamicsModel::WeightedHessianParameterColumns(const ConstVectorRef& x, const ConstVectorRef& u,
+                                                    const ConstVectorRef& p, const ConstVectorRef& lambda,
+                                                    MatrixRef columns) const {
+  Scratch& s = ThreadScratch();
+  s.hessian.resize(nz(), nz());
+  WeightedHessian(x, u, p, lambda, s.hessian);
+  columns = s.hessian.rightCols(np_);
+}
+
 double CostModel::GradientWrtStateControl(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
                                           VectorRef gradient) const {
   Scratch& s = ThreadScratch();

@@ -261,6 +261,31 @@ TEST(SwitchingTime, GaussNewtonFallbackRescuesAnIndefiniteFirstIteration) {
   EXPECT_NE(rescued.reason.find("Gauss-Newton"), std::string::npos) << rescued.reason;
 }
 
+// Gauss-Newton drops V'_x·F_zz, and with it ∂²F/∂u∂d = Δτ f_u where a duration d scales time:
+// the θ step was a damped gradient's (switched_lq_sto: 2681 iterations, quadrotor_sto 4007).
+// Keeping the θ columns of that contraction (PddpOptions::theta_curvature) restores it; the
+// optimum is full PDDP-AL's.
+TEST(SwitchingTime, GaussNewtonWithTheDurationsCurvatureConvergesLikeFullPddp) {
+  for (const SwitchingTimeDefinition& d : {tasks::MakeSwitchedLqStoDefinition(), tasks::MakeQuadrotorStoDefinition()}) {
+    SCOPED_TRACE(d.name);
+    const Problem p = MakeSwitchingTimeProblem(d);
+    const SolveReport full = AugmentedLagrangianSolver(p).Solve();
+    AugmentedLagrangianOptions o;
+    o.inner.second_order = PddpOptions::SecondOrder::kGaussNewton;
+    o.inner.theta_curvature = true;
+    const SolveReport curved = AugmentedLagrangianSolver(p, o).Solve();
+    o.inner.theta_curvature = false;
+    o.inner.max_iterations = 300;  // per inner solve (by default the quadrotor's takes 5 s)
+    const SolveReport plain = AugmentedLagrangianSolver(p, o).Solve();
+    ASSERT_EQ(full.status, SolveStatus::kConverged) << full.reason;
+    ASSERT_EQ(curved.status, SolveStatus::kConverged) << curved.reason;
+    EXPECT_NEAR(curved.cost, full.cost, 1e-7 * std::abs(full.cost));
+    EXPECT_LE((curved.theta - full.theta).cwiseAbs().maxCoeff(), 1e-5);
+    EXPECT_LE(curved.iterations, 100);
+    EXPECT_GT(plain.iterations, 10 * curved.iterations) << plain.reason;
+  }
+}
+
 TEST(SwitchingTime, StageTimesAndBadDefinitions) {
   const SwitchingTimeDefinition d = tasks::MakeQuadrotorStoDefinition({30});
   const Vector durations = (Vector(3) << 0.5, 1.0, 1.5).finished();

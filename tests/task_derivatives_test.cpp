@@ -191,6 +191,12 @@ TEST_P(TaskDerivatives, TapeMatchesSecondOrderJetOracle) {
     if (H.topLeftCorner(nw, nw).cwiseAbs().maxCoeff() > 0) {
       EXPECT_LE(relative(H_w, H.topLeftCorner(nw, nw)), 1e-12);
     }
+    if (np > 0) {  // the θ columns alone (PddpOptions::theta_curvature), in np directions
+      Matrix C(nz, np);
+      problem.dynamics(t).WeightedHessianParameterColumns(x, u, theta, lambda, C);
+      EXPECT_LE((C - H.rightCols(np)).cwiseAbs().maxCoeff() / std::max(H.cwiseAbs().maxCoeff(), 1e-300), 1e-12)
+          << "dynamics λ·F_zθ";
+    }
 
     Vector g(nz), g_ref(nz), g_w(nw);
     if (problem.stage_cost(t).GradientAndHessianReference(x, u, theta, g_ref, H_ref)) {

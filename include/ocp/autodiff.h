@@ -172,6 +172,28 @@ void VectorWeightedHessian(const F& f, const double* x, const double* u, const d
     hessian = sum;
   }
 }
+// columns = the parameter columns of Σ_i λ_i ∇²f_i, (NX + NU + NP) × NP: forward-over-reverse
+// with NP directions seeded on p alone and x, u recorded without tangents, so that the cost is
+// NP directions' (a Gauss-Newton pass with the parameters' curvature, PddpOptions::theta_curvature),
+// not the NX + NU + NP of the whole contraction.
+template <int NX, int NU, int NP, int NO, class F>
+void VectorWeightedHessianParameterColumns(const F& f, const double* x, const double* u, const double* p,
+                                           const double* lambda, MatrixRef columns) {
+  static_assert(NP > 0, "no parameters, no parameter columns");
+  using S = TapedScalar<NP>;
+  HessianTape<NP>& tape = ThreadTape<NP>();
+  tape.Clear();
+  Inputs<S, NX, NU, NP> in;
+  for (int i = 0; i < NX; ++i) in.x[i] = tape.Input(x[i]);
+  for (int i = 0; i < NU; ++i) in.u[i] = tape.Input(u[i]);
+  for (int i = 0; i < NP; ++i) in.p[i] = tape.Input(p[i], i);
+  std::array<S, NO> out;
+  in.Call(f, out.data());
+  tape.Reverse(out.data(), lambda, NO);
+  for (int i = 0; i < NX; ++i) columns.row(i) = tape.HessianRow(in.x[i].index).transpose();
+  for (int i = 0; i < NU; ++i) columns.row(NX + i) = tape.HessianRow(in.u[i].index).transpose();
+  for (int i = 0; i < NP; ++i) columns.row(NX + NU + i) = tape.HessianRow(in.p[i].index).transpose();
+}
 template <int ND, int NX, int NU, int NP, class F>
 OCP_AUTODIFF_FLATTEN double ScalarGradient(const F& f, const double* x, const double* u, const double* p,
                                            VectorRef gradient) {
@@ -272,6 +294,15 @@ class AutoDiffDynamics final : public DynamicsModel {
                                       const ConstVectorRef& lambda, MatrixRef hessian) const override {
     autodiff_internal::VectorWeightedHessian<kNx + kNu, kNx, kNu, kNp, kNx>(map_, x.data(), u.data(), p.data(),
                                                                              lambda.data(), hessian);
+  }
+  void WeightedHessianParameterColumns(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,
+                                       const ConstVectorRef& lambda, MatrixRef columns) const override {
+    if constexpr (kNp > 0) {
+      autodiff_internal::VectorWeightedHessianParameterColumns<kNx, kNu, kNp, kNx>(map_, x.data(), u.data(), p.data(),
+                                                                                  lambda.data(), columns);
+    } else {
+      (void)x, (void)u, (void)p, (void)lambda, (void)columns;
+    }
   }
   // The oracle for WeightedHessian: dense forward second-order jets.
   bool WeightedHessianReference(const ConstVectorRef& x, const ConstVectorRef& u, const ConstVectorRef& p,

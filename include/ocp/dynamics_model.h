@@ -57,6 +57,12 @@ class DynamicsModel {
   virtual void WeightedHessianWrtStateControl(const ConstVectorRef& x, const ConstVectorRef& u,
                                               const ConstVectorRef& p, const ConstVectorRef& lambda,
                                               MatrixRef hessian) const;
+  // The parameter columns of WeightedHessian, nz × np: Σ_i λ_i ∂²F_i/∂z∂θ (a Gauss-Newton pass
+  // that keeps the parameters' curvature, PddpOptions::theta_curvature). The default takes them
+  // from WeightedHessian; AutoDiffDynamics differentiates in the np parameter directions alone.
+  virtual void WeightedHessianParameterColumns(const ConstVectorRef& x, const ConstVectorRef& u,
+                                               const ConstVectorRef& p, const ConstVectorRef& lambda,
+                                               MatrixRef columns) const;
   // An independent computation of the second derivatives above, for tests and benchmarks
   // (AutoDiff models: dense forward second-order jets, the engine before the tape). Returns false
   // (and writes nothing) for a model that has none.

@@ -100,6 +100,15 @@ class HessianTape {
     return s;
   }
 
+  // An input with the given value and a zero tangent: recorded, so that the reverse sweep gives
+  // its gradient and Hessian row (∂²s/∂z_j∂ over the N seeded directions), but not a direction.
+  TapedScalar<N> Input(double value) {
+    TapedScalar<N> s = Push(Node{kInput, -1, -1, 0, 0, 0}, value);
+    inputs_.push_back(s.index);
+    WritableTangent(s.index).setZero();
+    return s;
+  }
+
   // Forward result of a recorded node: its tangent (scale it by the scalar's scale).
   OCP_TAPE_INLINE ConstTangentMap TangentOf(int index) const {
     return ConstTangentMap(tangents_.data() + std::size_t(index) * N);
@@ -168,7 +177,8 @@ class HessianTape {
     } else {
       Reverse(outputs, weights, count);
       hessian.setZero();
-      for (int index : inputs_) hessian.row(nodes_[index].a) = HessianRow(index).transpose();
+      for (int index : inputs_)
+        if (nodes_[index].a >= 0) hessian.row(nodes_[index].a) = HessianRow(index).transpose();
       hessian = (0.5 * (hessian + hessian.transpose())).eval();  // rows agree to round-off
     }
   }

@@ -52,6 +52,14 @@ bool Run(const Problem& p, double mu, Workspace& w) {
       }
       if (w.store_q && !w.use_active_set) Eigen::Map<MatZZ>(w.stage_dyn_hess[t].data()) = Eigen::Map<const MatZZ>(w.dyn_hess.data());
       Qzz += Eigen::Map<const MatZZ>(w.dyn_hess.data());
+    } else if constexpr (NPO > 0) {
+      if (w.theta_curvature) {  // V'_x·F_zz's θ columns and rows only (Workspace::theta_curvature)
+        const Eigen::Map<Eigen::Matrix<double, NZ, NPO>> columns(w.dyn_theta_columns.data());
+        p.dynamics(t).WeightedHessianParameterColumns(w.X.col(t), w.U.col(t), w.theta, Vy.template head<NX>(),
+                                                      w.dyn_theta_columns);
+        Qzz.template rightCols<NPO>() += columns;
+        Qzz.template bottomLeftCorner<NPO, NX + NU>() += columns.template topRows<NX + NU>().transpose();
+      }
     }
     const MatUU Quu = Qzz.template block<NU, NU>(NX, NX);
     const VecU Qu = Qz.template segment<NU>(NX);

@@ -133,6 +133,10 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
   const int T = p.horizon();
   const ShootingForm shooting(p);
   pddp::Workspace w(p, npo, use_dynamics_hessian);
+  w.theta_curvature = options_.theta_curvature && npo > 0;
+  for (int t = 0; t < T && w.theta_curvature; ++t) w.theta_curvature = p.dynamics(t).HasSecondDerivatives();
+  if (options_.theta_curvature && npo > 0 && !w.theta_curvature)
+    report.derivative_source += " (no second derivatives: theta_curvature ignored)";
   w.store_q = ActiveSetSweeps(options_, multiple, options_.linear_update) > 0;
   int active_set_passes = 0;     // backward passes repeated under a corrected active set
   int active_set_single = 0;     // ... of which after a single pivot

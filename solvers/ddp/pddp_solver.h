@@ -56,6 +56,14 @@ struct PddpOptions {
   // them (iLQR and PDDP-GN): cheaper iterations, slower final convergence.
   enum class SecondOrder { kFull, kGaussNewton };
   SecondOrder second_order = SecondOrder::kFull;
+  // Gauss-Newton passes (PDDP-GN, and full second order's fallback) keep the θ columns and rows
+  // of V'_x·F_zz, Σ_i V'_x,i ∂²F_i/∂z∂θ (and of x_0(θ)): Gauss-Newton in the states and
+  // controls, exact in the parameters. Where θ scales time (F = x + θ f Δτ + ...: durations,
+  // t_f) that term is first order in f, and without it the θ step is a damped gradient's
+  // (README, Convergence). Costs np forward directions per stage (the whole contraction nz);
+  // Q_uu keeps its Gauss-Newton form, W_θθ may become indefinite (μ_θ then rises). Ignored with
+  // θ held fixed or without second derivatives (then said in derivative_source).
+  bool theta_curvature = false;
   // Optimise θ with U (PDDP). False holds θ at its initial value: plain DDP / iLQR.
   bool optimize_parameters = true;
   // Multiple shooting (the -ms solvers): the states are variables of their own and the gaps

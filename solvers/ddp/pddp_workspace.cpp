@@ -32,6 +32,7 @@ Workspace::Workspace(const Problem& p, int parameters_optimised, bool second_ord
   terminal_grad.resize(ny);
   terminal_hess.resize(ny, ny);
   if (second_order) dyn_hess.resize(nd, nd);
+  dyn_theta_columns.resize(nd, npo);
   k.assign(T, Vector::Zero(nu));
   K.assign(T, Matrix::Zero(nu, nx));
   M.assign(T, Matrix::Zero(nu, npo));
@@ -206,6 +207,10 @@ void ExpandQ(const Problem& p, int t, Workspace& w) {
     }
     if (w.store_q && !w.use_active_set) w.stage_dyn_hess[t] = w.dyn_hess;
     w.Qzz += w.dyn_hess;
+  } else if (w.theta_curvature && npo > 0) {  // its θ columns and rows alone (Workspace::theta_curvature)
+    p.dynamics(t).WeightedHessianParameterColumns(w.X.col(t), w.U.col(t), w.theta, w.Vy.head(nx), w.dyn_theta_columns);
+    w.Qzz.rightCols(npo) += w.dyn_theta_columns;
+    w.Qzz.bottomLeftCorner(npo, nx + nu) += w.dyn_theta_columns.topRows(nx + nu).transpose();
   }
   w.Qy.head(nx) = w.Qz.head(nx);
   w.Qy.tail(npo) = w.Qz.tail(npo);
@@ -296,7 +301,7 @@ bool ParameterStep(const Problem& p, double mu, Workspace& w) {
     w.W_thetatheta.noalias() += X0p.transpose() * w.P.leftCols(npo);
     w.W_thetatheta.noalias() += X0p.transpose() * w.Vyy.topRightCorner(nx, npo);
     w.W_thetatheta.noalias() += w.Vyy.bottomLeftCorner(npo, nx) * X0p;
-    if (w.second_order && w.contract_dynamics_hessians) {
+    if ((w.second_order && w.contract_dynamics_hessians) || w.theta_curvature) {
       p.initial_state_model().WeightedHessian(w.theta, w.Vy.head(nx), w.x0_hess);
       w.W_thetatheta += w.x0_hess.topLeftCorner(npo, npo);
     }

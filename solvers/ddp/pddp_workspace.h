@@ -23,6 +23,10 @@ struct Workspace {
   // With second_order: whether this backward pass adds V'_x·F_zz (false: a Gauss-Newton pass on
   // the stored first derivatives, see PddpOptions::gauss_newton_fallback).
   bool contract_dynamics_hessians = true;
+  // A pass that does not contract V'_x·F_zz (Gauss-Newton) adds its θ columns and rows alone,
+  // Σ_i V'_x,i ∂²F_i/∂z∂θ (PddpOptions::theta_curvature): the curvature that couples θ to the
+  // states and controls, which is first order in f where θ scales time (F = x + θ f Δτ + ...).
+  bool theta_curvature = false;
   // Run the backward pass on compile-time sizes where (nx, nu, npo) is one of the built-in
   // instantiations (backward_pass_fixed.h); false: always the dynamic-size steps (tests compare them).
   bool fixed_size_kernels = true;
@@ -48,6 +52,7 @@ struct Workspace {
   Vector terminal_grad;           // ∇Φ over (x, θ optimised)
   Matrix terminal_hess;           // ∇²Φ, (nx + npo)²
   Matrix dyn_hess;                // V'_x·F_zz at the stage the backward pass is at, nd × nd
+  Matrix dyn_theta_columns;       // its θ columns alone, nd × npo (theta_curvature)
   std::vector<Vector> k;          // feedforward gains, nu
   std::vector<Matrix> K, M;       // state (nu × nx) and parameter (nu × npo) feedback gains
   Vector m;                       // parameter step, npo
