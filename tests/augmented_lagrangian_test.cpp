@@ -136,6 +136,23 @@ TEST(AugmentedLagrangian, BrachistochroneWithAHardTerminalConstraint) {
   EXPECT_LT(previous_error, 2e-6);
 }
 
+// Gauss-Newton with the parameters' curvature (PddpOptions::theta_curvature) where the controls
+// have no cost of their own: the Gauss-Newton Q_uu is nearly singular, and the kept θ-u coupling
+// made W_θθ's Schur complement −1e13. The parameter QP must then be convex on all of θ: on its
+// free set alone the box QP took the far bound of t_f, the vertex of a nonconvex model, and the
+// solve failed after 11 iterations (measured).
+TEST(AugmentedLagrangian, GaussNewtonWithParameterCurvatureKeepsTheParameterStepConvex) {
+  const Problem p = tasks::MakeBrachistochroneConstrained({40});
+  AugmentedLagrangianOptions o;
+  o.inner.second_order = PddpOptions::SecondOrder::kGaussNewton;
+  o.inner.theta_curvature = true;
+  const SolveReport curved = AugmentedLagrangianSolver(p, o).Solve();
+  const SolveReport full = AugmentedLagrangianSolver(p).Solve();
+  ASSERT_EQ(full.status, SolveStatus::kConverged) << full.reason;
+  ASSERT_EQ(curved.status, SolveStatus::kConverged) << curved.reason;
+  EXPECT_NEAR(curved.theta[0], full.theta[0], 1e-6);
+}
+
 // The largest path-inequality value along a solution (≤ 0 when feasible, ≈ 0 when active).
 double LargestPathValue(const Problem& p, const SolveReport& r) {
   double worst = -INFINITY;

@@ -135,6 +135,55 @@ runs:
   - task: lift_cruise_landing
     solvers: [pddp-gn-al]
     set: [pddp-gn-al.max_outer_iterations=3]
+  # Gauss-Newton with the parameters' curvature (PddpOptions::theta_curvature): the θ columns and
+  # rows of V'_x·F_zz kept, the rest of it dropped. Where θ scales time (durations, t_f) their
+  # term is first order in f, and without it the θ step is a damped gradient's (the rows above).
+  - task: cartpole
+    horizon: 100
+    solvers: [pddp-gn]
+    set: [pddp-gn.theta_curvature=true]
+  - task: switched_lq
+    solvers: [pddp-gn]
+    set: [pddp-gn.theta_curvature=true]
+  - task: brachistochrone
+    solvers: [pddp-gn]
+    set: [pddp-gn.theta_curvature=true]
+  - task: cartpole_estimation
+    solvers: [pddp-gn]
+    set: [pddp-gn.theta_curvature=true]
+  - task: switched_lq_sto
+    solvers: [pddp-gn-al]
+    set: [pddp-gn-al.inner.theta_curvature=true]
+  - task: cartpole_sto
+    solvers: [pddp-gn-al]
+    set: [pddp-gn-al.inner.theta_curvature=true]
+  - task: quadrotor_sto
+    solvers: [pddp-gn-al]
+    set: [pddp-gn-al.inner.theta_curvature=true]
+  - task: lift_cruise
+    solvers: [pddp-gn-al]
+    set: [pddp-gn-al.inner.theta_curvature=true]
+  - task: steering
+    solvers: [pddp-gn-al]
+    set: [pddp-gn-al.inner.theta_curvature=true]
+  - task: min_time_double_integrator
+    solvers: [pddp-gn-al]
+    set: [pddp-gn-al.inner.theta_curvature=true]
+  - task: brachistochrone_constrained
+    solvers: [pddp-gn-al]
+    set: [pddp-gn-al.inner.theta_curvature=true]
+  - task: robot_arm
+    solvers: [pddp-gn-al]
+    set: [pddp-gn-al.inner.theta_curvature=true]
+  - task: goddard_rocket
+    solvers: [pddp-gn-al]
+    set: [pddp-gn-al.inner.theta_curvature=true]
+  - task: hang_glider
+    solvers: [pddp-gn-al]
+    set: [pddp-gn-al.inner.theta_curvature=true]
+  - task: lift_cruise_landing
+    solvers: [pddp-gn-al]
+    set: [pddp-gn-al.max_outer_iterations=3, pddp-gn-al.inner.theta_curvature=true]
   # Hard constraints: the augmented-Lagrangian shooting solvers against Ipopt and the SQP.
   - task: steering
     solvers: [pddp-al, pddp-gn-al, ipopt, sqp]

@@ -61,8 +61,9 @@ struct PddpOptions {
   // controls, exact in the parameters. Where θ scales time (F = x + θ f Δτ + ...: durations,
   // t_f) that term is first order in f, and without it the θ step is a damped gradient's
   // (README, Convergence). Costs np forward directions per stage (the whole contraction nz);
-  // Q_uu keeps its Gauss-Newton form, W_θθ may become indefinite (μ_θ then rises). Ignored with
-  // θ held fixed or without second derivatives (then said in derivative_source).
+  // Q_uu keeps its Gauss-Newton form; W_θθ can become indefinite, and μ_θ then rises until
+  // W_θθ + μ_θ I is positive definite on all of θ (pddp_workspace.cpp, ParameterStep). Ignored
+  // with θ held fixed or without second derivatives (then said in derivative_source).
   bool theta_curvature = false;
   // Optimise θ with U (PDDP). False holds θ at its initial value: plain DDP / iLQR.
   bool optimize_parameters = true;

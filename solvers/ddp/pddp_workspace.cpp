@@ -65,6 +65,7 @@ Workspace::Workspace(const Problem& p, int parameters_optimised, bool second_ord
   QuuKy.resize(nu, ny);
   W_thetatheta.resize(npo, npo);
   theta_reg.resize(npo, npo);
+  theta_llt = Eigen::LLT<Matrix>(npo);
   x0_jac.resize(nx, np);
   x0_hess.resize(np, np);
   rhs.resize(nu, ny);
@@ -316,7 +317,19 @@ bool ParameterStep(const Problem& p, double mu, Workspace& w) {
   for (int attempt = 0;; ++attempt) {
     w.theta_reg = w.W_thetatheta;
     w.theta_reg.diagonal().array() += w.theta_regularization;
-    if (w.theta_qp.Solve(w.theta_reg, w.W_theta, w.theta_lower, w.theta_upper, w.m)) break;
+    // With theta_curvature, convex on all of θ, not only on the QP's free set: where controls
+    // have no cost of their own the Gauss-Newton Q_uu is nearly singular, and the Schur term
+    // −Q_θu Q_uu⁻¹ Q_uθ of the kept curvature reached −1e13 (brachistochrone_constrained, GN-AL);
+    // the box QP then returned the far bound, the vertex of a nonconvex model, whose predicted
+    // decrease no step had (a numerical failure after 11 iterations). Without it a bound may
+    // hold a direction of negative curvature (tried on all of θ for full PDDP: the θ-free
+    // quadrotor, its inertias on their bounds, went from converged to its iteration limit).
+    bool convex = true;
+    if (w.theta_curvature) {
+      w.theta_llt.compute(w.theta_reg);
+      convex = w.theta_llt.info() == Eigen::Success;
+    }
+    if (convex && w.theta_qp.Solve(w.theta_reg, w.W_theta, w.theta_lower, w.theta_upper, w.m)) break;
     if (attempt == 40) return false;
     w.theta_regularization = std::max(10.0 * w.theta_regularization, floor);
   }
