@@ -54,8 +54,8 @@ struct Workspace {
   Vector terminal_grad;           // ∇Φ over (x, θ optimised)
   Matrix terminal_hess;           // ∇²Φ, (nx + npo)²
   Matrix dyn_hess;                // V'_x·F_zz at the stage the backward pass is at, nd × nd
-  Matrix dyn_theta_columns;
-  Eigen::LLT<Matrix> theta_llt;       // its θ columns alone, nd × npo (theta_curvature)
+  Matrix dyn_theta_columns;       // its θ columns alone, nd × npo (theta_curvature)
+  Eigen::LLT<Matrix> theta_llt;   // of W_θθ + μ_θ I: the parameter step's convexity test (theta_curvature)
   std::vector<Vector> k;          // feedforward gains, nu
   std::vector<Matrix> K, M;       // state (nu × nx) and parameter (nu × npo) feedback gains
   Vector m;                       // parameter step, npo
