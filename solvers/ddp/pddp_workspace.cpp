@@ -9,7 +9,8 @@ namespace ocp::pddp {
 
 Workspace::Workspace(const Problem& p, int parameters_optimised, bool second_order_in)
     : second_order(second_order_in), nx(p.nx()), nu(p.nu()), np(p.np()), npo(parameters_optimised),
-      nd(nx + nu + npo), T(p.horizon()) {
+      nd(nx + nu + npo), T(p.horizon()),
+      theta_llt(parameters_optimised) {  // built in place: copying a never-computed LLT reads its info
   const int nzo = nd, ny = nx + npo;
   X.resize(nx, T + 1);
   X_trial.resize(nx, T + 1);
@@ -65,7 +66,6 @@ Workspace::Workspace(const Problem& p, int parameters_optimised, bool second_ord
   QuuKy.resize(nu, ny);
   W_thetatheta.resize(npo, npo);
   theta_reg.resize(npo, npo);
-  theta_llt = Eigen::LLT<Matrix>(npo);
   x0_jac.resize(nx, np);
   x0_hess.resize(np, np);
   rhs.resize(nu, ny);
