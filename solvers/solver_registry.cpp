@@ -73,6 +73,7 @@ void AddPddpSetters(Setters<Options>& s, const std::string& prefix, PddpOptions&
   d("regularization_factor", &PddpOptions::regularization_factor);
   d("regularization_decrease_step", &PddpOptions::regularization_decrease_step);
   d("regularization_increase_step", &PddpOptions::regularization_increase_step);
+  d("min_regularization_factor", &PddpOptions::min_regularization_factor);
   d("gauss_newton_regularization", &PddpOptions::gauss_newton_regularization);
   d("armijo", &PddpOptions::armijo);
   d("divergence_threshold", &PddpOptions::divergence_threshold);

@@ -487,6 +487,11 @@ TEST(Pddp, InvalidOptionsAndGuessesBecomeStatuses) {
   r = PddpSolver(p, sweeps).Solve();
   EXPECT_EQ(r.status, SolveStatus::kInvalidOptions);
   EXPECT_NE(r.reason.find("active_set_sweeps"), std::string::npos) << r.reason;
+  PddpOptions refinement;
+  refinement.min_regularization_factor = 20.0;  // above regularization_factor
+  r = PddpSolver(p, refinement).Solve();
+  EXPECT_EQ(r.status, SolveStatus::kInvalidOptions);
+  EXPECT_NE(r.reason.find("min_regularization_factor"), std::string::npos) << r.reason;
   PddpOptions steps;
   steps.regularization_increase_step = 0.6;  // above regularization_decrease_step
   r = PddpSolver(p, steps).Solve();
@@ -525,6 +530,33 @@ TEST(Pddp, SwitchedLqReachesThePublishedSwitchingTime) {
               c.reference_switch_time, r.cost, c.reference_cost, r.iterations);
   EXPECT_NEAR(r.theta[0], c.reference_switch_time, 1e-3);
   EXPECT_NEAR(r.cost, c.reference_cost, 1e-3 * c.reference_cost);
+}
+
+// min_regularization_factor takes μ off the ladder 10^k · min_regularization where its
+// direction reverses, and the solve reaches the same optimum (switched_lq's PDDP-GN, whose μ
+// moves both ways along the solve).
+TEST(Pddp, RefinedRegularizationLeavesTheLadderAndReachesTheSameOptimum) {
+  const Problem p = tasks::MakeSwitchedLq({200});
+  PddpOptions o;
+  o.second_order = PddpOptions::SecondOrder::kGaussNewton;
+  auto rungs_left = [&](const SolveReport& r) {
+    int off = 0;
+    for (const IterationRecord& h : r.history) {
+      if (h.regularization == 0.0) continue;
+      const double rung = std::log10(h.regularization / o.min_regularization);
+      if (std::abs(rung - std::round(rung)) > 1e-6) ++off;
+    }
+    return off;
+  };
+  const SolveReport fixed = PddpSolver(p, o).Solve();
+  ASSERT_EQ(fixed.status, SolveStatus::kConverged) << fixed.reason;
+  EXPECT_EQ(rungs_left(fixed), 0) << "a fixed factor keeps μ on its ladder";
+  o.min_regularization_factor = std::sqrt(10.0);
+  const SolveReport refined = PddpSolver(p, o).Solve();
+  ASSERT_EQ(refined.status, SolveStatus::kConverged) << refined.reason;
+  EXPECT_GT(rungs_left(refined), 0) << "the option changed nothing";
+  EXPECT_NEAR(refined.cost, fixed.cost, 1e-8 * fixed.cost);
+  EXPECT_NEAR(refined.theta[0], fixed.theta[0], 1e-5);
 }
 
 // Derivatives on two threads change nothing: every stage is evaluated by the same code on one

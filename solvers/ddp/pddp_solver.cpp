@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "pddp_workspace.h"
+#include "regularization_schedule.h"
 #include "../filter_line_search.h"
 #include "ocp/initial_guess.h"
 #include "ocp/kkt_residual.h"
@@ -51,6 +52,9 @@ bool PddpOptions::IsValid(std::string* why) const {
   if (!(min_regularization > 0.0 && std::isfinite(min_regularization))) return fail("min_regularization must be finite and > 0");
   if (!(max_regularization > min_regularization)) return fail("max_regularization must exceed min_regularization");
   if (!(regularization_factor > 1.0)) return fail("regularization_factor must be > 1");
+  if (!(min_regularization_factor == 0.0 ||
+        (min_regularization_factor > 1.0 && min_regularization_factor <= regularization_factor)))
+    return fail("min_regularization_factor must be 0 (a fixed factor) or lie in (1, regularization_factor]");
   if (!(regularization_increase_step >= 0.0 && regularization_increase_step < regularization_decrease_step &&
         regularization_decrease_step <= 1.0))
     return fail("regularization steps must satisfy 0 <= regularization_increase_step < regularization_decrease_step <= 1");
@@ -348,6 +352,14 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
   // Gauss-Newton step (its own μ, mu_gauss_newton) is line-searched too and the lower J wins.
   const bool compare_gauss_newton = use_dynamics_hessian && options_.gauss_newton_fallback;
   double mu_gauss_newton = 0.0;
+  auto make_schedule = [&] {
+    const double least = options_.min_regularization_factor > 0.0 ? options_.min_regularization_factor
+                                                                   : options_.regularization_factor;
+    return pddp::RegularizationSchedule(options_.regularization_factor, least,
+                                        options_.min_regularization, options_.max_regularization,
+                                        options_.regularization_decrease_step, options_.regularization_increase_step);
+  };
+  pddp::RegularizationSchedule schedule = make_schedule(), schedule_gauss_newton = make_schedule();
   for (int iteration = 1;; ++iteration) {
     // Derivatives along the current trajectory and the reduced gradient: the stopping test.
     Clock::time_point phase = Clock::now();
@@ -540,21 +552,12 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
       // it is not (more μ: shorter, better-conditioned steps, e.g. where feedback would drive
       // many controls into their bounds). A Gauss-Newton step that won the comparison updates
       // its own μ, and a long one lets the full terms try less μ too.
-      auto update = [&](double& m) {
-        if (step > options_.regularization_decrease_step) {
-          m /= options_.regularization_factor;
-          if (m < options_.min_regularization) m = 0.0;
-        } else if (step <= options_.regularization_increase_step) {
-          m = std::min(std::max(m * options_.regularization_factor, options_.min_regularization),
-                       options_.max_regularization);
-        }
-      };
       const double mu_used = won_comparison ? mu_gauss_newton : mu;  // the record's μ: the step's
       if (won_comparison) {
-        update(mu_gauss_newton);
-        if (step > options_.regularization_decrease_step) update(mu);
+        schedule_gauss_newton.AfterAcceptedStep(step, mu_gauss_newton);
+        if (step > options_.regularization_decrease_step) schedule.AfterAcceptedStep(step, mu);
       } else {
-        update(mu);
+        schedule.AfterAcceptedStep(step, mu);
       }
       report.history.push_back({iteration, SecondsSince(start), cost, 0.0, 0.0, step, mu_used});
       if (options_.iteration_callback) options_.iteration_callback(iteration, cost, w.theta);
@@ -597,6 +600,7 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
         return finish(SolveStatus::kNumericalFailure, detail);
       }
       mu = std::max(mu * options_.regularization_factor, options_.min_regularization);
+      schedule.NoteIncrease();
       if (mu > options_.max_regularization && multiple && linear_update && !feasible) {
         // The linear update keeps the gaps second order in the step, so an iterate far from
         // feasible can leave the filter nothing to accept (measured: the cart-pole at T = 80,
@@ -605,6 +609,7 @@ SolveReport PddpSolver::SolveUnchecked(const Matrix& initial_controls, const Vec
         linear_update = false;
         switched_update_at = iteration;
         mu = options_.initial_regularization;
+        schedule.Reset();
         filter_started = false;
         continue;
       }

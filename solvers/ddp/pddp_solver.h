@@ -130,6 +130,19 @@ struct PddpOptions {
   // (J + 1.5e4 at ε = 1), which no rule on ρ or ε sees coming.)
   double regularization_decrease_step = 0.5;
   double regularization_increase_step = 0.01;
+  // > 0: where the rule reverses μ's direction (up right after down, or down right after up),
+  // the move's factor is the square root of the last one's, down to this; two moves the same way
+  // restore regularization_factor (regularization_schedule.h), so a two-cycle between two rungs
+  // closes onto a μ between them. 0: a fixed factor (Crocoddyl's rule). Measured against 0 on
+  // the solver sweep, the main plan and the horizon sweep (iterations of the rows that converged
+  // both ways): at √10 geometric means 0.956, 0.980 and 0.949, no status or cost changed, but
+  // per row erratic (switched_lq's PDDP-GN 137 → 269, the Goddard rocket's PDDP-AL at T = 400
+  // 1016 → 467); at 1.5 0.766, 0.948 and 0.934, with two rows in worse local minima (the θ-free
+  // quadrotor's PDDP, J + 1.1e-5 relative; the acrobot's iLQR-MS at T = 200, 18.55 → 45.09). On
+  // lift_cruise's Gauss-Newton AL with theta_curvature it did not remove the slow phase: μ then
+  // settles between rungs, and steps of 1/1024 and full steps still alternate there. So it is
+  // not the default.
+  double min_regularization_factor = 0.0;
   // Full second order: an iteration whose Q_uu stays indefinite up to max_regularization uses
   // Gauss-Newton terms instead of failing (see above); and where the full terms need μ above
   // gauss_newton_regularization, the Gauss-Newton step (with its own μ, at most the full one's)
