@@ -29,6 +29,13 @@ class FilterLineSearch {
     h_min_ = 1e-4 * base;
   }
 
+  // Empties the filter at an iterate of violation h, keeping h_max and h_min (Ipopt fixes them
+  // once); h_max grows only as far as 10 h where the iterate is already above it.
+  void Restart(double violation) {
+    entries_.clear();
+    h_max_ = std::max(h_max_, 10.0 * violation);
+  }
+
   // The verdict on a trial (f_trial, h_trial) at step α from (f, h), where slope = ∇f·d.
   Verdict Judge(double f, double h, double slope, double alpha, double f_trial, double h_trial) const {
     if (!std::isfinite(f_trial) || !std::isfinite(h_trial) || h_trial > h_max_) return Verdict::kRejected;

@@ -295,7 +295,10 @@ SolveReport SqpSolver::SolveUnchecked(const Matrix& initial_controls, const Vect
   };
 
   // Restart where the QP or the line search fails: the multipliers (λ = 0, bound multipliers 1,
-  // as at the start), the Hessian shift and the filter start afresh at the current iterate. A
+  // as at the start), the Hessian shift and the filter's entries start afresh at the current
+  // iterate; h_max stays the start's, as Ipopt's θ_max (FilterLineSearch::Restart: set again to
+  // 1e4 × the current violation, it let the quadrotor with θ free accept defects of 5e4 after
+  // three restarts, and the SQP failed in its QP at J = 5619; now it converges). A
   // failure there typically follows multipliers that grew with a nonconvex Hessian (the
   // acrobot: dual infeasibility 1e2 → 7e5 in six iterations); with λ = 0 the next Hessian is the
   // cost's. At most max_restarts times; each is counted in the reason. (A rollout of the
@@ -313,7 +316,7 @@ SolveReport SqpSolver::SolveUnchecked(const Matrix& initial_controls, const Vect
   auto restart = [&] {
     if (restarts >= options_.max_restarts) return false;
     restart_multipliers();
-    filter.Reset(c.lpNorm<1>());
+    filter.Restart(c.lpNorm<1>());
     ++restarts;
     return true;
   };
@@ -526,7 +529,7 @@ SolveReport SqpSolver::SolveUnchecked(const Matrix& initial_controls, const Vect
     // the restoration failed.
     restart_multipliers();
     if (!(c.lpNorm<1>() <= 0.9 * h_start)) return false;
-    filter.Reset(c.lpNorm<1>());
+    filter.Restart(c.lpNorm<1>());
     return true;
   };
 
