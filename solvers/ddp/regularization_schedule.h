@@ -38,8 +38,9 @@ class RegularizationSchedule {
  private:
   // A reversal (up right after down, or down right after up) says that neither rung fits: the
   // factor's square root halves the gap in log μ, so a two-cycle between two rungs closes onto
-  // a μ between them instead of repeating (measured: lift_cruise's Gauss-Newton AL with
-  // theta_curvature alternated 1e2 ↔ 1e3 for ~700 iterations). Two moves the same way say that
+  // a μ between them instead of repeating (the case that prompted it: lift_cruise's
+  // Gauss-Newton AL with theta_curvature alternated 1e2 ↔ 1e3 for ~700 iterations; its slow
+  // phase stays, see PddpOptions::min_regularization_factor). Two moves the same way say that
   // μ is travelling, not hunting: the full factor again.
   void Record(int direction) {
     if (last_direction_ != 0 && direction != last_direction_) {
