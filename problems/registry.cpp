@@ -28,6 +28,7 @@
 #include "problems/robot_arm.h"
 #include "problems/steering.h"
 #include "problems/orbit_raising.h"
+#include "problems/free_flying_robot.h"
 #include "problems/switched_lq.h"
 #include "problems/switched_lq_sto.h"
 
@@ -102,6 +103,8 @@ const std::vector<TaskInfo>& AllTasks() {
        [](const TaskOptions& o) { return MakeOrbitRaising(o); }, {-OrbitRaisingConstants{}.published_final_radius, "Bryson & Ho 1975: r(t_f) = 1.525 (three digits)"}},
       {"orbit_raising_min_time", "the orbit-raising vehicle to the circular orbit r = 1.5 in minimum time; theta = (t_f)",
        MakeOrbitRaisingMinTime},
+      {"free_flying_robot", "Sakawa's free-flying robot (Betts): minimum fuel, L1 cost, bang-bang thrusters, path inequalities, rest at the origin; no theta",
+       MakeFreeFlyingRobot, {FreeFlyingRobotConstants{}.published_cost, "Betts, Practical Methods for Optimal Control: J = 7.910154"}},
       {"goddard_rocket", "Goddard rocket, maximal altitude, free final time, state bounds, singular arc (COPS); theta = (t_f)",
        MakeGoddardRocket},  // COPS publishes grid optima (goddard_rocket.h)
       {"hang_glider", "hang glider's range through a thermal, free final time, terminal conditions (COPS); theta = (t_f)",

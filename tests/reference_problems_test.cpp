@@ -11,6 +11,7 @@
 #include "ipopt/ipopt_solver.h"
 #include "problems/bryson_denham.h"
 #include "problems/catalyst_mixing.h"
+#include "problems/free_flying_robot.h"
 #include "problems/goddard_rocket.h"
 #include "problems/hang_glider.h"
 #include "problems/hanging_chain.h"
@@ -285,6 +286,29 @@ TEST(ReferenceProblems, OrbitRaisingMinimumTimeIsDualToTheMaximumRadius) {
   std::printf("orbit_raising over t_f = %.10f: r(t_f) = %.10f (target %.1f)\n", t_min, radius.states(0, T),
               constants.target_radius);
   EXPECT_NEAR(radius.states(0, T), constants.target_radius, 1e-6);
+}
+
+// Betts' free-flying robot (J* = 7.910154): an L1 fuel cost with bang-bang thrusters and path
+// inequalities. At T = 100 Ipopt, the SQP and DDP-AL converge within 1e-3 of the published
+// value (Ipopt 7.9137, the SQP and DDP-AL 7.91598: two local minima of the grid). DDP-AL had
+// stopped at its outer limit at J = 8.80 while every inner solve hit its iteration limit and ρ
+// rose to 1e9 (augmented_lagrangian.cpp, the iteration-limit rule).
+TEST(ReferenceProblems, FreeFlyingRobotReachesBettsCost) {
+  const double published = tasks::FreeFlyingRobotConstants{}.published_cost;
+  const Problem p = tasks::MakeFreeFlyingRobot({100});
+  const SolveReport ipopt = IpoptSolver(p, TightIpopt()).Solve();
+  const SolveReport sqp = SqpSolver(p).Solve();
+  const SolveReport al = AugmentedLagrangianSolver(p).Solve();
+  ASSERT_EQ(ipopt.status, SolveStatus::kConverged) << ipopt.reason;
+  ASSERT_EQ(sqp.status, SolveStatus::kConverged) << sqp.reason;
+  ASSERT_EQ(al.status, SolveStatus::kConverged) << al.reason;
+  std::printf("free_flying_robot T=100: Ipopt %.8f, SQP %.8f, DDP-AL %.8f (published %.6f)\n", ipopt.cost, sqp.cost,
+              al.cost, published);
+  for (const SolveReport* r : {&ipopt, &sqp, &al}) {
+    EXPECT_NEAR(r->cost, published, 1e-3 * published) << r->solver;
+    EXPECT_LT(r->max_bound_violation, 1e-7) << r->solver;
+    EXPECT_LT(r->states.col(100).lpNorm<Eigen::Infinity>(), 1e-7) << r->solver;
+  }
 }
 
 }  // namespace

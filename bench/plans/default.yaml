@@ -203,6 +203,9 @@ runs:
     solvers: [ddp-al, ilqr-al, ipopt, sqp]
   - task: orbit_raising_min_time
     solvers: [pddp-al, pddp-gn-al, ipopt, sqp]
+  # Betts' free-flying robot: an L1 fuel cost, bang-bang thrusters, path inequalities.
+  - task: free_flying_robot
+    solvers: [ddp-al, ilqr-al, ipopt, sqp]
   # COPS' robot arm: minimum time, state bounds, a fixed final pose, from COPS' guess.
   - task: robot_arm
     solvers: [pddp-al, pddp-gn-al, ipopt, sqp]

@@ -74,6 +74,8 @@ runs:
     solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
   - task: orbit_raising_min_time
     solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
+  - task: free_flying_robot
+    solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
   - task: goddard_rocket
     solvers: [ddp, ilqr, pddp, pddp-gn, ddp-ms, ilqr-ms, pddp-ms, pddp-gn-ms, ddp-al, ilqr-al, pddp-al, pddp-gn-al, ddp-ms-al, ilqr-ms-al, pddp-ms-al, pddp-gn-ms-al, ipopt, ipopt-fixed-theta, sqp, sqp-fixed-theta, lbfgs, lbfgs-fixed-theta, ceres, ceres-single-shooting]
   - task: hang_glider

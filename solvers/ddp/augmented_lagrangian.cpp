@@ -100,6 +100,9 @@ SolveReport AugmentedLagrangianSolver::SolveUnchecked(const Matrix& initial_cont
   // iteration down to the final one (Conn, Gould & Toint's schedule, simplified).
   double inner_tolerance = std::max(options_.inner.gradient_tolerance, options_.initial_inner_tolerance);
 
+  // Whether the inner solves use the exact Hessian (see the iteration-limit rule below).
+  const bool exact_inner_model =
+      options_.inner.second_order == PddpOptions::SecondOrder::kFull && p.dynamics(0).HasSecondDerivatives();
   const ShootingForm original(p);
   const Matrix kNoStates;
   Matrix U = initial_controls, X;
@@ -149,7 +152,6 @@ SolveReport AugmentedLagrangianSolver::SolveUnchecked(const Matrix& initial_cont
     // The state guess at first; then multiple shooting continues from its own states.
     const Matrix& states = outer == 0 ? initial_states : options_.inner.multiple_shooting ? X : kNoStates;
     const SolveReport r = inner.Solve(U, theta, states);
-    inner_tolerance = std::max(options_.inner.gradient_tolerance, 0.1 * inner_tolerance);
     report.iterations += r.iterations;
     report.fallback_iterations += r.fallback_iterations;
     report.outer_iterations = outer + 1;
@@ -190,6 +192,17 @@ SolveReport AugmentedLagrangianSolver::SolveUnchecked(const Matrix& initial_cont
                                                      std::to_string(options_.max_outer_iterations) +
                                                      " with constraint violation " + Scientific(violation));
 
+    if (r.status == SolveStatus::kMaxIterations && exact_inner_model) {
+      // The subproblem is not solved, and with its exact Hessian a larger ρ only conditions the
+      // next one worse: it continues from its end point with the same multipliers, penalty and
+      // tolerance (one outer iteration more). Measured on free_flying_robot at T = 100: updating
+      // after each limit drove ρ to 1e9 and DDP-AL stopped at J = 8.80 after 50 outer iterations.
+      // A Gauss-Newton inner model keeps the update: there the penalty's curvature is the model's
+      // only one along the constraints' normals (switched_lq_sto's GN-AL converges with the
+      // raises, 2681 iterations, and stops at its outer limit without them).
+      continue;
+    }
+    inner_tolerance = std::max(options_.inner.gradient_tolerance, 0.1 * inner_tolerance);
     al::UpdateMultipliers(p, X, U, theta, c, *state);
     // (Not when the constraints already hold: then only the inner solve has to finish.)
     if (violation > options_.constraint_tolerance && violation > 0.25 * previous_violation) {
