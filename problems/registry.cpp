@@ -104,7 +104,7 @@ const std::vector<TaskInfo>& AllTasks() {
       {"orbit_raising_min_time", "the orbit-raising vehicle to the circular orbit r = 1.5 in minimum time; theta = (t_f)",
        MakeOrbitRaisingMinTime},
       {"free_flying_robot", "Sakawa's free-flying robot (Betts): minimum fuel, L1 cost, bang-bang thrusters, path inequalities, rest at the origin; no theta",
-       MakeFreeFlyingRobot, {FreeFlyingRobotConstants{}.published_cost, "Betts, Practical Methods for Optimal Control: J = 7.910154"}},
+       MakeFreeFlyingRobot, {FreeFlyingRobotConstants{}.published_cost, "Betts, Practical Methods for Optimal Control: J = 7.910154 (a local minimum, free_flying_robot.h)"}},
       {"goddard_rocket", "Goddard rocket, maximal altitude, free final time, state bounds, singular arc (COPS); theta = (t_f)",
        MakeGoddardRocket},  // COPS publishes grid optima (goddard_rocket.h)
       {"hang_glider", "hang glider's range through a thermal, free final time, terminal conditions (COPS); theta = (t_f)",

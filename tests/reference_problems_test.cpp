@@ -1,7 +1,9 @@
 // Published references with terminal constraints, state and control bounds, reproduced by Ipopt
 // and the SQP through the transcription form: Bryson–Denham (J* = 4), linear-tangent steering
-// (t_f* = 0.5545708783), Bryson & Ho's orbit raising (r_f = 1.525) and catalyst mixing (COPS; PDDP too, it has only control bounds). Both must approach the continuous optimum as T grows and agree with
-// each other at each T. (PDDP-AL on the same tasks: augmented_lagrangian_test.)
+// (t_f* = 0.5545708783), Bryson & Ho's orbit raising (r_f = 1.525), Betts' free-flying robot
+// (J* = 7.910154) and catalyst mixing (COPS; PDDP too, it has only control bounds). Both must
+// approach the continuous optimum as T grows and agree with each other at each T. (PDDP-AL on
+// the same tasks: augmented_lagrangian_test.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -309,6 +311,51 @@ TEST(ReferenceProblems, FreeFlyingRobotReachesBettsCost) {
     EXPECT_LT(r->max_bound_violation, 1e-7) << r->solver;
     EXPECT_LT(r->states.col(100).lpNorm<Eigen::Infinity>(), 1e-7) << r->solver;
   }
+}
+
+// The robot's equations written again here, independently of the task's code, and integrated with
+// 50 RK4 substeps per stage: where the controls take it in continuous time.
+Eigen::Matrix<double, 6, 1> ResimulateFreeFlyingRobot(const Matrix& U, double final_time) {
+  const double alpha = 0.2, beta = 0.2;
+  auto f = [&](const Eigen::Matrix<double, 6, 1>& x, const Eigen::Ref<const Vector>& u) {
+    const double f1 = u(0) - u(1), f2 = u(2) - u(3);
+    Eigen::Matrix<double, 6, 1> xdot;
+    xdot << x(3), x(4), x(5), (f1 + f2) * std::cos(x(2)), (f1 + f2) * std::sin(x(2)), alpha * f1 - beta * f2;
+    return xdot;
+  };
+  Eigen::Matrix<double, 6, 1> x;
+  x << -10.0, -10.0, M_PI / 2.0, 0.0, 0.0, 0.0;
+  const int substeps = 50;
+  const double h = final_time / U.cols() / substeps;
+  for (int k = 0; k < U.cols(); ++k) {
+    for (int j = 0; j < substeps; ++j) {
+      const auto k1 = f(x, U.col(k));
+      const auto k2 = f(x + 0.5 * h * k1, U.col(k));
+      const auto k3 = f(x + 0.5 * h * k2, U.col(k));
+      const auto k4 = f(x + h * k3, U.col(k));
+      x += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    }
+  }
+  return x;
+}
+
+// The published trajectory is a local minimum (problems/free_flying_robot.h): DDP-AL at T = 25
+// finds a cheaper one, whose controls also bring the robot to rest at the origin in a finer
+// re-simulation, and whose speed exceeds the bound GPOPS-II's version of the problem adds.
+TEST(ReferenceProblems, FreeFlyingRobotHasABranchCheaperThanThePublishedOne) {
+  const tasks::FreeFlyingRobotConstants c;
+  const SolveReport al = AugmentedLagrangianSolver(tasks::MakeFreeFlyingRobot({25})).Solve();
+  ASSERT_EQ(al.status, SolveStatus::kConverged) << al.reason;
+  const Eigen::Matrix<double, 6, 1> end = ResimulateFreeFlyingRobot(al.controls, c.final_time);
+  const double top_speed = al.states.row(3).cwiseAbs().maxCoeff();
+  std::printf("free_flying_robot T=25: DDP-AL %.8f (published %.6f), re-simulated end %.2e, max |v_x| %.3f\n",
+              al.cost, c.published_cost, end.lpNorm<Eigen::Infinity>(), top_speed);
+  EXPECT_LT(al.cost, c.published_cost - 0.1);
+  EXPECT_NEAR(al.cost, c.final_time / 25 * al.controls.sum(), 1e-12);  // the cost is the fuel
+  EXPECT_GE(al.controls.minCoeff(), -1e-9);
+  EXPECT_LE(al.controls.maxCoeff(), 1.0 + 1e-9);
+  EXPECT_LT(end.lpNorm<Eigen::Infinity>(), 1e-3);
+  EXPECT_GT(top_speed, c.gpops_speed_bound);
 }
 
 }  // namespace

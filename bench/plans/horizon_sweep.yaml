@@ -73,6 +73,9 @@ runs:
   - task: orbit_raising_min_time
     horizons: [50, 200]
     solvers: [pddp-al, pddp-gn-al, ipopt, sqp]
+  - task: free_flying_robot
+    horizons: [50, 200]
+    solvers: [ddp-al, ilqr-al, ipopt, sqp]
   - task: bryson_denham
     horizons: [50, 200]
     solvers: [ddp-al, ilqr-al, ipopt, sqp]
@@ -124,6 +127,9 @@ runs:
   - task: orbit_raising_min_time
     horizons: [25, 400]
     solvers: [pddp-al, ipopt, sqp]
+  - task: free_flying_robot
+    horizons: [25, 400]
+    solvers: [ddp-al, ipopt, sqp]
   - task: goddard_rocket
     horizons: [25, 400]
     solvers: [pddp-al, ipopt, sqp]

@@ -124,6 +124,9 @@ runs:
   - task: orbit_raising_min_time
     solvers: [pddp-ms-al, pddp-gn-ms-al]
     set: [pddp-ms-al.inner.linear_update=true, pddp-gn-ms-al.inner.linear_update=true]
+  - task: free_flying_robot
+    solvers: [pddp-ms-al, pddp-gn-ms-al]
+    set: [pddp-ms-al.inner.linear_update=true, pddp-gn-ms-al.inner.linear_update=true]
   - task: cartpole_sto
     solvers: [pddp-ms-al, pddp-gn-ms-al]
     set: [pddp-ms-al.inner.linear_update=true, pddp-gn-ms-al.inner.linear_update=true]
