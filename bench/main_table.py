@@ -90,6 +90,8 @@ ROWS = [
                  [("DDP-AL", "ddp-al"), ("iLQR-AL", "ilqr-al")]),
     shooting_row("orbit_raising_min_time (100)", "t_f, to a circular orbit", "orbit_raising_min_time", 100,
                  [("PDDP-AL", "pddp-al"), ("GN-AL", "pddp-gn-al")]),
+    shooting_row("free_flying_robot (100)", "L1 fuel, bang-bang thrusters, path inequalities, rest at the origin", "free_flying_robot", 100,
+                 [("DDP-AL", "ddp-al"), ("iLQR-AL", "ilqr-al")]),
     shooting_row("bryson_denham (100)", "state bound", "bryson_denham", 100,
                  [("DDP-AL", "ddp-al"), ("iLQR-AL", "ilqr-al")]),
     shooting_row("hanging_chain (100)", "length constraint, a catenary (COPS)", "hanging_chain", 100,
