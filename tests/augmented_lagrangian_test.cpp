@@ -20,6 +20,7 @@
 #include "problems/bryson_denham.h"
 #include "problems/goddard_rocket.h"
 #include "problems/min_time_double_integrator.h"
+#include "problems/orbit_raising.h"
 #include "problems/path_constrained_lq.h"
 #include "problems/pendulum.h"
 #include "problems/robot_arm.h"
@@ -260,6 +261,22 @@ TEST(AugmentedLagrangian, AMultipleShootingInnerSolveStartsFromTheStateGuess) {
   ASSERT_FALSE(r.history.empty());
   EXPECT_NEAR(r.history.front().infeasibility, guess_gap, 1e-12 * (1.0 + guess_gap));
   EXPECT_EQ(r.status, SolveStatus::kConverged) << r.reason;
+  EXPECT_LT(r.max_defect, 1e-8);
+}
+
+// The outer loop's iteration-limit rule (augmented_lagrangian.cpp): an exact inner solve that
+// hit its limit keeps ρ only if it moved and ended with its gaps closed. With the linear update
+// the first solves on the minimum-time orbit raising end at their limits with gaps open and
+// t_f at its bound; keeping ρ there repeated the same stalled solve to the outer limit (or
+// numerical failure), raising it converges (2217 iterations) at the reference t_f, which the
+// reference test finds with Ipopt, the SQP and PDDP-AL (3.2481366).
+TEST(AugmentedLagrangian, AnUnfinishedSolveWithOpenGapsStillRaisesThePenalty) {
+  AugmentedLagrangianOptions o;
+  o.inner.multiple_shooting = true;
+  o.inner.linear_update = true;
+  const SolveReport r = AugmentedLagrangianSolver(tasks::MakeOrbitRaisingMinTime({100}), o).Solve();
+  ASSERT_EQ(r.status, SolveStatus::kConverged) << r.reason;
+  EXPECT_NEAR(r.theta(0), 3.2481366, 1e-6);
   EXPECT_LT(r.max_defect, 1e-8);
 }
 

@@ -100,7 +100,9 @@ SolveReport AugmentedLagrangianSolver::SolveUnchecked(const Matrix& initial_cont
   // iteration down to the final one (Conn, Gould & Toint's schedule, simplified).
   double inner_tolerance = std::max(options_.inner.gradient_tolerance, options_.initial_inner_tolerance);
 
-  // Whether the inner solves use the exact Hessian (see the iteration-limit rule below).
+  // Whether the inner solves use the exact Hessian, and the relative move below which a solve
+  // counts as stalled (the iteration-limit rule below).
+  constexpr double kStalledMove = 1e-8;
   const bool exact_inner_model =
       options_.inner.second_order == PddpOptions::SecondOrder::kFull && p.dynamics(0).HasSecondDerivatives();
   const ShootingForm original(p);
@@ -152,6 +154,9 @@ SolveReport AugmentedLagrangianSolver::SolveUnchecked(const Matrix& initial_cont
     // The state guess at first; then multiple shooting continues from its own states.
     const Matrix& states = outer == 0 ? initial_states : options_.inner.multiple_shooting ? X : kNoStates;
     const SolveReport r = inner.Solve(U, theta, states);
+    // How far the solve moved the controls and θ (the iteration-limit rule below asks).
+    const double moved = std::max(r.usable() ? (r.controls - U).lpNorm<Eigen::Infinity>() : 0.0,
+                                  r.usable() && theta.size() > 0 ? (r.theta - theta).lpNorm<Eigen::Infinity>() : 0.0);
     report.iterations += r.iterations;
     report.fallback_iterations += r.fallback_iterations;
     report.outer_iterations = outer + 1;
@@ -192,14 +197,21 @@ SolveReport AugmentedLagrangianSolver::SolveUnchecked(const Matrix& initial_cont
                                                      std::to_string(options_.max_outer_iterations) +
                                                      " with constraint violation " + Scientific(violation));
 
-    if (r.status == SolveStatus::kMaxIterations && exact_inner_model) {
+    if (r.status == SolveStatus::kMaxIterations && exact_inner_model &&
+        r.max_defect <= options_.inner.feasibility_tolerance &&
+        moved > kStalledMove * (1.0 + std::max(U.lpNorm<Eigen::Infinity>(), theta.lpNorm<Eigen::Infinity>()))) {
       // The subproblem is not solved, and with its exact Hessian a larger ρ only conditions the
       // next one worse: it continues from its end point with the same multipliers, penalty and
       // tolerance (one outer iteration more). Measured on free_flying_robot at T = 100: updating
       // after each limit drove ρ to 1e9 and DDP-AL stopped at J = 8.80 after 50 outer iterations.
       // A Gauss-Newton inner model keeps the update: there the penalty's curvature is the model's
       // only one along the constraints' normals (switched_lq_sto's GN-AL converges with the
-      // raises, 2681 iterations, and stops at its outer limit without them).
+      // raises, 2681 iterations, and stops at its outer limit without them). The update goes
+      // ahead after a solve that did not move (stalled, not unfinished: repeating it repeats it),
+      // and after one that ended with its gaps open (the linear update's runaway steps under a
+      // weak penalty, which the larger ρ reins in): measured on orbit_raising_min_time with the
+      // linear update, which converged with the raises and stalled without them (40 identical
+      // solves at t_f's bound).
       continue;
     }
     inner_tolerance = std::max(options_.inner.gradient_tolerance, 0.1 * inner_tolerance);
